@@ -1,0 +1,58 @@
+// The opaque hb_context behind the ABI: parameters, the mesh, and each stage's results.
+// capi/ is the only code that knows both the public header and the engine.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/params.h"
+#include "core/progress.h"
+#include "field/frame_field.h"
+#include "graph/singularity_graph.h"
+#include "hexblocks/hexblocks.h"
+#include "mesh/tet_mesh.h"
+#include "smooth/smooth_field.h"
+
+struct hb_context {
+  hb::Params params;
+  hb_progress_fn progress_fn = nullptr;
+  void *progress_user = nullptr;
+  std::string last_error;
+  hb_stage stage = HB_STAGE_NONE;
+
+  // Input as given, and the validated mesh. features_stale: classification or feature
+  // parameters changed since the features were derived.
+  hb::MeshInput input;
+  std::unique_ptr<hb::TetMesh> mesh;
+  bool features_stale = false;
+  double feature_angle_used = 0.0;
+  double seconds_mesh = 0.0;
+
+  // Stage results, flattened in the ABI's layout.
+  std::vector<int32_t> node_kind;
+  std::vector<double> node_normal;
+  hb::FrameField field_init;
+  double energy_init = 0.0, seconds_field = 0.0;
+  hb::SmoothResult smooth;
+  double seconds_smooth = 0.0;
+  std::vector<double> frames_flat;  // of the latest field stage
+  hb::SingularityGraph graph;
+  double seconds_graph = 0.0;
+
+  // Discards every result of `from` and the stages after it.
+  void invalidate_from(hb_stage from);
+  hb::Progress progress(hb_stage stage) const;
+};
+
+namespace hbc {
+
+// Runs f, turning every exception into a status and ctx->last_error. Nothing escapes.
+template <class F>
+hb_status guarded(hb_context *ctx, F &&f);
+
+hb_status set_error(hb_context *ctx, hb_status status, const std::string &message);
+
+}  // namespace hbc
+
+#include "capi/guarded.inl"

@@ -1,0 +1,273 @@
+/*
+ * HexBlocks — block-structured all-hexahedral meshing through 3D frame fields.
+ *
+ * The public C ABI. It compiles as C99 and as C++; it holds no C++ type.
+ *
+ * Model (after SQLite and zstd):
+ *   - one opaque handle, hb_context, per independent job; different threads may use
+ *     different contexts at the same time, one context must not be used by two threads at once;
+ *   - every call returns an hb_status; hb_last_error(ctx) holds a specific message;
+ *   - parameters are keys of an enum with typed setters and getters, so new keys never
+ *     break the ABI; results likewise are read by key (hb_get_result_*, hb_get_array_*);
+ *   - no exception ever crosses this boundary; every pointer is checked.
+ *
+ * Pipeline (each call needs the previous one to have succeeded):
+ *   hb_create -> hb_set_mesh (+ optional classification) -> hb_init_field -> hb_smooth
+ *             -> hb_extract_graph -> hb_mesh_blocks -> hb_destroy
+ * Re-running a stage (or hb_set_mesh) discards the results of every later stage.
+ *
+ * Ownership: arrays passed in are copied; the caller may free them after the call returns.
+ * Arrays returned by hb_get_array_* are owned by the context and stay valid until the
+ * next call that runs or re-runs the stage that produced them (or an earlier one),
+ * hb_set_mesh, or hb_destroy.
+ */
+#ifndef HEXBLOCKS_HEXBLOCKS_H
+#define HEXBLOCKS_HEXBLOCKS_H
+
+#include <stdint.h>
+
+#define HB_VERSION_MAJOR 0
+#define HB_VERSION_MINOR 1
+#define HB_VERSION_PATCH 0
+#define HB_VERSION_NUMBER (HB_VERSION_MAJOR * 10000 + HB_VERSION_MINOR * 100 + HB_VERSION_PATCH)
+/* The soname's number: raised only when an existing symbol or value changes meaning. */
+#define HB_ABI_VERSION 1
+
+#if defined(_WIN32)
+#  if defined(HB_BUILDING_LIBRARY)
+#    define HB_API __declspec(dllexport)
+#  else
+#    define HB_API __declspec(dllimport)
+#  endif
+#elif defined(__GNUC__)
+#  define HB_API __attribute__((visibility("default")))
+#else
+#  define HB_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ------------------------------------------------------------------ status */
+/* Values are fixed forever; new ones are appended. */
+typedef enum hb_status {
+  HB_OK = 0,
+  HB_ERR_NULL_ARGUMENT = 1,      /* a required pointer was NULL */
+  HB_ERR_INVALID_ARGUMENT = 2,   /* a count or value makes no sense (negative size, ...) */
+  HB_ERR_UNKNOWN_KEY = 3,        /* parameter or result key not known to this version */
+  HB_ERR_WRONG_TYPE = 4,         /* key exists but holds another type (int vs double) */
+  HB_ERR_OUT_OF_RANGE = 5,       /* parameter value outside its documented range */
+  HB_ERR_STATE = 6,              /* stage called before its predecessor succeeded */
+  HB_ERR_NOT_IMPLEMENTED = 7,    /* the stage or feature is not available in this build */
+  HB_ERR_NO_RESULT = 8,          /* the result asked for has not been computed yet */
+  HB_ERR_OUT_OF_MEMORY = 9,
+  HB_ERR_CANCELLED = 10,         /* the progress callback asked to stop; context stays usable */
+  HB_ERR_MESH_EMPTY = 11,        /* no node or no tetrahedron */
+  HB_ERR_MESH_NONFINITE = 12,    /* NaN or infinite coordinate */
+  HB_ERR_MESH_INDEX = 13,        /* node index negative or >= number of nodes */
+  HB_ERR_MESH_DEGENERATE = 14,   /* tet with a repeated node or (near) zero volume */
+  HB_ERR_MESH_NONMANIFOLD = 15,  /* a face shared by more than two tets, or a non-manifold boundary */
+  HB_ERR_CLASSIFICATION = 16,    /* CAD classification inconsistent with the mesh */
+  HB_ERR_SINGULARITY = 17,       /* the frame field has singularities no block structure can follow */
+  HB_ERR_BLOCKS = 18,            /* the block structure built is not valid (see hb_last_error) */
+  HB_ERR_NUMERICAL = 19,         /* a numerical method failed (non-finite energy, ...) */
+  HB_ERR_INTERNAL = 20           /* a bug: please report with the input */
+} hb_status;
+
+/* Constant English description of a status; never NULL. */
+HB_API const char *hb_status_string(hb_status status);
+
+/* The specific message of the last failed call on ctx ("" after a success, never NULL).
+ * Valid until the next call on ctx. NULL ctx gives a constant message. */
+HB_API const char *hb_last_error(const hb_context *ctx);
+
+/* ----------------------------------------------------------------- version */
+HB_API const char *hb_version(void);        /* "MAJOR.MINOR.PATCH" */
+HB_API int hb_version_number(void);         /* HB_VERSION_NUMBER of the library */
+
+/* --------------------------------------------------------------- lifecycle */
+typedef struct hb_context hb_context;
+
+HB_API hb_status hb_create(hb_context **out);
+HB_API void hb_destroy(hb_context *ctx);     /* NULL is a no-op */
+
+/* ------------------------------------------------------------------ stages */
+typedef enum hb_stage {
+  HB_STAGE_NONE = 0,
+  HB_STAGE_MESH = 1,    /* hb_set_mesh: validated topology, surfaces, curves, corners */
+  HB_STAGE_FIELD = 2,   /* hb_init_field */
+  HB_STAGE_SMOOTH = 3,  /* hb_smooth */
+  HB_STAGE_GRAPH = 4,   /* hb_extract_graph */
+  HB_STAGE_BLOCKS = 5   /* hb_mesh_blocks */
+} hb_stage;
+
+/* Last stage that completed successfully on ctx (HB_STAGE_NONE after hb_create). */
+HB_API hb_status hb_get_stage(const hb_context *ctx, hb_stage *out);
+HB_API const char *hb_stage_name(hb_stage stage); /* "field", "smooth", ...; never NULL */
+
+/* ------------------------------------------------------------- mesh input */
+/* Nodes: xyz[3*num_nodes]. Tetrahedra: tets[4*num_tets], 0-based node indices.
+ * Inverted tetrahedra are reoriented (counted in HB_RESULT_NUM_REORIENTED_TETS).
+ * Discards any previous mesh, classification and result. */
+HB_API hb_status hb_set_mesh(hb_context *ctx, int64_t num_nodes, const double *xyz,
+                             int64_t num_tets, const int64_t *tets);
+
+/* Optional CAD classification, after hb_set_mesh and before hb_init_field.
+ * For each node, the dimension (0 point, 1 curve, 2 surface, 3 volume) and the tag of the
+ * CAD entity it lies on (tags are any integers, unique per dimension). */
+HB_API hb_status hb_set_node_classification(hb_context *ctx, const int32_t *dim, const int32_t *tag);
+/* Optional: the boundary triangles tri[3*n] with the tag of their CAD surface. Every boundary
+ * face of the tet mesh must be listed exactly once. */
+HB_API hb_status hb_set_boundary_triangles(hb_context *ctx, int64_t num_triangles,
+                                           const int64_t *tri, const int32_t *surface_tag);
+/* Optional: the feature segments seg[2*n] (mesh edges on CAD curves) with their curve tag. */
+HB_API hb_status hb_set_feature_segments(hb_context *ctx, int64_t num_segments,
+                                         const int64_t *seg, const int32_t *curve_tag);
+
+/* -------------------------------------------------------------- parameters */
+/* Keys are fixed forever; new ones are appended. Ranges and defaults in docs/parameters.md. */
+typedef enum hb_param {
+  HB_PARAM_NUM_THREADS = 1,          /* int, 0 = all cores (default 0), 0..1024 */
+  HB_PARAM_FEATURE_ANGLE = 2,        /* double, degrees, dihedral deviation that makes a feature
+                                        edge when no classification is given; default 30, (0,180) */
+  HB_PARAM_INIT_METHOD = 3,          /* int, hb_init_method; default HB_INIT_ADVANCING_FRONT */
+  HB_PARAM_SMOOTH_MAX_ITERATIONS = 4,/* int, L-BFGS iteration limit; default 200, 0..1000000 */
+  HB_PARAM_SMOOTH_TOLERANCE = 5,     /* double, stop when |grad| < tol * max(1,|x|); default 1e-5, (0,1) */
+  HB_PARAM_HEX_SIZE = 6,             /* double, target hex edge length; 0 = from the tet sizes (default) */
+  HB_PARAM_SMOOTH_VARIABLES = 7,     /* int, hb_smooth_variables; default HB_SMOOTH_RELATIVE_EULER */
+  HB_PARAM_FRONT_RADIUS = 8,         /* double, ball radius of the steadiness integral (Eq. 3) in units
+                                        of the mean edge length; default 3, [0.5, 1000] */
+  HB_PARAM_RECONNECT_DISTANCE = 9,   /* double, boundary line reconnection distance in units of the
+                                        hex size; default 0.5, (0, 10] */
+  HB_PARAM_SURFACES_FIRST = 10,      /* int 0/1, fill all surface nodes before the volume; default 1 */
+  HB_PARAM_SMOOTH_SURFACE_NODES = 11 /* int 0/1, let surface frames turn about the normal; default 1 */
+} hb_param;
+
+typedef enum hb_init_method {
+  HB_INIT_ADVANCING_FRONT = 0,       /* the paper's Section 3.1, with a bounded ball and a heap */
+  HB_INIT_NEAREST_BOUNDARY = 1,      /* the simple method of the paper's Fig. 5 */
+  HB_INIT_ADVANCING_FRONT_QUADRATIC = 2 /* literal O(n^2) selection; reference for benchmarks */
+} hb_init_method;
+
+typedef enum hb_smooth_variables {
+  HB_SMOOTH_ABSOLUTE_EULER = 0,      /* the paper: M = Rx(a) Ry(b) Rz(c) */
+  HB_SMOOTH_RELATIVE_EULER = 1       /* M = M0 Rx(a) Ry(b) Rz(c), M0 re-centred on restarts */
+} hb_smooth_variables;
+
+HB_API hb_status hb_set_param_int(hb_context *ctx, hb_param key, int64_t value);
+HB_API hb_status hb_set_param_double(hb_context *ctx, hb_param key, double value);
+HB_API hb_status hb_get_param_int(const hb_context *ctx, hb_param key, int64_t *value);
+HB_API hb_status hb_get_param_double(const hb_context *ctx, hb_param key, double *value);
+/* Name of a key ("num_threads", ...) or NULL for an unknown key. */
+HB_API const char *hb_param_name(hb_param key);
+
+/* ---------------------------------------------------- progress, cancelling */
+/* Called from the thread that runs the stage. fraction in [0,1] of the stage; message may be
+ * NULL. Return 0 to go on, non-zero to cancel: the stage then returns HB_ERR_CANCELLED, its
+ * results are discarded and earlier stages' results are kept. */
+typedef int (*hb_progress_fn)(void *user, hb_stage stage, double fraction, const char *message);
+HB_API hb_status hb_set_progress_callback(hb_context *ctx, hb_progress_fn fn, void *user);
+
+/* ------------------------------------------------------------- the stages */
+HB_API hb_status hb_init_field(hb_context *ctx);
+HB_API hb_status hb_smooth(hb_context *ctx);
+HB_API hb_status hb_extract_graph(hb_context *ctx);
+HB_API hb_status hb_mesh_blocks(hb_context *ctx);
+
+/* ---------------------------------------------------------------- results */
+/* Scalar results. Keys are fixed forever; new ones are appended. */
+typedef enum hb_result {
+  HB_RESULT_NUM_NODES = 1,            /* int   mesh */
+  HB_RESULT_NUM_TETS = 2,             /* int   mesh */
+  HB_RESULT_NUM_EDGES = 3,            /* int   mesh */
+  HB_RESULT_NUM_BOUNDARY_TRIANGLES = 4,/* int  mesh */
+  HB_RESULT_NUM_SURFACES = 5,         /* int   mesh */
+  HB_RESULT_NUM_CURVES = 6,           /* int   mesh */
+  HB_RESULT_NUM_CORNERS = 7,          /* int   mesh */
+  HB_RESULT_NUM_REORIENTED_TETS = 8,  /* int   mesh */
+  HB_RESULT_NUM_COMPONENTS = 9,       /* int   mesh, connected components */
+  HB_RESULT_MEAN_EDGE_LENGTH = 10,    /* double mesh */
+  HB_RESULT_ENERGY_INIT = 11,         /* double field: Eq. 5 after hb_init_field */
+  HB_RESULT_ENERGY_SMOOTH = 12,       /* double smooth: Eq. 5 after hb_smooth */
+  HB_RESULT_SMOOTH_ITERATIONS = 13,   /* int   smooth */
+  HB_RESULT_NUM_SINGULAR_FACES = 14,  /* int   graph */
+  HB_RESULT_NUM_IMPROPER_FACES = 15,  /* int   graph, faces whose holonomy is no quarter turn */
+  HB_RESULT_NUM_SINGULAR_TETS = 16,   /* int   graph */
+  HB_RESULT_NUM_SINGULAR_POINTS = 17, /* int   graph, inner meeting points */
+  HB_RESULT_NUM_LINES = 18,           /* int   graph, inner singular lines */
+  HB_RESULT_NUM_LINES_VALENCE3 = 19,  /* int   graph */
+  HB_RESULT_NUM_LINES_VALENCE5 = 20,  /* int   graph */
+  HB_RESULT_NUM_DANGLING_ENDS = 21,   /* int   graph, lines ending inside the volume */
+  HB_RESULT_NUM_BOUNDARY_LINES = 22,  /* int   graph */
+  HB_RESULT_NUM_BLOCKS = 23,          /* int   blocks */
+  HB_RESULT_NUM_HEXES = 24,           /* int   blocks */
+  HB_RESULT_HEX_MIN_SCALED_JACOBIAN = 25, /* double blocks */
+  HB_RESULT_HEX_MEAN_SCALED_JACOBIAN = 26,/* double blocks */
+  HB_RESULT_SECONDS_FIELD = 27,       /* double */
+  HB_RESULT_SECONDS_SMOOTH = 28,      /* double */
+  HB_RESULT_SECONDS_GRAPH = 29,       /* double */
+  HB_RESULT_SECONDS_BLOCKS = 30,      /* double */
+  HB_RESULT_SECONDS_MESH = 31,        /* double */
+  HB_RESULT_NUM_BOUNDARY_SINGULAR_POINTS = 32 /* int graph */
+} hb_result;
+
+HB_API hb_status hb_get_result_int(const hb_context *ctx, hb_result key, int64_t *value);
+HB_API hb_status hb_get_result_double(const hb_context *ctx, hb_result key, double *value);
+
+/* Array results, owned by the context (see Ownership above). *count is the number of scalar
+ * values (not of items). A key of the wrong type gives HB_ERR_WRONG_TYPE; a result of a stage
+ * not yet run gives HB_ERR_NO_RESULT. Keys are fixed forever; new ones are appended. */
+typedef enum hb_array {
+  HB_ARRAY_NODE_KIND = 1,         /* int32 [n]: 0 inner, 1 surface, 2 curve, 3 corner (mesh) */
+  HB_ARRAY_NODE_NORMAL = 2,       /* double [3n]: unit normal on surface nodes, 0 elsewhere (mesh) */
+  HB_ARRAY_FRAMES = 3,            /* double [4n]: unit quaternion (w,x,y,z) per node; the frame's
+                                     axes are the columns of its rotation matrix (field/smooth) */
+  HB_ARRAY_ENERGY_HISTORY = 4,    /* double [iterations+1]: Eq. 5 before and after each L-BFGS
+                                     iteration (smooth) */
+  HB_ARRAY_SINGULAR_TETS = 5,     /* int64 [k]: tets with >= 1 singular face (graph) */
+  HB_ARRAY_POINT_XYZ = 6,         /* double [3p]: graph points (graph) */
+  HB_ARRAY_POINT_KIND = 7,        /* int32 [p]: hb_point_kind (graph) */
+  HB_ARRAY_LINE_OFFSETS = 8,      /* int64 [L+1]: line l has polyline vertices offsets[l]..offsets[l+1]-1 */
+  HB_ARRAY_LINE_XYZ = 9,          /* double [3 * offsets[L]] */
+  HB_ARRAY_LINE_VALENCE = 10,     /* int32 [L]: 3 or 5 (0 for feature-curve lines) */
+  HB_ARRAY_LINE_KIND = 11,        /* int32 [L]: hb_line_kind */
+  HB_ARRAY_LINE_ENDS = 12,        /* int64 [2L]: graph point index at each end, -1 for none (loop) */
+  HB_ARRAY_HEX_NODE_XYZ = 13,     /* double [3m] (blocks) */
+  HB_ARRAY_HEX_NODE_CLASS = 14,   /* int32 [m]: hb_hex_node_class (blocks) */
+  HB_ARRAY_HEXES = 15,            /* int64 [8h]: Gmsh node order, positive volume (blocks) */
+  HB_ARRAY_HEX_BLOCK = 16,        /* int32 [h]: block id of each hex (blocks) */
+  HB_ARRAY_IMPROPER_FACE_XYZ = 17,/* double [3k]: centroid of each improper singular face (graph) */
+  HB_ARRAY_DANGLING_XYZ = 18      /* double [3k]: where lines end inside the volume (graph) */
+} hb_array;
+
+typedef enum hb_point_kind {
+  HB_POINT_INNER = 0,          /* meeting of inner singular lines */
+  HB_POINT_BOUNDARY = 1,       /* an inner line reaching the boundary, or a surface cross-field singularity */
+  HB_POINT_CORNER = 2,         /* a CAD corner */
+  HB_POINT_CURVE = 3           /* a boundary line reaching a feature curve */
+} hb_point_kind;
+
+typedef enum hb_line_kind {
+  HB_LINE_INNER = 0,
+  HB_LINE_BOUNDARY = 1,
+  HB_LINE_FEATURE = 2
+} hb_line_kind;
+
+typedef enum hb_hex_node_class {
+  HB_HEX_NODE_BLOCK_INTERIOR = 0,
+  HB_HEX_NODE_BLOCK_FACE = 1,
+  HB_HEX_NODE_SURFACE = 2,
+  HB_HEX_NODE_CURVE = 3,
+  HB_HEX_NODE_CORNER = 4
+} hb_hex_node_class;
+
+HB_API hb_status hb_get_array_double(const hb_context *ctx, hb_array key, const double **data, int64_t *count);
+HB_API hb_status hb_get_array_int32(const hb_context *ctx, hb_array key, const int32_t **data, int64_t *count);
+HB_API hb_status hb_get_array_int64(const hb_context *ctx, hb_array key, const int64_t **data, int64_t *count);
+
+#ifdef __cplusplus
+} /* extern "C" */
+#endif
+
+#endif /* HEXBLOCKS_HEXBLOCKS_H */

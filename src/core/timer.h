@@ -1,0 +1,18 @@
+// Wall-clock seconds for stage reports.
+#pragma once
+#include <chrono>
+
+namespace hb {
+
+class Timer {
+ public:
+  Timer() : start_(std::chrono::steady_clock::now()) {}
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace hb
