@@ -63,6 +63,7 @@ install(TARGETS hexblocks EXPORT hexblocksTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/hexblocks DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
+enable_testing()
 # ---------------------------------------------------------------- clients
 foreach(_dir fortran gmsh_plugin cli tests bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_dir}/CMakeLists.txt)
