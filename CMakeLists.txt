@@ -45,6 +45,7 @@ add_library(hexblocks SHARED ${HB_CAPI_SOURCES})
 target_include_directories(hexblocks PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(hexblocks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexblocks PRIVATE hexblocks_engine)
 target_compile_definitions(hexblocks PRIVATE HB_BUILDING_LIBRARY)
 target_compile_options(hexblocks PRIVATE ${HB_WARNINGS})

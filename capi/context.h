@@ -18,7 +18,7 @@ struct hb_context {
   hb::Params params;
   hb_progress_fn progress_fn = nullptr;
   void *progress_user = nullptr;
-  std::string last_error;
+  mutable std::string last_error;  // getters on a const context may explain a failure
   hb_stage stage = HB_STAGE_NONE;
 
   // Input as given, and the validated mesh. features_stale: classification or feature
@@ -39,6 +39,12 @@ struct hb_context {
   std::vector<double> frames_flat;  // of the latest field stage
   hb::SingularityGraph graph;
   double seconds_graph = 0.0;
+  struct GraphArrays {
+    std::vector<double> point_xyz, line_xyz, improper_xyz, dangling_xyz;
+    std::vector<int32_t> point_kind, line_valence, line_kind;
+    std::vector<int64_t> line_offsets, line_ends;
+  } graph_arrays;
+  void flatten_graph();
 
   // Discards every result of `from` and the stages after it.
   void invalidate_from(hb_stage from);

@@ -49,6 +49,9 @@
 extern "C" {
 #endif
 
+/* One independent job: parameters, the mesh and every stage's results. */
+typedef struct hb_context hb_context;
+
 /* ------------------------------------------------------------------ status */
 /* Values are fixed forever; new ones are appended. */
 typedef enum hb_status {
@@ -87,7 +90,6 @@ HB_API const char *hb_version(void);        /* "MAJOR.MINOR.PATCH" */
 HB_API int hb_version_number(void);         /* HB_VERSION_NUMBER of the library */
 
 /* --------------------------------------------------------------- lifecycle */
-typedef struct hb_context hb_context;
 
 HB_API hb_status hb_create(hb_context **out);
 HB_API void hb_destroy(hb_context *ctx);     /* NULL is a no-op */

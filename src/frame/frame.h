@@ -17,6 +17,13 @@ using Vec3 = Eigen::Vector3d;
 // quaternions of its rotation (w > 0, or the first non-zero component positive).
 const std::array<Quat, 24> &cube_group();
 
+// Group tables of G by index: cube_group()[cube_product(a, b)] = +-G[a] * G[b], and
+// cube_inverse(a) likewise. Used to compose matchings around a face without round-off.
+int cube_product(int a, int b);
+int cube_inverse(int a);
+// Rotation angle of G[a] in degrees: 0, 90, 120 or 180.
+int cube_rotation_angle(int a);
+
 // Index of the element of G closest to rotation r (quaternion, either sign), i.e. maximising
 // |<r, g>|; sets |<r, g>| in *abs_dot when given.
 int nearest_cube_rotation(const Quat &r, double *abs_dot = nullptr);
@@ -28,7 +35,10 @@ struct FrameMatch {
   int g;
 };
 FrameMatch match_frames(const Quat &qi, const Quat &qj);
-inline double frame_distance(const Quat &qi, const Quat &qj) { return match_frames(qi, qj).distance; }
+// The same distance without the minimiser, in closed form (no loop over G): for the sorted
+// absolute components a >= b >= c >= d of r = qj^-1 qi, max_g |<r, g>| is
+// max(a, (a + b) / sqrt 2, (a + b + c + d) / 2). Hot path of the advancing front.
+double frame_distance(const Quat &qi, const Quat &qj);
 
 // The representative of frame q closest to ref, with the sign making <ref, result> >= 0.
 Quat align_to(const Quat &ref, const Quat &q);

@@ -16,6 +16,8 @@ enum class LineKind : int32_t { Inner = 0, Boundary = 1, Feature = 2 };
 struct GraphPoint {
   Vec3 position;
   PointKind kind;
+  Index face = -1;  // Boundary points: the singular boundary face (mesh face id) they lie on
+  int valence = 0;  // Boundary points: valence of the singularity (3 or 5)
 };
 
 struct GraphLine {

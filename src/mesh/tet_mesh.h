@@ -2,6 +2,7 @@
 // corners). Built once by build_tet_mesh(); read-only for every later stage.
 #pragma once
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products of Vec3
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -22,6 +23,7 @@ struct TetMesh {
   std::vector<Vec3> points;
   std::vector<std::array<Index, 4>> tets;  // all positively oriented after build
   Index num_reoriented = 0;                // input tets that had negative volume
+  Index num_unused_nodes = 0;              // input nodes referenced by no tet (kept, Inner)
   int num_components = 0;                  // connected components (through faces)
   double mean_edge_length = 0.0;
   double bbox_diagonal = 0.0;
@@ -40,12 +42,19 @@ struct TetMesh {
   std::vector<std::array<Index, 3>> boundary_tris;// same order, oriented with outward normal
   std::vector<Index> boundary_tri_surface;        // surface id (0..num_surfaces-1) per boundary tri
   std::vector<int32_t> surface_cad_tag;           // CAD tag per surface id (= id when derived)
+  // Boundary adjacency (added): per mesh edge, the two boundary triangles (indices into
+  // boundary_tris) along it, {-1,-1} for an inner edge; per node, its boundary triangles (CSR).
+  std::vector<std::array<Index, 2>> edge_boundary_tris;
+  std::vector<Index> node_btri_offsets;           // CSR, size num_nodes+1
+  std::vector<Index> node_btris;                  // boundary triangles around each node, ascending
 
   // ---- features
   std::vector<NodeKind> node_kind;                // per node
   std::vector<Index> node_surface;                // surface id of Surface nodes, -1 otherwise
   std::vector<Index> edge_curve;                  // curve id per mesh edge, -1 if not a feature edge
   std::vector<int32_t> curve_cad_tag;             // CAD tag per curve id
+  std::vector<Index> node_curve;                  // (added) curve id of Curve nodes, -1 otherwise
+  std::vector<Index> corner_nodes;                // (added) the Corner nodes, ascending
   int num_surfaces = 0, num_curves = 0, num_corners = 0;
   std::vector<Vec3> node_normal;    // Surface nodes: unit, area-weighted over triangles of its own
                                     // surface; other nodes: zero
@@ -60,6 +69,10 @@ struct TetMesh {
   Index num_edges() const { return Index(edges.size()); }
   Index num_faces() const { return Index(faces.size()); }
   bool is_boundary_node(Index v) const { return node_kind[v] != NodeKind::Inner; }
+  // (added) Edge id of the edge {a, b} (any order), -1 if absent. O(log degree).
+  Index find_edge(Index a, Index b) const;
+  // (added) Face id of the face {a, b, c} (any order), -1 if absent. O(log faces).
+  Index find_face(Index a, Index b, Index c) const;
 };
 
 // Validates the input (status and offending element on failure: MeshEmpty, MeshNonFinite,
@@ -75,5 +88,8 @@ TetMesh build_tet_mesh(const MeshInput &input, const Params &params, const Progr
 TetMesh build_topology(const MeshInput &input, const Progress &progress);
 void classify_features(TetMesh &mesh, const MeshInput &input, const Params &params,
                        const Progress &progress);
+// (added) build_topology with an explicit OpenMP thread count (0: all cores); the two-argument
+// form uses all cores. Results do not depend on the thread count.
+TetMesh build_topology(const MeshInput &input, const Progress &progress, int num_threads);
 
 }  // namespace hb

@@ -1,0 +1,91 @@
+// hb_context housekeeping: stage invalidation, progress adapter, error recording.
+#include "capi/context.h"
+
+static_assert(int(hb::Status::Internal) == HB_ERR_INTERNAL, "engine and ABI status values differ");
+static_assert(int(hb::Status::Cancelled) == HB_ERR_CANCELLED, "engine and ABI status values differ");
+static_assert(int(hb::Status::MeshNonManifold) == HB_ERR_MESH_NONMANIFOLD, "engine and ABI status values differ");
+static_assert(int(hb::InitMethod::AdvancingFrontQuadratic) == HB_INIT_ADVANCING_FRONT_QUADRATIC, "init methods differ");
+static_assert(int(hb::SmoothVariables::RelativeEuler) == HB_SMOOTH_RELATIVE_EULER, "smooth variables differ");
+
+void hb_context::invalidate_from(hb_stage from) {
+  if (from <= HB_STAGE_MESH) {
+    mesh.reset();
+    node_kind.clear();
+    node_normal.clear();
+    seconds_mesh = 0.0;
+  }
+  if (from <= HB_STAGE_FIELD) {
+    field_init.clear();
+    energy_init = seconds_field = 0.0;
+  }
+  if (from <= HB_STAGE_SMOOTH) {
+    smooth = hb::SmoothResult();
+    seconds_smooth = 0.0;
+  }
+  if (from <= HB_STAGE_GRAPH) {
+    graph.clear();
+    graph_arrays = GraphArrays();
+    seconds_graph = 0.0;
+  }
+  frames_flat.clear();
+  if (stage >= from) stage = hb_stage(int(from) - 1);
+  // The flattened frames follow the latest field stage still standing.
+  const hb::FrameField *latest = stage >= HB_STAGE_SMOOTH ? &smooth.frames
+                                 : stage >= HB_STAGE_FIELD ? &field_init : nullptr;
+  if (latest) {
+    frames_flat.reserve(latest->size() * 4);
+    for (const auto &q : *latest) {
+      frames_flat.push_back(q.w());
+      frames_flat.push_back(q.x());
+      frames_flat.push_back(q.y());
+      frames_flat.push_back(q.z());
+    }
+  }
+}
+
+void hb_context::flatten_graph() {
+  GraphArrays &a = graph_arrays;
+  a = GraphArrays();
+  auto push3 = [](std::vector<double> &v, const hb::Vec3 &p) { v.insert(v.end(), {p.x(), p.y(), p.z()}); };
+  for (const auto &p : graph.points) {
+    push3(a.point_xyz, p.position);
+    a.point_kind.push_back(int32_t(p.kind));
+  }
+  a.line_offsets.push_back(0);
+  for (const auto &l : graph.lines) {
+    for (const auto &p : l.polyline) push3(a.line_xyz, p);
+    a.line_offsets.push_back(int64_t(a.line_xyz.size() / 3));
+    a.line_valence.push_back(l.valence);
+    a.line_kind.push_back(int32_t(l.kind));
+    a.line_ends.push_back(l.end[0]);
+    a.line_ends.push_back(l.end[1]);
+  }
+  for (const auto &p : graph.improper_face_centroids) push3(a.improper_xyz, p);
+  for (const auto &p : graph.dangling_ends) push3(a.dangling_xyz, p);
+}
+
+hb::Progress hb_context::progress(hb_stage s) const {
+  if (!progress_fn) return hb::Progress();
+  hb_progress_fn fn = progress_fn;
+  void *user = progress_user;
+  return hb::Progress(
+      [fn, user](int st, double fraction, const char *message) {
+        return fn(user, hb_stage(st), fraction, message) == 0;
+      },
+      int(s));
+}
+
+namespace hbc {
+
+hb_status set_error(hb_context *ctx, hb_status status, const std::string &message) {
+  if (ctx) {
+    try {
+      ctx->last_error = message;
+    } catch (...) {
+      ctx->last_error.clear();
+    }
+  }
+  return status;
+}
+
+}  // namespace hbc

@@ -1,0 +1,237 @@
+// Test meshes from the Gmsh C++ API (OpenCASCADE kernel), keeping the CAD classification that
+// Gmsh knows for every node, boundary triangle and curve segment.
+#include "test_shapes.h"
+
+#include <gmsh.h>
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace hbtest {
+
+namespace {
+
+namespace occ = gmsh::model::occ;
+
+void ensure_gmsh() {
+  static bool initialised = false;
+  if (initialised) return;
+  gmsh::initialize(0, nullptr, false);  // no user config files: same result everywhere
+  gmsh::option::setNumber("General.Terminal", 0);
+  initialised = true;
+}
+
+// Options that must hold for every mesh; set after gmsh::clear() and after a .geo file (which
+// may set its own sizes).
+void set_mesh_options(double h) {
+  gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::option::setNumber("General.Verbosity", 0);
+  gmsh::option::setNumber("General.NumThreads", 1);
+  gmsh::option::setNumber("Mesh.MaxNumThreads1D", 1);
+  gmsh::option::setNumber("Mesh.MaxNumThreads2D", 1);
+  gmsh::option::setNumber("Mesh.MaxNumThreads3D", 1);
+  gmsh::option::setNumber("Mesh.MeshSizeMin", h);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", h);
+  gmsh::option::setNumber("Mesh.RandomSeed", 1);
+}
+
+void start_model(double h) {
+  ensure_gmsh();
+  set_mesh_options(h);  // before clear(): silences its messages too
+  gmsh::clear();
+  set_mesh_options(h);
+  gmsh::model::add("hbtest");
+}
+
+// Extrudes the polygon (x, y) at z = 0 by `height` along z.
+void polygon_prism(const std::vector<std::array<double, 2>> &xy, double height) {
+  std::vector<int> pts, lines;
+  for (const auto &p : xy) pts.push_back(occ::addPoint(p[0], p[1], 0.0));
+  for (size_t i = 0; i < pts.size(); ++i) lines.push_back(occ::addLine(pts[i], pts[(i + 1) % pts.size()]));
+  const int loop = occ::addCurveLoop(lines);
+  const int surf = occ::addPlaneSurface({loop});
+  gmsh::vectorpair out;
+  occ::extrude({{2, surf}}, 0, 0, height, out);
+}
+
+void cut(int object_dim, int object, int tool) {
+  gmsh::vectorpair out;
+  std::vector<gmsh::vectorpair> map;
+  occ::cut({{object_dim, object}}, {{object_dim, tool}}, out, map);
+}
+
+void build_shape(const std::string &name) {
+  const double pi = M_PI;
+  if (name == "box") {
+    occ::addBox(0, 0, 0, 1, 1, 1);
+  } else if (name == "rotated_box") {
+    const int v = occ::addBox(0, 0, 0, 1, 1, 1);
+    occ::rotate({{3, v}}, 0, 0, 0, 0.2, 0.1, 0.3, pi / 3);
+    occ::rotate({{3, v}}, 0, 0, 1, 0.2, 0.1, 0.3, pi / 3.2);
+  } else if (name == "l_prism") {
+    polygon_prism({{{0, 0}}, {{1, 0}}, {{1, 0.5}}, {{0.5, 0.5}}, {{0.5, 1}}, {{0, 1}}}, 1.0);
+  } else if (name == "t_prism") {
+    polygon_prism({{{0.35, 0}}, {{0.65, 0}}, {{0.65, 0.6}}, {{1, 0.6}}, {{1, 1}}, {{0, 1}},
+                   {{0, 0.6}}, {{0.35, 0.6}}},
+                  1.0);
+  } else if (name == "tri_prism") {
+    polygon_prism({{{0, 0}}, {{1, 0}}, {{0.5, std::sqrt(3.0) / 2}}}, 1.0);
+  } else if (name == "pent_prism") {
+    std::vector<std::array<double, 2>> xy;
+    for (int i = 0; i < 5; ++i)
+      xy.push_back({{0.5 * std::cos(pi / 2 + 2 * pi * i / 5), 0.5 * std::sin(pi / 2 + 2 * pi * i / 5)}});
+    polygon_prism(xy, 1.0);
+  } else if (name == "cylinder") {
+    occ::addCylinder(0, 0, 0, 0, 0, 1, 0.5);
+  } else if (name == "sphere") {
+    occ::addSphere(0, 0, 0, 0.5);
+  } else if (name == "pipe") {
+    const int outer = occ::addCylinder(0, 0, 0, 0, 0, 1, 0.5);
+    const int inner = occ::addCylinder(0, 0, -0.1, 0, 0, 1.2, 0.25);
+    cut(3, outer, inner);
+  } else if (name == "box_hole") {
+    const int box = occ::addBox(0, 0, 0, 1, 1, 1);
+    const int hole = occ::addCylinder(0.5, 0.5, -0.1, 0, 0, 1.2, 0.25);
+    cut(3, box, hole);
+  } else if (name == "quarter_bend") {
+    // An annulus in the plane y = 0 around (1, 0, 0), swept a quarter turn about the z axis.
+    const int outer = occ::addDisk(1, 0, 0, 0.3, 0.3);
+    const int inner = occ::addDisk(1, 0, 0, 0.15, 0.15);
+    gmsh::vectorpair ring;
+    std::vector<gmsh::vectorpair> map;
+    occ::cut({{2, outer}}, {{2, inner}}, ring, map);
+    occ::rotate(ring, 1, 0, 0, 1, 0, 0, pi / 2);
+    gmsh::vectorpair out;
+    occ::revolve(ring, 0, 0, 0, 0, 0, 1, pi / 2, out);
+  } else if (name == "torus") {
+    occ::addTorus(0, 0, 0, 0.5, 0.2);
+  } else if (name == "notch") {
+    const int box = occ::addBox(-0.5, -0.5, 0, 1, 1, 1);
+    const int cyl = occ::addCylinder(0.1, 0.5, 0, 1, 0, 0, 0.5);
+    cut(3, box, cyl);
+  } else {
+    throw std::runtime_error("hbtest::mesh_shape: unknown shape '" + name + "'");
+  }
+  occ::synchronize();
+}
+
+// The current Gmsh mesh as a MeshInput (nodes renumbered 0.. in Gmsh's node order).
+hb::MeshInput extract_mesh(bool with_classification) {
+  hb::MeshInput in;
+  std::vector<std::size_t> tags;
+  std::vector<double> coord, param;
+  gmsh::model::mesh::getNodes(tags, coord, param, -1, -1, false, false);
+  std::unordered_map<std::size_t, int64_t> index;
+  index.reserve(tags.size());
+  for (size_t i = 0; i < tags.size(); ++i) index.emplace(tags[i], int64_t(i));
+  in.xyz = coord;
+  auto node = [&](std::size_t tag) {
+    auto it = index.find(tag);
+    if (it == index.end()) throw std::runtime_error("hbtest: element refers to an unknown Gmsh node");
+    return it->second;
+  };
+
+  std::vector<std::size_t> elements, element_nodes;
+  gmsh::model::mesh::getElementsByType(4, elements, element_nodes);  // 4-node tetrahedra
+  for (std::size_t t : element_nodes) in.tets.push_back(node(t));
+  if (!with_classification) return in;
+
+  in.node_dim.assign(tags.size(), 3);
+  in.node_tag.assign(tags.size(), -1);
+  gmsh::vectorpair entities;
+  gmsh::model::getEntities(entities);
+  for (const auto &[dim, tag] : entities) {
+    std::vector<std::size_t> ntags;
+    coord.clear();
+    param.clear();
+    gmsh::model::mesh::getNodes(ntags, coord, param, dim, tag, false, false);
+    for (std::size_t t : ntags) {
+      in.node_dim[size_t(node(t))] = dim;
+      in.node_tag[size_t(node(t))] = tag;
+    }
+    if (dim == 2 || dim == 1) {
+      elements.clear();  // Gmsh leaves the vectors untouched for an entity without elements
+      element_nodes.clear();
+      gmsh::model::mesh::getElementsByType(dim == 2 ? 2 : 1, elements, element_nodes, tag);
+      for (std::size_t t : element_nodes) (dim == 2 ? in.tri : in.seg).push_back(node(t));
+      (dim == 2 ? in.tri_tag : in.seg_tag).insert((dim == 2 ? in.tri_tag : in.seg_tag).end(),
+                                                  elements.size(), tag);
+    }
+  }
+  return in;
+}
+
+}  // namespace
+
+const std::vector<std::string> &shape_names() {
+  static const std::vector<std::string> names = {"box",      "rotated_box", "l_prism",  "t_prism",
+                                                 "tri_prism", "pent_prism", "cylinder", "sphere",
+                                                 "pipe",     "box_hole",    "quarter_bend", "torus",
+                                                 "notch"};
+  return names;
+}
+
+hb::MeshInput mesh_shape(const std::string &name, double h, bool with_classification) {
+  start_model(h);
+  try {
+    build_shape(name);
+    gmsh::model::mesh::generate(3);
+  } catch (const std::string &e) {  // Gmsh API errors (General.AbortOnError = 2)
+    throw std::runtime_error("hbtest::mesh_shape(" + name + "): gmsh: " + e);
+  }
+  return extract_mesh(with_classification);
+}
+
+hb::MeshInput mesh_geo_file(const std::string &path, double h, bool with_classification) {
+  if (!std::ifstream(path).good()) return {};
+  start_model(h);
+  try {
+    gmsh::open(path);
+    set_mesh_options(h);  // the file sets its own sizes; h wins
+    gmsh::model::mesh::generate(3);
+  } catch (const std::string &e) {
+    throw std::runtime_error("hbtest::mesh_geo_file(" + path + "): gmsh: " + e);
+  }
+  return extract_mesh(with_classification);
+}
+
+hb::MeshInput structured_box_mesh(int nx, int ny, int nz, double lx, double ly, double lz) {
+  hb::MeshInput in;
+  auto id = [&](int i, int j, int k) { return int64_t(i) + int64_t(nx + 1) * (int64_t(j) + int64_t(ny + 1) * k); };
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) {
+        in.xyz.push_back(lx * i / nx);
+        in.xyz.push_back(ly * j / ny);
+        in.xyz.push_back(lz * k / nz);
+      }
+  // Kuhn split: one tet per permutation (a, b, c) of the axes, on the path
+  // (0,0,0) -> +e_a -> +e_b -> +e_c = (1,1,1). Orientation sign = parity of the permutation.
+  static const int perm[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}};
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        for (int p = 0; p < 6; ++p) {
+          int c[3] = {i, j, k};
+          int64_t v[4];
+          v[0] = id(c[0], c[1], c[2]);
+          for (int s = 0; s < 3; ++s) {
+            ++c[perm[p][s]];
+            v[s + 1] = id(c[0], c[1], c[2]);
+          }
+          if (p >= 3) std::swap(v[1], v[2]);  // odd permutations: flip to positive volume
+          in.tets.insert(in.tets.end(), v, v + 4);
+        }
+  return in;
+}
+
+std::string shared_dir() {
+  const char *env = std::getenv("HB_SHARED_DIR");
+  return env && *env ? std::string(env) : std::string("../shared");
+}
+
+}  // namespace hbtest

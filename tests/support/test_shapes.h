@@ -1,0 +1,46 @@
+// Test meshes: CAD shapes meshed by Gmsh (OpenCASCADE kernel) with their CAD classification,
+// HexMe .geo files, and a structured box that needs no Gmsh at all.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "mesh/mesh_input.h"
+
+namespace hbtest {
+
+// Tet mesh of a named shape at uniform size h (Mesh.MeshSizeMin = Max = h), meshed with one
+// thread so that the output is the same on every run. With classification: node_dim/node_tag
+// of every node (the Gmsh entity it lies on), the boundary triangles with their surface tag,
+// the segments of every curve with its curve tag. Names (all about unit size):
+//   box          unit cube [0,1]^3
+//   rotated_box  unit cube rotated about two axes (HexMe s01)
+//   l_prism      L-shaped polygon (1 x 1 minus the 0.5 x 0.5 corner) extruded by 1
+//   t_prism      T-shaped polygon extruded by 1
+//   tri_prism    equilateral triangle (side 1) extruded by 1
+//   pent_prism   regular pentagon (circumradius 0.5) extruded by 1
+//   cylinder     radius 0.5, height 1, axis z from the origin
+//   sphere       radius 0.5 at the origin
+//   pipe         annulus 0.25 < r < 0.5, height 1, axis z
+//   box_hole     unit cube with a cylindrical through-hole (r = 0.25, axis z through the centre)
+//   quarter_bend quarter of a torus pipe (centre-line radius 1, tube radii 0.15 < r < 0.3)
+//   torus        major radius 0.5, minor radius 0.2
+//   notch        HexMe s07: box [-0.5,0.5]x[-0.5,0.5]x[0,1] minus a cylinder r=0.5 along x
+// Throws std::runtime_error for an unknown name.
+hb::MeshInput mesh_shape(const std::string &name, double h, bool with_classification = true);
+
+// All shape names above, in that order.
+const std::vector<std::string> &shape_names();
+
+// Meshes a .geo file (e.g. ../shared/data/hexme/*.geo) at uniform size h (overriding the
+// sizes the file sets). Empty input when the file does not exist.
+hb::MeshInput mesh_geo_file(const std::string &path, double h, bool with_classification = true);
+
+// The box [0,lx]x[0,ly]x[0,lz] as nx*ny*nz cells, each split into 6 positively oriented tets
+// around its main diagonal (Kuhn split: conforming across cells). Node (i,j,k) has index
+// i + (nx+1)*(j + (ny+1)*k). No classification.
+hb::MeshInput structured_box_mesh(int nx, int ny, int nz, double lx, double ly, double lz);
+
+// Directory of the shared data (the HB_SHARED_DIR environment variable, else "../shared").
+std::string shared_dir();
+
+}  // namespace hbtest
