@@ -117,7 +117,7 @@ static double gradient_error(FieldObjective &obj, const Eigen::VectorXd &x) {
   return err;
 }
 
-static void check_gradient(const TetMesh &m, SmoothVariables mode, unsigned seed) {
+static void check_gradient(const char *label, const TetMesh &m, SmoothVariables mode, unsigned seed) {
   std::mt19937 rng(seed);
   const FrameField f = random_field(m, rng);
   Eigen::VectorXd x;
@@ -125,17 +125,19 @@ static void check_gradient(const TetMesh &m, SmoothVariables mode, unsigned seed
   assert_true(par.num_unknowns > 0);
   FieldObjective obj(m, par, 2);
   std::uniform_real_distribution<double> u(-0.5, 0.5);
+  double worst = 0.0;
   for (int trial = 0; trial < 2; ++trial) {
     Eigen::VectorXd xr = x;
     for (Eigen::Index p = 0; p < xr.size(); ++p) xr[p] += u(rng);
-    const double err = gradient_error(obj, xr);
-    if (err >= 1e-6) std::printf("gradient error %.3e (mode %d, trial %d)\n", err, int(mode), trial);
-    assert_true(err < 1e-6);
+    worst = std::max(worst, gradient_error(obj, xr));
     // Also after a re-centring (relative mode: R0 no longer the initial frame).
     recentre(par, xr);
     for (Eigen::Index p = 0; p < xr.size(); ++p) xr[p] += u(rng);
-    assert_true(gradient_error(obj, xr) < 1e-6);
+    worst = std::max(worst, gradient_error(obj, xr));
   }
+  std::printf("  gradient vs central differences, %s, %s: max relative error %.2e\n", label,
+              mode == SmoothVariables::AbsoluteEuler ? "absolute" : "relative", worst);
+  assert_true(worst < 1e-6);
 }
 
 static Params params_for(SmoothVariables mode) {
@@ -276,8 +278,8 @@ static void parametrization_derivatives_match_finite_differences(void **) {
 static void gradient_inner_only(void **) {
   TetMesh m = grid_mesh(4);
   std::fill(m.node_kind.begin(), m.node_kind.end(), NodeKind::Inner);
-  check_gradient(m, SmoothVariables::AbsoluteEuler, 10);
-  check_gradient(m, SmoothVariables::RelativeEuler, 11);
+  check_gradient("inner only", m, SmoothVariables::AbsoluteEuler, 10);
+  check_gradient("inner only", m, SmoothVariables::RelativeEuler, 11);
 }
 
 static void gradient_surface_only(void **) {
@@ -287,14 +289,14 @@ static void gradient_surface_only(void **) {
     m.node_kind[v] = NodeKind::Surface;
     m.node_normal[v] = random_unit(rng);
   }
-  check_gradient(m, SmoothVariables::AbsoluteEuler, 13);
-  check_gradient(m, SmoothVariables::RelativeEuler, 14);
+  check_gradient("surface only", m, SmoothVariables::AbsoluteEuler, 13);
+  check_gradient("surface only", m, SmoothVariables::RelativeEuler, 14);
 }
 
 static void gradient_mixed(void **) {
   const TetMesh m = grid_mesh(5);
-  check_gradient(m, SmoothVariables::AbsoluteEuler, 15);
-  check_gradient(m, SmoothVariables::RelativeEuler, 16);
+  check_gradient("mixed", m, SmoothVariables::AbsoluteEuler, 15);
+  check_gradient("mixed", m, SmoothVariables::RelativeEuler, 16);
 }
 
 static void objective_energy_matches_field_energy(void **) {
@@ -394,6 +396,8 @@ static void deterministic(void **) {
     p.num_threads = 1;
     const SmoothResult c = smooth_field(m, f, p, Progress());
     assert_int_equal(a.iterations, b.iterations);
+    // The objective sums in a fixed order: even 1 vs 2 threads give the same bits.
+    assert_true(a.energy_history == c.energy_history);
     for (std::size_t v = 0; v < f.size(); ++v) {
       assert_true(same_bits(a.frames[v], b.frames[v]));
       assert_true((a.frames[v].coeffs() - c.frames[v].coeffs()).cwiseAbs().maxCoeff() < 1e-10);

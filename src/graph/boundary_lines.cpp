@@ -104,7 +104,7 @@ class Tracer {
           // Across a curve the line goes on along the cross direction nearest to its heading;
           // when that runs along the curve, the line ends on the curve.
           const Vec3 edge = (cf_.corner(u, 0) - cf_.corner(u, 1)).normalized();
-          if (std::abs(dir.dot(edge)) > 0.9 || dir.dot(unfolded) < 0.5) {
+          if (std::abs(dir.dot(edge)) > 0.9) {
             poly.push_back(x);
             end.on_curve = true;
             end.position = x;
@@ -231,7 +231,9 @@ void build_boundary_lines(const TetMesh &mesh, const FrameField &field, const Fa
   }
   // A line that stopped early (on a curve, or ran out) from point p, lying along another line
   // that reached p, is the same separatrix seen from one side only: drop it.
+  // Whether most (80%) of polyline a lies within 2 reconnection distances of polyline b.
   auto near_polyline = [&](const std::vector<Vec3> &a, const std::vector<Vec3> &b) {
+    size_t far = 0;
     for (const Vec3 &x : a) {
       double best = 1e300;
       for (size_t k = 0; k + 1 < b.size(); ++k) {
@@ -239,9 +241,9 @@ void build_boundary_lines(const TetMesh &mesh, const FrameField &field, const Fa
         const double s = d.squaredNorm() > 0 ? std::clamp((x - b[k]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
         best = std::min(best, (b[k] + s * d - x).norm());
       }
-      if (best > 2.0 * reconnect) return false;
+      if (best > 2.0 * reconnect) ++far;
     }
-    return true;
+    return far <= a.size() / 5;
   };
   for (size_t i = 0; i < traced.size(); ++i) {
     // Only lines whose far end is a point made for them (a curve or a free end).
@@ -249,7 +251,6 @@ void build_boundary_lines(const TetMesh &mesh, const FrameField &field, const Fa
     for (size_t j = 0; j < traced.size(); ++j) {
       if (j == i || merged[j]) continue;
       if (traced[j].end[1] != traced[i].end[0] && traced[j].end[0] != traced[i].end[0]) continue;
-      if (traced[j].polyline.size() < traced[i].polyline.size()) continue;
       if (near_polyline(traced[i].polyline, traced[j].polyline)) {
         merged[i] = 1;
         break;

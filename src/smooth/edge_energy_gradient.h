@@ -1,5 +1,5 @@
 // Eq. 4 for one mesh edge and its exact derivatives. With M = Ri^T Rj (the rotation taking
-// frame i to frame j), E(M) = sum_k H(M[., k]) + H(M[k, .]), H(v) = vx²vy² + vy²vz² + vz²vx².
+// frame i to frame j), E(M) = sum_k H(M[., k]) + H(M[k, .]), H(v) = vx^2vy^2 + vy^2vz^2 + vz^2vx^2.
 //
 // The smoother never needs dE/dRi as a full matrix: every unknown of node i moves Ri along the
 // rotation group, dRi = Ri [w]x for some body-frame axis w (see frame_parametrization.h), and
@@ -32,7 +32,7 @@ inline double edge_energy_of(const Mat3 &m) {
 }
 
 // G = dE/dM: dH(column c)/dM_rc = 2 M_rc (sum of the other squares of column c), and likewise
-// for row r, so G_rc = 2 M_rc (colsum_c + rowsum_r - 2 M_rc²). Exact for any matrix M (not only
+// for row r, so G_rc = 2 M_rc (colsum_c + rowsum_r - 2 M_rc^2). Exact for any matrix M (not only
 // rotations), which is what the matrix-level finite-difference test checks.
 inline Mat3 edge_energy_dm(const Mat3 &m) {
   const Mat3 s = m.cwiseAbs2();

@@ -1,0 +1,165 @@
+// hexblocks: the command-line tool. Reads the input, runs the library's stages through the
+// public C ABI, writes the files and the report, prints a summary.
+#include <hexblocks/hexblocks.h>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <string>
+
+#include "engine.h"
+#include "input_mesh.h"
+#include "options.h"
+#include "outputs.h"
+#include "paths.h"
+#include "pipeline.h"
+#include "progress.h"
+#include "render_png.h"
+#include "report.h"
+
+namespace {
+
+const char *kProgram = "hexblocks";
+
+int fail(int code, const std::string &msg) {
+  std::fprintf(stderr, "%s: error: %s\n", kProgram, msg.c_str());
+  return code;
+}
+
+void warn(const hbcli::Options &o, const std::string &msg) {
+  if (!o.quiet) std::fprintf(stderr, "%s: warning: %s\n", kProgram, msg.c_str());
+}
+
+// 0, or 3 when the stage asked for explicitly is not implemented; 1 on failure.
+int exit_code_for(const hbcli::Options &o, const hbcli::RunLog &log) {
+  switch (log.stop) {
+    case hbcli::StopReason::Completed: return 0;
+    case hbcli::StopReason::NotImplemented: return o.stage_explicit ? 3 : 0;
+    case hbcli::StopReason::Cancelled: return 130;
+    case hbcli::StopReason::Failed: return 1;
+  }
+  return 1;
+}
+
+int run(int argc, char **argv) {
+  using namespace hbcli;
+  Options opt;
+  std::string error;
+  switch (parse_options(argc, argv, opt, error)) {
+    case ParseResult::Help: std::fputs(help_text(kProgram).c_str(), stdout); return 0;
+    case ParseResult::Version: std::printf("hexblocks tool, library %s\n", hb_version()); return 0;
+    case ParseResult::Error: return fail(2, error);
+    case ParseResult::Run: break;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  if (opt.demo) {
+    opt.input = bundled_example();
+    if (opt.input.empty()) return fail(1, "no input given and the bundled example cylinder.geo was not found (see --help)");
+    opt.vtk = opt.json = true;
+    if (!opt.quiet) std::printf("No input given: meshing the bundled example %s\n", opt.input.c_str());
+  }
+  const std::string prefix = opt.output.empty() ? default_prefix(opt.input) : opt.output;
+
+  // The engine first, so that a parameter it refuses stops us before the meshing.
+  Engine engine;
+  std::vector<std::string> param_warnings;
+  try {
+    apply_parameters(engine, opt, param_warnings);
+  } catch (const UsageError &e) {
+    return fail(2, e.what());
+  }
+  for (const auto &w : param_warnings) warn(opt, w);
+
+  MeshingOptions mo;
+  mo.size = opt.size.value_or(0);
+  mo.tets = opt.tets.value_or(0);
+  mo.verbose = opt.verbose;
+  TetInput input;
+  try {
+    input = read_input(opt.input, mo);
+  } catch (const InputError &e) {
+    return fail(1, e.what());
+  }
+  for (const auto &w : input.warnings) warn(opt, w);
+
+  ProgressBar bar(!opt.quiet && ProgressBar::stderr_is_terminal());
+  RunLog log;
+  log = run_pipeline(engine, input, opt, bar);
+  for (const auto &w : log.warnings) warn(opt, w);
+  log.warnings.insert(log.warnings.begin(), param_warnings.begin(), param_warnings.end());
+  int code = exit_code_for(opt, log);
+  if (!log.message.empty()) {
+    if (log.stop == StopReason::Failed) std::fprintf(stderr, "%s: error: %s\n", kProgram, log.message.c_str());
+    else if (code != 0) std::fprintf(stderr, "%s: %s\n", kProgram, log.message.c_str());
+    // with exit code 0 the summary on stdout says it
+  }
+
+  RunSummary summary;
+  summary.input_path = opt.input;
+  summary.input = &input;
+  summary.log = &log;
+  Written written;
+  try {
+    written = write_outputs(engine, input, opt, prefix);
+  } catch (const std::exception &e) {
+    return fail(1, e.what());
+  }
+  summary.written = &written;
+
+  if (opt.png) {
+    // The hexes if any, else the tets; the singular lines as segments gmsh can read.
+    std::vector<std::string> draw;
+    if (!written.msh_file.empty()) draw.push_back(written.msh_file);
+    else if (!written.field_vtk.empty()) draw.push_back(written.field_vtk);
+    char lines[] = "/tmp/hexblocks_lines_XXXXXX.vtk";
+    bool have_lines = false;
+    const GraphArrays g = graph_arrays(engine);
+    if (g.num_lines > 0) {
+      const int fd = mkstemps(lines, 4);
+      if (fd >= 0) {
+        close(fd);
+        try {
+          write_vtk_segments(lines, g);
+          draw.push_back(lines);
+          have_lines = true;
+        } catch (const std::exception &) {
+        }
+      }
+    }
+    std::string why;
+    if (written.msh_file.empty() && written.field_vtk.empty()) {
+      warn(opt, "--png skipped: no hex mesh yet (add --vtk to draw the tets)");
+    } else if (render_png(draw, prefix + ".png", opt.verbose, why)) {
+      summary.extra_files.push_back(prefix + ".png");
+    } else {
+      warn(opt, "--png skipped: " + why);
+    }
+    if (have_lines) std::remove(lines);
+  }
+  summary.exit_code = code;
+  if (opt.json) {
+    summary.extra_files.push_back(prefix + ".json");
+    summary.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::ofstream out(prefix + ".json");
+    out << report_json(engine, opt, summary);
+    out.close();
+    if (!out) return fail(1, "cannot write '" + prefix + ".json'");
+  }
+  if (!opt.quiet) std::fputs(summary_text(engine, summary).c_str(), stdout);
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception &e) {
+    return fail(1, e.what());
+  } catch (...) {
+    return fail(1, "unexpected failure");
+  }
+}

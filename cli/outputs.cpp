@@ -1,0 +1,145 @@
+#include "outputs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "hex_quality.h"
+#include "write_msh.h"
+#include "write_vtk.h"
+
+namespace hbcli {
+namespace {
+
+// Input volume of each block: the volume of the tet holding the centroid of the block's
+// first hex (nearest tet centroid if none holds it). Only used with several input volumes.
+std::vector<int32_t> block_volumes(const TetInput &m, const double *hxyz, const int64_t *hexes, int64_t nh,
+                                   const int32_t *block) {
+  std::map<int32_t, int64_t> first;  // block -> first hex
+  for (int64_t h = 0; h < nh; ++h) first.emplace(block ? block[h] : 0, h);
+  std::map<int32_t, int32_t> vol_of;
+  for (const auto &bf : first) {
+    double c[3] = {0, 0, 0};
+    for (int k = 0; k < 8; ++k)
+      for (int d = 0; d < 3; ++d) c[d] += hxyz[3 * hexes[8 * bf.second + k] + d] / 8.0;
+    int32_t best = m.tet_volume.empty() ? 1 : m.tet_volume[0];
+    double best_d = 1e300;
+    for (int64_t t = 0; t < m.num_tets(); ++t) {
+      const int64_t *tv = &m.tets[size_t(4 * t)];
+      double g[3] = {0, 0, 0};
+      for (int k = 0; k < 4; ++k)
+        for (int d = 0; d < 3; ++d) g[d] += m.xyz[size_t(3 * tv[k] + d)] / 4.0;
+      const double dist = (g[0] - c[0]) * (g[0] - c[0]) + (g[1] - c[1]) * (g[1] - c[1]) + (g[2] - c[2]) * (g[2] - c[2]);
+      if (dist < best_d) { best_d = dist; best = m.tet_volume[size_t(t)]; }
+    }
+    vol_of[bf.first] = best;
+  }
+  std::vector<int32_t> out(static_cast<size_t>(nh));
+  for (int64_t h = 0; h < nh; ++h) out[size_t(h)] = vol_of[block ? block[h] : 0];
+  return out;
+}
+
+}  // namespace
+
+GraphArrays graph_arrays(const Engine &e) {
+  GraphArrays g;
+  const auto off = e.array_int64(HB_ARRAY_LINE_OFFSETS);
+  const auto lxyz = e.array_double(HB_ARRAY_LINE_XYZ);
+  const auto val = e.array_int32(HB_ARRAY_LINE_VALENCE);
+  const auto lk = e.array_int32(HB_ARRAY_LINE_KIND);
+  const auto pxyz = e.array_double(HB_ARRAY_POINT_XYZ);
+  const auto pk = e.array_int32(HB_ARRAY_POINT_KIND);
+  if (off && off.count >= 1 && lxyz.count >= 3 * off.data[off.count - 1]) {
+    g.line_offsets = off.data;
+    g.num_lines = off.count - 1;
+    g.line_xyz = lxyz.data;
+    g.line_valence = val.count == g.num_lines ? val.data : nullptr;
+    g.line_kind = lk.count == g.num_lines ? lk.data : nullptr;
+  }
+  if (pxyz) {
+    g.point_xyz = pxyz.data;
+    g.num_points = pxyz.count / 3;
+    g.point_kind = pk.count == g.num_points ? pk.data : nullptr;
+  }
+  return g;
+}
+
+Written write_outputs(const Engine &e, const TetInput &m, const Options &o, const std::string &prefix) {
+  Written w;
+  const hb_stage reached = e.stage();
+
+  // The hex mesh, whenever the library produced one.
+  const auto hx = e.array_double(HB_ARRAY_HEX_NODE_XYZ);
+  const auto hexes = e.array_int64(HB_ARRAY_HEXES);
+  if (hx && hexes && hexes.count % 8 == 0 && hx.count % 3 == 0) {
+    const int64_t nh = hexes.count / 8, nn = hx.count / 3;
+    const auto blk = e.array_int32(HB_ARRAY_HEX_BLOCK);
+    const int32_t *block = blk.count == nh ? blk.data : nullptr;
+    const auto ncl = e.array_int32(HB_ARRAY_HEX_NODE_CLASS);
+    HexStats st;
+    st.num_hexes = nh;
+    st.num_hex_nodes = nn;
+    std::vector<double> sj(static_cast<size_t>(nh));
+    double sum = 0, mn = 1;
+    for (int64_t h = 0; h < nh; ++h) {
+      sj[size_t(h)] = hex_scaled_jacobian(hx.data, hexes.data + 8 * h);
+      sum += sj[size_t(h)];
+      mn = std::min(mn, sj[size_t(h)]);
+      st.num_inverted += sj[size_t(h)] <= 0;
+      st.hex_volume += hex_volume(hx.data, hexes.data + 8 * h);
+    }
+    st.min_sj = mn;
+    st.mean_sj = nh ? sum / double(nh) : 0;
+    for (int64_t t = 0; t < m.num_tets(); ++t) st.tet_volume += std::fabs(tet_volume(m.xyz.data(), &m.tets[size_t(4 * t)]));
+    st.volume_error = st.tet_volume > 0 ? std::fabs(st.hex_volume - st.tet_volume) / st.tet_volume : 0;
+    if (block) {
+      std::vector<int32_t> ids(block, block + nh);
+      std::sort(ids.begin(), ids.end());
+      st.num_blocks = int64_t(std::unique(ids.begin(), ids.end()) - ids.begin());
+    }
+    w.hex = st;
+
+    std::vector<double> xyz(hx.data, hx.data + hx.count);
+    MshVolumeMesh mesh;
+    mesh.xyz = &xyz;
+    mesh.conn = hexes.data;
+    mesh.num_elements = nh;
+    mesh.element_type = 5;
+    mesh.nodes_per_element = 8;
+    if (o.per_block && block) {
+      mesh.group.resize(size_t(nh));
+      for (int64_t h = 0; h < nh; ++h) mesh.group[size_t(h)] = block[h] + 1;  // physical tags > 0
+      mesh.group_prefix = "block";
+    } else if (m.num_input_volumes > 1) {
+      mesh.group = block_volumes(m, hx.data, hexes.data, nh, block);
+    }
+    w.msh_file = prefix + ".msh";
+    write_msh41(w.msh_file, mesh);
+    w.files.push_back(w.msh_file);
+    if (o.vtk) {
+      w.hex_vtk = prefix + "_hex.vtk";
+      write_vtk_hex(w.hex_vtk, hx.data, nn, hexes.data, nh, sj, block, ncl.count == nn ? ncl.data : nullptr);
+      w.files.push_back(w.hex_vtk);
+    }
+  }
+
+  if (!o.vtk) return w;
+  // The tets, with the frames and node kinds that exist.
+  const auto kind = e.array_int32(HB_ARRAY_NODE_KIND);
+  const auto frames = e.array_double(HB_ARRAY_FRAMES);
+  const int64_t n = m.num_nodes();
+  w.field_vtk = prefix + "_field.vtk";
+  write_vtk_field(w.field_vtk, m.xyz, m.tets, kind.count == n ? kind.data : nullptr,
+                  frames.count == 4 * n ? frames.data : nullptr);
+  w.files.push_back(w.field_vtk);
+
+  if (reached >= HB_STAGE_GRAPH) {
+    const GraphArrays g = graph_arrays(e);
+    w.graph_vtk = prefix + "_graph.vtk";
+    write_vtk_graph(w.graph_vtk, g);
+    w.files.push_back(w.graph_vtk);
+  }
+  return w;
+}
+
+}  // namespace hbcli

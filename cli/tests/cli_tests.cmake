@@ -1,0 +1,60 @@
+# CTest registration of the hexblocks tool's tests (names cli_*). Each runs the tool through
+# check_run.cmake in its own directory under the build tree.
+set(_cli_check ${CMAKE_CURRENT_LIST_DIR}/check_run.cmake)
+set(_cli_data ${CMAKE_CURRENT_LIST_DIR}/data)
+set(_cli_work ${CMAKE_BINARY_DIR}/cli_tests)
+
+# hb_cli_test(NAME ARGS <a@@b> RC <0@@3> [more -D settings])
+function(hb_cli_test name)
+  cmake_parse_arguments(T "" "ARGS;RC" "DEFS" ${ARGN})
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND}
+    -DEXE=$<TARGET_FILE:hexblocks_cli> "-DARGS=${T_ARGS}" "-DEXPECT_RC=${T_RC}"
+    -DWORKDIR=${_cli_work}/${name} ${T_DEFS} -P ${_cli_check})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 900)
+endfunction()
+
+hb_cli_test(cli_help ARGS "--help" RC 0
+  DEFS "-DSTDOUT_MATCH=--stage.*default.*--init.*--feature-angle.*--iterations.*--tolerance.*--hex-size.*--threads.*--size.*--tets.*--output.*--vtk.*--json.*--png.*--quiet.*--verbose")
+hb_cli_test(cli_bad_option ARGS "--no-such-option" RC 2
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=unknown option --no-such-option")
+hb_cli_test(cli_bad_value ARGS "--stage@@nowhere" RC 2 DEFS "-DSTDERR_LINES=1")
+hb_cli_test(cli_no_argument ARGS "--quiet" RC 0
+  DEFS "-DEXPECT_FILES=cylinder.json@@cylinder_field.vtk"
+       "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py" "-DPY_ARGS=cylinder.json")
+hb_cli_test(cli_no_argument_says ARGS "" RC 0 DEFS "-DSTDOUT_MATCH=bundled example.*wrote +cylinder")
+hb_cli_test(cli_missing_file ARGS "${_cli_data}/does_not_exist.msh" RC 1
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=cannot open")
+hb_cli_test(cli_corrupt_msh ARGS "${_cli_data}/corrupt.msh" RC 1 DEFS "-DSTDERR_LINES=1")
+hb_cli_test(cli_truncated_stl ARGS "${_cli_data}/truncated.stl" RC 1
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=truncated")
+hb_cli_test(cli_truncated_binary_stl ARGS "${_cli_data}/truncated_binary.stl" RC 1
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=truncated")
+hb_cli_test(cli_empty_off ARGS "${_cli_data}/empty.off" RC 1 DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=empty")
+hb_cli_test(cli_open_surface_off ARGS "${_cli_data}/open_box.off" RC 1
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=not a closed manifold")
+hb_cli_test(cli_stl_cube_field ARGS "${_cli_data}/cube.stl@@--stage@@field@@--json@@--vtk@@--quiet@@-o@@cube" RC "0@@3"
+  DEFS "-DRC_3_STDERR=stage (mesh|field) is not implemented yet; stopping after" "-DEXPECT_FILES=cube.json"
+       "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py" "-DPY_ARGS=cube.json@@field")
+hb_cli_test(cli_geo_box_json ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--json@@--quiet@@--stage@@field" RC "0@@3"
+  DEFS "-DEXPECT_FILES=box.json" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py" "-DPY_ARGS=box.json")
+
+# The writers alone, read back by Gmsh and by python3's json.
+add_executable(cli_writers_check ${CMAKE_CURRENT_LIST_DIR}/writers_check.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/../write_msh.cpp ${CMAKE_CURRENT_LIST_DIR}/../write_vtk.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/../hex_quality.cpp ${CMAKE_CURRENT_LIST_DIR}/../json_writer.cpp)
+target_include_directories(cli_writers_check PRIVATE ${CMAKE_CURRENT_LIST_DIR}/..)
+target_link_libraries(cli_writers_check PRIVATE HB::gmsh)
+target_compile_options(cli_writers_check PRIVATE -Wall -Wextra)
+file(MAKE_DIRECTORY ${_cli_work})
+add_test(NAME cli_writers COMMAND cli_writers_check ${_cli_work})
+add_test(NAME cli_writers_json COMMAND python3 -c
+  "import json,sys; d=json.load(open(sys.argv[1])); assert d['nan'] is None and d['empty']==[]; print(d)"
+  ${_cli_work}/writers_check.json)
+set_tests_properties(cli_writers_json PROPERTIES DEPENDS cli_writers)
+
+# The picture, where xvfb-run and gmsh exist.
+find_program(HB_XVFB_RUN xvfb-run)
+if(HB_XVFB_RUN AND HB_GMSH_EXE)
+  hb_cli_test(cli_png ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--stage@@field@@--vtk@@--png@@--quiet" RC "0@@3"
+    DEFS "-DEXPECT_FILES=box.png@@box_field.vtk")
+endif()

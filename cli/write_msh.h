@@ -1,0 +1,23 @@
+// A small writer of Gmsh MSH 4.1 ASCII files: nodes, one element type, one volume entity
+// (and physical group) per group id.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hbcli {
+
+struct MshVolumeMesh {
+  const std::vector<double> *xyz = nullptr;   // 3 per node
+  const int64_t *conn = nullptr;              // nodes_per_element per element, 0-based
+  int64_t num_elements = 0;
+  int element_type = 5;                       // Gmsh type: 4 tet, 5 hex
+  int nodes_per_element = 8;
+  std::vector<int32_t> group;                 // per element: volume entity / physical tag (>0)
+  std::string group_prefix = "volume";        // physical names: "<prefix>_<tag>"
+};
+
+// Throws std::runtime_error when the file cannot be written.
+void write_msh41(const std::string &path, const MshVolumeMesh &mesh);
+
+}  // namespace hbcli

@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# THE test command of HexBlocks.
+#   1. installs the Debian packages (scripts/install-deps.sh);
+#   2. build/: configure + build (RelWithDebInfo, everything ON), ctest --output-on-failure;
+#   3. build-asan/: the same with -DHB_SANITIZE="address;undefined", and its ctest.
+# The plugin is left out of the sanitizer build (-DHB_BUILD_PLUGIN=OFF): it is a shared object
+# dlopen'ed by the gmsh program, which is not built with ASan, and the ASan runtime has to be
+# the first library of the process ("ASan runtime does not come first in initial library
+# list"); preloading it into gmsh (and Xvfb's client) is fragile. The benchmarks are left out
+# too (not tests; slow under ASan). The plugin is fully tested in build/.
+# Exits non-zero on any failure; the last line is "N passed, M failed" (tests of both builds,
+# a failed configure or build counting as one failure).
+#
+# Environment: HB_JOBS (build jobs, default 2), HB_CTEST_JOBS (default 1), HB_SKIP_ASAN=1 to
+# skip step 3, HB_TEST_TIMEOUT (seconds per test, default 1500).
+set -uo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+jobs=${HB_JOBS:-2}
+ctest_jobs=${HB_CTEST_JOBS:-1}
+timeout=${HB_TEST_TIMEOUT:-1500}
+start=$(date +%s)
+
+passed=0
+failed=0
+failures=()
+
+step() { printf '\n==== %s (%ds)\n' "$*" "$(( $(date +%s) - start ))"; }
+
+# ctest_run <build dir> <label>: runs the tests, adds to the counts.
+ctest_run() {
+  local dir=$1 label=$2 log=$1/ctest.log total nfail
+  shift 2
+  ( cd "$dir" && ctest --output-on-failure --timeout "$timeout" -j "$ctest_jobs" "$@" ) 2>&1 | tee "$log"
+  if grep -q 'No tests were found' "$log"; then
+    failures+=("$label: no tests found")
+    failed=$((failed + 1))
+    return
+  fi
+  local line
+  line=$(grep -E '[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" | tail -n1)
+  if [ -z "$line" ]; then
+    failures+=("$label: ctest did not finish")
+    failed=$((failed + 1))
+    return
+  fi
+  nfail=$(sed -E 's/.* ([0-9]+) tests? failed out of ([0-9]+).*/\1/' <<< "$line")
+  total=$(sed -E 's/.* ([0-9]+) tests? failed out of ([0-9]+).*/\2/' <<< "$line")
+  passed=$((passed + total - nfail))
+  failed=$((failed + nfail))
+  if [ "$nfail" -gt 0 ]; then
+    while read -r t; do failures+=("$label: $t"); done < <(sed -n '/The following tests FAILED:/,$p' "$log" | sed -nE 's/^[[:space:]]+[0-9]+ - (.*)$/\1/p')
+  fi
+}
+
+# build <dir> <label> <cmake args...>: configure + build; counts a failure and returns 1 if not.
+build() {
+  local dir=$1 label=$2
+  shift 2
+  if ! cmake -S "$root" -B "$dir" "$@"; then
+    failures+=("$label: configure failed")
+    failed=$((failed + 1))
+    return 1
+  fi
+  if ! cmake --build "$dir" -j "$jobs"; then
+    failures+=("$label: build failed")
+    failed=$((failed + 1))
+    return 1
+  fi
+}
+
+step "dependencies"
+if ! bash scripts/install-deps.sh; then
+  echo "scripts/install-deps.sh failed" >&2
+  echo "0 passed, 1 failed"
+  exit 1
+fi
+
+step "build/ (RelWithDebInfo)"
+if build build "build/" -DCMAKE_BUILD_TYPE=RelWithDebInfo; then
+  step "build/: ctest"
+  ctest_run build "build/"
+fi
+
+if [ "${HB_SKIP_ASAN:-0}" != 1 ]; then
+  step "build-asan/ (address;undefined)"
+  # -O1 keeps the sanitizer build fast to compile and run; no -DNDEBUG, so asserts are on.
+  if build build-asan "build-asan/" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+      -DCMAKE_Fortran_FLAGS_RELWITHDEBINFO="-O1 -g" \
+      -DHB_SANITIZE="address;undefined" -DHB_BUILD_PLUGIN=OFF -DHB_BUILD_BENCH=OFF; then
+    step "build-asan/: ctest"
+    ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:check_initialization_order=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}" \
+    UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}" \
+    LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}" \
+      ctest_run build-asan "build-asan/"
+  fi
+fi
+
+step "summary"
+if [ ${#failures[@]} -gt 0 ]; then
+  echo "failed:"
+  for f in "${failures[@]}"; do echo "  $f"; done
+fi
+echo "total time $(( $(date +%s) - start ))s"
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
