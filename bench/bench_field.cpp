@@ -25,7 +25,8 @@ static double peak_mb() {
 }
 
 // Uniform size giving about n tets in the cylinder r = 0.5, height 1 (regular-tet volume h^3/(6 sqrt 2)).
-static double size_for(double n) { return std::cbrt(6.0 * std::sqrt(2.0) * M_PI * 0.25 / n); }
+// Gmsh meshes come out ~1.85 times coarser than regular tets of that edge: calibrated on this cylinder.
+static double size_for(double n) { return std::cbrt(6.0 * std::sqrt(2.0) * M_PI * 0.25 / (1.85 * n)); }
 
 int main(int argc, char **argv) {
   std::vector<double> targets;

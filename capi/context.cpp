@@ -6,6 +6,11 @@ static_assert(int(hb::Status::Cancelled) == HB_ERR_CANCELLED, "engine and ABI st
 static_assert(int(hb::Status::MeshNonManifold) == HB_ERR_MESH_NONMANIFOLD, "engine and ABI status values differ");
 static_assert(int(hb::InitMethod::AdvancingFrontQuadratic) == HB_INIT_ADVANCING_FRONT_QUADRATIC, "init methods differ");
 static_assert(int(hb::SmoothVariables::RelativeEuler) == HB_SMOOTH_RELATIVE_EULER, "smooth variables differ");
+static_assert(int(hb::HexNodeClass::BlockInterior) == HB_HEX_NODE_BLOCK_INTERIOR &&
+                  int(hb::HexNodeClass::BlockFace) == HB_HEX_NODE_BLOCK_FACE &&
+                  int(hb::HexNodeClass::Surface) == HB_HEX_NODE_SURFACE &&
+                  int(hb::HexNodeClass::Curve) == HB_HEX_NODE_CURVE && int(hb::HexNodeClass::Corner) == HB_HEX_NODE_CORNER,
+              "hex node classes differ");
 
 void hb_context::invalidate_from(hb_stage from) {
   if (from <= HB_STAGE_MESH) {
@@ -26,6 +31,11 @@ void hb_context::invalidate_from(hb_stage from) {
     graph.clear();
     graph_arrays = GraphArrays();
     seconds_graph = 0.0;
+  }
+  if (from <= HB_STAGE_BLOCKS) {
+    blocks = hb::BlockMeshResult();
+    hex_arrays = HexArrays();
+    seconds_blocks = 0.0;
   }
   frames_flat.clear();
   if (stage >= from) stage = hb_stage(int(from) - 1);
@@ -62,6 +72,18 @@ void hb_context::flatten_graph() {
   }
   for (const auto &p : graph.improper_face_centroids) push3(a.improper_xyz, p);
   for (const auto &p : graph.dangling_ends) push3(a.dangling_xyz, p);
+}
+
+void hb_context::flatten_blocks() {
+  HexArrays &a = hex_arrays;
+  a = HexArrays();
+  a.node_xyz.reserve(blocks.nodes.size() * 3);
+  for (const auto &p : blocks.nodes) a.node_xyz.insert(a.node_xyz.end(), {p.x(), p.y(), p.z()});
+  for (hb::HexNodeClass c : blocks.node_class) a.node_class.push_back(int32_t(c));
+  a.hexes.reserve(blocks.hexes.size() * 8);
+  for (const auto &h : blocks.hexes)
+    for (hb::Index v : h) a.hexes.push_back(int64_t(v));
+  a.hex_block = blocks.hex_block;
 }
 
 hb::Progress hb_context::progress(hb_stage s) const {

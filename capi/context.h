@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "blocks/block_mesh.h"
 #include "core/error.h"
 #include "core/params.h"
 #include "core/progress.h"
@@ -45,6 +46,15 @@ struct hb_context {
     std::vector<int64_t> line_offsets, line_ends;
   } graph_arrays;
   void flatten_graph();
+  // hb_mesh_blocks: the engine's result and its arrays in the ABI's layout (int64 hexes).
+  hb::BlockMeshResult blocks;
+  double seconds_blocks = 0.0;
+  struct HexArrays {
+    std::vector<double> node_xyz;
+    std::vector<int32_t> node_class, hex_block;
+    std::vector<int64_t> hexes;
+  } hex_arrays;
+  void flatten_blocks();
 
   // Discards every result of `from` and the stages after it.
   void invalidate_from(hb_stage from);

@@ -55,11 +55,13 @@ Scalar scalar(const hb_context *ctx, hb_result key) {
     case HB_RESULT_NUM_DANGLING_ENDS: return {need(ctx, HB_STAGE_GRAPH), true, double(g.dangling_ends.size())};
     case HB_RESULT_NUM_BOUNDARY_LINES: return {need(ctx, HB_STAGE_GRAPH), true, double(g.num_boundary_lines)};
     case HB_RESULT_SECONDS_GRAPH: return {need(ctx, HB_STAGE_GRAPH), false, ctx->seconds_graph};
-    case HB_RESULT_NUM_BLOCKS:
-    case HB_RESULT_NUM_HEXES: return {need(ctx, HB_STAGE_BLOCKS), true, 0};
+    case HB_RESULT_NUM_BLOCKS: return {need(ctx, HB_STAGE_BLOCKS), true, double(ctx->blocks.num_blocks)};
+    case HB_RESULT_NUM_HEXES: return {need(ctx, HB_STAGE_BLOCKS), true, double(ctx->blocks.hexes.size())};
     case HB_RESULT_HEX_MIN_SCALED_JACOBIAN:
+      return {need(ctx, HB_STAGE_BLOCKS), false, ctx->blocks.min_scaled_jacobian};
     case HB_RESULT_HEX_MEAN_SCALED_JACOBIAN:
-    case HB_RESULT_SECONDS_BLOCKS: return {need(ctx, HB_STAGE_BLOCKS), false, 0};
+      return {need(ctx, HB_STAGE_BLOCKS), false, ctx->blocks.mean_scaled_jacobian};
+    case HB_RESULT_SECONDS_BLOCKS: return {need(ctx, HB_STAGE_BLOCKS), false, ctx->seconds_blocks};
   }
   return {HB_ERR_UNKNOWN_KEY, false, 0};
 }
@@ -95,10 +97,10 @@ ArrayRef array(const hb_context *ctx, hb_array key) {
     case HB_ARRAY_LINE_ENDS: return ref(need(ctx, HB_STAGE_GRAPH), Type::Int64, c.line_ends);
     case HB_ARRAY_IMPROPER_FACE_XYZ: return ref(need(ctx, HB_STAGE_GRAPH), Type::Double, c.improper_xyz);
     case HB_ARRAY_DANGLING_XYZ: return ref(need(ctx, HB_STAGE_GRAPH), Type::Double, c.dangling_xyz);
-    case HB_ARRAY_HEX_NODE_XYZ: return {need(ctx, HB_STAGE_BLOCKS), Type::Double, nullptr, 0};
-    case HB_ARRAY_HEX_NODE_CLASS: return {need(ctx, HB_STAGE_BLOCKS), Type::Int32, nullptr, 0};
-    case HB_ARRAY_HEXES: return {need(ctx, HB_STAGE_BLOCKS), Type::Int64, nullptr, 0};
-    case HB_ARRAY_HEX_BLOCK: return {need(ctx, HB_STAGE_BLOCKS), Type::Int32, nullptr, 0};
+    case HB_ARRAY_HEX_NODE_XYZ: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Double, ctx->hex_arrays.node_xyz);
+    case HB_ARRAY_HEX_NODE_CLASS: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int32, ctx->hex_arrays.node_class);
+    case HB_ARRAY_HEXES: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int64, ctx->hex_arrays.hexes);
+    case HB_ARRAY_HEX_BLOCK: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int32, ctx->hex_arrays.hex_block);
   }
   return {HB_ERR_UNKNOWN_KEY, Type::Double, nullptr, 0};
 }

@@ -61,8 +61,12 @@ HB_API hb_status hb_extract_graph(hb_context *ctx) {
 
 HB_API hb_status hb_mesh_blocks(hb_context *ctx) {
   return run_stage(ctx, HB_STAGE_BLOCKS, "hb_mesh_blocks", [&] {
-    hb::fail(hb::Status::NotImplemented,
-             "hb_mesh_blocks: the block structure and hex meshing stage is not implemented in this version");
+    hb::Timer timer;
+    // The singularity-free slice; other fields fail with HB_ERR_NOT_IMPLEMENTED and a message.
+    ctx->blocks = hb::mesh_blocks(*ctx->mesh, ctx->smooth.frames, ctx->graph, ctx->params,
+                                  ctx->progress(HB_STAGE_BLOCKS));
+    ctx->flatten_blocks();
+    ctx->seconds_blocks = timer.seconds();
   });
 }
 

@@ -8,11 +8,15 @@
 # the first library of the process ("ASan runtime does not come first in initial library
 # list"); preloading it into gmsh (and Xvfb's client) is fragile. The benchmarks are left out
 # too (not tests; slow under ASan). The plugin is fully tested in build/.
+# Also left out of the sanitizer run: tests labelled `no_asan`, and those matching
+# HB_ASAN_EXCLUDE (default: cli_stl_cube_field, whose TetGen is dlopen'ed with RTLD_DEEPBIND
+# -- libgmsh holds clashing copies of TetGen's symbols -- and the sanitizer runtimes refuse
+# RTLD_DEEPBIND, google/sanitizers#611). They run in build/.
 # Exits non-zero on any failure; the last line is "N passed, M failed" (tests of both builds,
 # a failed configure or build counting as one failure).
 #
 # Environment: HB_JOBS (build jobs, default 2), HB_CTEST_JOBS (default 1), HB_SKIP_ASAN=1 to
-# skip step 3, HB_TEST_TIMEOUT (seconds per test, default 1500).
+# skip step 3, HB_TEST_TIMEOUT (seconds per test, default 1500), HB_ASAN_EXCLUDE (regex).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -90,10 +94,12 @@ if [ "${HB_SKIP_ASAN:-0}" != 1 ]; then
       -DCMAKE_Fortran_FLAGS_RELWITHDEBINFO="-O1 -g" \
       -DHB_SANITIZE="address;undefined" -DHB_BUILD_PLUGIN=OFF -DHB_BUILD_BENCH=OFF; then
     step "build-asan/: ctest"
-    ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:check_initialization_order=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}" \
+    # (no strict_string_checks: libgfortran's I/O calls strndup on Fortran strings, which have
+    # no terminating NUL -- a false positive in every Fortran program.)
+    ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:check_initialization_order=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}" \
     UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}" \
     LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}" \
-      ctest_run build-asan "build-asan/"
+      ctest_run build-asan "build-asan/" -LE no_asan -E "${HB_ASAN_EXCLUDE:-^cli_stl_cube_field\$}"
   fi
 fi
 

@@ -135,7 +135,8 @@ typedef enum hb_param {
                                         edge when no classification is given; default 30, (0,180) */
   HB_PARAM_INIT_METHOD = 3,          /* int, hb_init_method; default HB_INIT_ADVANCING_FRONT */
   HB_PARAM_SMOOTH_MAX_ITERATIONS = 4,/* int, L-BFGS iteration limit; default 200, 0..1000000 */
-  HB_PARAM_SMOOTH_TOLERANCE = 5,     /* double, stop when |grad| < tol * max(1,|x|); default 1e-5, (0,1) */
+  HB_PARAM_SMOOTH_TOLERANCE = 5,     /* double, stop when |grad| < tol*|grad0| or E falls by less
+                                        than tol*E over 5 iterations; default 1e-5, (0,1) */
   HB_PARAM_HEX_SIZE = 6,             /* double, target hex edge length; 0 = from the tet sizes (default) */
   HB_PARAM_SMOOTH_VARIABLES = 7,     /* int, hb_smooth_variables; default HB_SMOOTH_RELATIVE_EULER */
   HB_PARAM_FRONT_RADIUS = 8,         /* double, ball radius of the steadiness integral (Eq. 3) in units

@@ -1,0 +1,70 @@
+// hb_mesh_blocks, singularity-free slice: consistent frames -> polycube map -> block grid ->
+// structured hexes mapped back -> smoothing.
+#include "blocks/block_mesh.h"
+
+#include <string>
+
+#include "blocks/block_grid.h"
+#include "blocks/consistent_frames.h"
+#include "blocks/hex_grid.h"
+#include "blocks/hex_quality.h"
+#include "blocks/param_locator.h"
+#include "blocks/polycube_map.h"
+#include "core/error.h"
+#include "graph/boundary_lines.h"
+
+namespace hb {
+
+BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
+                            const Params &params, const Progress &progress) {
+  if (graph.num_singular_faces > 0)
+    fail(Status::NotImplemented, "block structures around singular lines are not implemented yet (" +
+                                     std::to_string(graph.num_singular_faces) + " singular faces)");
+  if (mesh.num_components != 1)
+    fail(Status::NotImplemented, "block structures of meshes with " + std::to_string(mesh.num_components) +
+                                     " connected components are not implemented yet");
+  BlockMeshResult out;
+  out.hex_size = effective_hex_size(mesh, params);
+  if (!(out.hex_size > 0)) fail(Status::InvalidArgument, "mesh_blocks: the hex size must be positive");
+
+  progress.report(0.0, "consistent frames");
+  const std::vector<Mat3> frames = consistent_frames(mesh, field);
+  progress.report(0.1, "polycube parametrization");
+  // Planes closer than a third of a hex would give slabs of one squashed hex layer: one plane.
+  const PolycubeMap map = compute_polycube_map(mesh, frames, out.hex_size / 3.0);
+
+  progress.report(0.5, "block structure");
+  const ParamLocator locator(mesh, map.uvw);
+  double param_volume = 0;
+  for (const auto &t : mesh.tets) {
+    Mat3 j;
+    for (int c = 0; c < 3; ++c) j.col(c) = map.uvw[t[c + 1]] - map.uvw[t[0]];
+    param_volume += j.determinant() / 6.0;
+  }
+  const BlockGrid grid = build_block_grid(map.planes, locator, param_volume);
+
+  progress.report(0.6, "hex mesh");
+  build_hex_grid(grid, out.hex_size, out);
+  out.nodes.resize(out.node_param.size());
+  for (size_t v = 0; v < out.nodes.size(); ++v) {
+    const ParamLocation loc = locator.locate(out.node_param[v]);
+    // Grid nodes lie in the closed parameter domain; beyond round-off is a bug.
+    if (loc.tet < 0 || loc.min_bary < -1e-6)
+      fail(Status::Internal, "mesh_blocks: a hex node falls outside the parameter domain");
+    out.nodes[v] = locator.to_physical(loc);
+    if (v % 4096 == 0) progress.report(0.6 + 0.2 * double(v) / double(out.nodes.size()), "hex mesh");
+  }
+
+  progress.report(0.8, "hex smoothing");
+  double unused_mean = 0;
+  hex_quality(out, out.min_scaled_jacobian_unsmoothed, unused_mean);
+  smooth_hex_mesh(out, 10);
+  hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
+  if (!(out.min_scaled_jacobian > 0))
+    fail(Status::Blocks, "mesh_blocks: the hex mesh has inverted hexes (minimum scaled Jacobian " +
+                             std::to_string(out.min_scaled_jacobian) + ")");
+  progress.report(1.0, "hex mesh");
+  return out;
+}
+
+}  // namespace hb

@@ -1,0 +1,42 @@
+// Stage 4 (hb_mesh_blocks): block structure and conforming all-hex mesh.
+// First slice: fields with no singular face on a connected, simply connected mesh. There the
+// frame field is globally consistent, its three axes integrate (least squares) into a polycube
+// map u,v,w, the boundary planes of that map cut the parameter domain into boxes (the blocks),
+// and a structured grid on every block, mapped back through the piecewise linear inverse, is
+// the hex mesh. Anything else fails with Status::NotImplemented: never a wrong mesh.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/params.h"
+#include "core/progress.h"
+#include "field/frame_field.h"
+#include "graph/singularity_graph.h"
+#include "mesh/tet_mesh.h"
+
+namespace hb {
+
+// Mirrors hb_hex_node_class of the public header (capi/ checks it at compile time).
+enum class HexNodeClass : int32_t { BlockInterior = 0, BlockFace = 1, Surface = 2, Curve = 3, Corner = 4 };
+
+struct BlockMeshResult {
+  std::vector<Vec3> nodes;                   // hex mesh nodes (physical space)
+  std::vector<Vec3> node_param;              // the same nodes in parameter (u, v, w) space
+  std::vector<HexNodeClass> node_class;      // per node
+  std::vector<std::array<Index, 8>> hexes;   // Gmsh order: 0-1-2-3 bottom, 4-7 above, volume > 0
+  std::vector<int32_t> hex_block;            // block id per hex
+  int num_blocks = 0;
+  int num_inner_block_faces = 0, num_boundary_block_faces = 0;
+  std::array<int, 3> num_planes{{0, 0, 0}};  // block planes per parameter axis
+  double hex_size = 0.0;                     // target edge length used
+  double min_scaled_jacobian = 0.0, mean_scaled_jacobian = 0.0;
+  double min_scaled_jacobian_unsmoothed = 0.0;  // before the smoothing pass (diagnostics)
+};
+
+// Throws Error: NotImplemented (singular field, disconnected or non simply connected mesh,
+// boundary surface not aligned with a frame axis, folded parametrization), Cancelled, Internal.
+BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
+                            const Params &params, const Progress &progress);
+
+}  // namespace hb

@@ -1,0 +1,101 @@
+#include "blocks/hex_quality.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace hb {
+
+double hex_scaled_jacobian(const std::array<Vec3, 8> &x) {
+  // Per corner: its neighbours along the local +u, +v, +w directions (right-handed).
+  static const int kNeighbour[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7},
+                                       {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
+  double worst = std::numeric_limits<double>::max();
+  for (int c = 0; c < 8; ++c) {
+    Mat3 m;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 e = x[kNeighbour[c][k]] - x[c];
+      const double len = e.norm();
+      if (!(len > 0)) return -1.0;  // collapsed edge: as bad as it gets
+      m.col(k) = e / len;
+    }
+    worst = std::min(worst, m.determinant());
+  }
+  return worst;
+}
+
+namespace {
+
+std::array<Vec3, 8> corners(const BlockMeshResult &out, size_t h) {
+  std::array<Vec3, 8> x;
+  for (int c = 0; c < 8; ++c) x[c] = out.nodes[out.hexes[h][c]];
+  return x;
+}
+
+}  // namespace
+
+void hex_quality(const BlockMeshResult &out, double &min_sj, double &mean_sj) {
+  min_sj = out.hexes.empty() ? 0.0 : std::numeric_limits<double>::max();
+  double sum = 0;
+  for (size_t h = 0; h < out.hexes.size(); ++h) {
+    const double q = hex_scaled_jacobian(corners(out, h));
+    min_sj = std::min(min_sj, q);
+    sum += q;
+  }
+  mean_sj = out.hexes.empty() ? 0.0 : sum / double(out.hexes.size());
+}
+
+void smooth_hex_mesh(BlockMeshResult &out, int iterations) {
+  const size_t nn = out.nodes.size();
+  // Node -> hexes (CSR) and node -> edge neighbours (from the hexes' 12 edges).
+  std::vector<Index> start(nn + 1, 0);
+  for (const auto &h : out.hexes)
+    for (Index v : h) ++start[size_t(v) + 1];
+  for (size_t v = 0; v < nn; ++v) start[v + 1] += start[v];
+  std::vector<Index> hexes_of(size_t(start.back()));
+  {
+    std::vector<Index> fill(start.begin(), start.end() - 1);
+    for (size_t h = 0; h < out.hexes.size(); ++h)
+      for (Index v : out.hexes[h]) hexes_of[size_t(fill[size_t(v)]++)] = Index(h);
+  }
+  static const int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                                    {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  std::vector<std::vector<Index>> nbr(nn);
+  for (const auto &h : out.hexes)
+    for (const auto &e : kEdges) {
+      nbr[size_t(h[e[0]])].push_back(h[e[1]]);
+      nbr[size_t(h[e[1]])].push_back(h[e[0]]);
+    }
+  for (auto &l : nbr) {
+    std::sort(l.begin(), l.end());
+    l.erase(std::unique(l.begin(), l.end()), l.end());
+  }
+  auto local = [&](size_t v, double &mn, double &sum) {
+    mn = std::numeric_limits<double>::max();
+    sum = 0;
+    for (Index k = start[v]; k < start[v + 1]; ++k) {
+      const double q = hex_scaled_jacobian(corners(out, size_t(hexes_of[size_t(k)])));
+      mn = std::min(mn, q);
+      sum += q;
+    }
+  };
+  for (int it = 0; it < iterations; ++it) {
+    size_t moved = 0;
+    for (size_t v = 0; v < nn; ++v) {
+      if (out.node_class[v] != HexNodeClass::BlockInterior && out.node_class[v] != HexNodeClass::BlockFace) continue;
+      Vec3 target = Vec3::Zero();
+      for (Index w : nbr[v]) target += out.nodes[size_t(w)];
+      target /= double(nbr[v].size());
+      const Vec3 old = out.nodes[v];
+      if ((target - old).squaredNorm() < 1e-24) continue;
+      double mn0, s0, mn1, s1;
+      local(v, mn0, s0);
+      out.nodes[v] = target;
+      local(v, mn1, s1);
+      if (mn1 < mn0 || s1 < s0) out.nodes[v] = old;
+      else ++moved;
+    }
+    if (moved == 0) break;
+  }
+}
+
+}  // namespace hb

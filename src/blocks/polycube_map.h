@@ -1,0 +1,31 @@
+// Step 2: the polycube map. Per tet, the mean of its nodes' aligned frames gives three target
+// gradients a_1, a_2, a_3; each coordinate u_k solves the P1 least-squares problem
+//   min sum_t vol_t |grad u_k - a_k(t)|^2
+// under the constraint that u_k is constant on every boundary surface aligned with axis k.
+// The constraint is imposed by giving all nodes of such a surface ONE unknown (variable
+// elimination), which makes every boundary surface planar in parameter space: the image of
+// the mesh is a union of axis-aligned boxes. Parameter units are physical lengths.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "frame/frame.h"  // Mat3
+#include "mesh/tet_mesh.h"
+
+namespace hb {
+
+struct PolycubeMap {
+  std::vector<Vec3> uvw;          // per node (0 for nodes no tet uses)
+  std::vector<int> surface_axis;  // per boundary surface: the axis (0..2) it is aligned with
+  // Per axis k, the sorted distinct values of u_k over the surfaces aligned with k (after
+  // merging values closer than the tolerance): the block planes.
+  std::array<std::vector<double>, 3> planes;
+};
+
+// frames: consistent_frames(). merge_tolerance: surfaces of one axis whose values differ by
+// less than this are put on the same plane (a second solve makes that exact).
+// Throws Error(NotImplemented) when a surface is aligned with no frame axis within 20 degrees
+// or when the map folds (a tet with non-positive parametric volume).
+PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &frames, double merge_tolerance);
+
+}  // namespace hb

@@ -1,0 +1,318 @@
+// Stage 4 (hb_mesh_blocks), singularity-free slice: the real pipeline (build_tet_mesh ->
+// init_field -> smooth_field -> extract_graph -> mesh_blocks) on polycube-like shapes, checked
+// from the outside: block counts, an independent scaled Jacobian, conformity, volume, boundary
+// nodes on the tet boundary; unsupported fields must say NotImplemented.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "blocks/block_mesh.h"
+#include "core/error.h"
+#include "core/timer.h"
+#include "field/frame_field.h"
+#include "graph/singularity_graph.h"
+#include "mesh/tet_mesh.h"
+#include "smooth/smooth_field.h"
+#include "test_shapes.h"
+
+#include "cmocka_cpp.h"  // last: it drops cmocka's fail() macro
+
+using namespace hb;
+
+// ------------------------------------------------------------------ pipeline
+
+struct Run {
+  TetMesh mesh;
+  SingularityGraph graph;
+  BlockMeshResult blocks;
+  Status status = Status::Ok;
+  std::string message;
+  double seconds = 0;
+};
+
+static Run run_pipeline(const MeshInput &in, const Params &params = Params()) {
+  Run r;
+  r.mesh = build_tet_mesh(in, params, Progress());
+  const FrameField init = init_field(r.mesh, params, Progress());
+  const SmoothResult sm = smooth_field(r.mesh, init, params, Progress());
+  r.graph = extract_graph(r.mesh, sm.frames, params, Progress());
+  Timer timer;
+  try {
+    r.blocks = mesh_blocks(r.mesh, sm.frames, r.graph, params, Progress());
+  } catch (const Error &e) {
+    r.status = e.status();
+    r.message = e.what();
+  }
+  r.seconds = timer.seconds();
+  return r;
+}
+
+// ------------------------------------------------------------------ independent checks
+
+// Verdict's hex scaled Jacobian, written from the corner's local coordinates (a, b, c) in
+// {0,1}^3 rather than from a table: the three edges leave the corner towards the neighbours
+// that flip a, b, c, each turned to point along +u, +v, +w, normalised; det; min over corners.
+static int gmsh_corner(int a, int b, int c) {
+  static const int bottom[2][2] = {{0, 3}, {1, 2}};  // [a][b]
+  return bottom[a][b] + 4 * c;
+}
+
+static double scaled_jacobian(const std::vector<Vec3> &x, const std::array<Index, 8> &h) {
+  double worst = 1e300;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+      for (int c = 0; c < 2; ++c) {
+        const Vec3 &o = x[h[gmsh_corner(a, b, c)]];
+        const Vec3 eu = (x[h[gmsh_corner(1 - a, b, c)]] - o) * (a ? -1.0 : 1.0);
+        const Vec3 ev = (x[h[gmsh_corner(a, 1 - b, c)]] - o) * (b ? -1.0 : 1.0);
+        const Vec3 ew = (x[h[gmsh_corner(a, b, 1 - c)]] - o) * (c ? -1.0 : 1.0);
+        const double d = eu.normalized().dot(ev.normalized().cross(ew.normalized()));
+        worst = std::min(worst, d);
+      }
+  return worst;
+}
+
+static const int kFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+
+static std::array<Index, 4> face_key(const std::array<Index, 8> &h, int f) {
+  std::array<Index, 4> k{{h[kFaces[f][0]], h[kFaces[f][1]], h[kFaces[f][2]], h[kFaces[f][3]]}};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+// Hex volume: 24 tets (centroid, face centre, edge), exact for planar faces, and the same
+// face split seen from both sides of an inner face.
+static double hex_volume(const std::vector<Vec3> &x, const std::array<Index, 8> &h) {
+  Vec3 c = Vec3::Zero();
+  for (Index v : h) c += x[v];
+  c /= 8.0;
+  double vol = 0;
+  for (const auto &f : kFaces) {
+    // kFaces go clockwise seen from outside: orient each tet positively.
+    const Vec3 fc = (x[h[f[0]]] + x[h[f[1]]] + x[h[f[2]]] + x[h[f[3]]]) / 4.0;
+    for (int e = 0; e < 4; ++e) {
+      const Vec3 &p = x[h[f[e]]], &q = x[h[f[(e + 1) % 4]]];
+      vol += (p - c).dot((q - c).cross(fc - c)) / 6.0;
+    }
+  }
+  return vol;
+}
+
+static double point_triangle_distance(const Vec3 &p, const Vec3 &a, const Vec3 &b, const Vec3 &c) {
+  // Ericson, Real-Time Collision Detection, 5.1.5.
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return (p - a).norm();
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return (p - b).norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + ab * (d1 / (d1 - d3)))).norm();
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return (p - c).norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + ac * (d2 / (d2 - d6)))).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return (p - (b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))))).norm();
+  const double den = 1.0 / (va + vb + vc);
+  return (p - (a + ab * (vb * den) + ac * (vc * den))).norm();
+}
+
+struct Checks {
+  double min_sj, mean_sj, volume_error, max_boundary_distance;
+  int components;
+};
+
+// Conformity is asserted inside; numbers are returned for the shape-specific thresholds.
+static Checks check_hex_mesh(const Run &r) {
+  const BlockMeshResult &b = r.blocks;
+  const std::vector<Vec3> &x = b.nodes;
+  assert_int_equal(b.hexes.size(), b.hex_block.size());
+  assert_int_equal(x.size(), b.node_class.size());
+  Checks c{1e300, 0, 0, 0, 0};
+  for (const auto &h : b.hexes) {
+    const double q = scaled_jacobian(x, h);
+    c.min_sj = std::min(c.min_sj, q);
+    c.mean_sj += q;
+  }
+  c.mean_sj /= double(b.hexes.size());
+
+  // Every quad shared by 2 hexes, or on the boundary (1).
+  std::map<std::array<Index, 4>, std::vector<size_t>> faces;
+  for (size_t h = 0; h < b.hexes.size(); ++h)
+    for (int f = 0; f < 6; ++f) faces[face_key(b.hexes[h], f)].push_back(h);
+  std::map<std::pair<Index, Index>, int> boundary_edges;
+  std::vector<size_t> parent(b.hexes.size());
+  std::iota(parent.begin(), parent.end(), size_t(0));
+  auto find = [&](size_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  std::vector<char> on_boundary(x.size(), 0);
+  for (const auto &kv : faces) {
+    assert_true(kv.second.size() == 1 || kv.second.size() == 2);
+    if (kv.second.size() == 2) {
+      parent[find(kv.second[0])] = find(kv.second[1]);
+      continue;
+    }
+    const auto &h = b.hexes[kv.second[0]];
+    for (int f = 0; f < 6; ++f) {
+      if (face_key(h, f) != kv.first) continue;
+      for (int e = 0; e < 4; ++e) {
+        Index p = h[kFaces[f][e]], q = h[kFaces[f][(e + 1) % 4]];
+        on_boundary[p] = 1;
+        ++boundary_edges[{std::min(p, q), std::max(p, q)}];
+      }
+    }
+  }
+  // Closed boundary surface: each boundary quad edge in exactly 2 boundary quads.
+  for (const auto &kv : boundary_edges) assert_int_equal(kv.second, 2);
+  for (size_t h = 0; h < b.hexes.size(); ++h) c.components += find(h) == h;
+  // The node classes agree with the boundary found here.
+  for (size_t v = 0; v < x.size(); ++v)
+    assert_int_equal(on_boundary[v] != 0, int(b.node_class[v]) >= int(HexNodeClass::Surface));
+
+  double hex_vol = 0, tet_vol = 0;
+  for (const auto &h : b.hexes) hex_vol += hex_volume(x, h);
+  for (const auto &t : r.mesh.tets) {
+    const auto &p = r.mesh.points;
+    tet_vol += (p[t[1]] - p[t[0]]).dot((p[t[2]] - p[t[0]]).cross(p[t[3]] - p[t[0]])) / 6.0;
+  }
+  c.volume_error = std::abs(hex_vol - tet_vol) / tet_vol;
+
+  for (size_t v = 0; v < x.size(); ++v) {
+    if (!on_boundary[v]) continue;
+    double d = 1e300;
+    for (const auto &t : r.mesh.boundary_tris)
+      d = std::min(d, point_triangle_distance(x[v], r.mesh.points[t[0]], r.mesh.points[t[1]], r.mesh.points[t[2]]));
+    c.max_boundary_distance = std::max(c.max_boundary_distance, d / r.mesh.bbox_diagonal);
+  }
+  return c;
+}
+
+static void check_shape(const char *shape, double h, int expected_blocks, int expected_inner_faces) {
+  const Run r = run_pipeline(hbtest::mesh_shape(shape, h));
+  if (r.status != Status::Ok) std::printf("  %s: status %d: %s\n", shape, int(r.status), r.message.c_str());
+  assert_int_equal(int(r.status), int(Status::Ok));
+  const Checks c = check_hex_mesh(r);
+  std::printf("  %-12s h %.3f  tets %d  blocks %d (faces %d inner, %d boundary)  hexes %zu  nodes %zu  SJ min %.4f mean %.4f (engine %.4f/%.4f)"
+              "  volume error %.2e  boundary distance %.1e  %.2fs\n",
+              shape, h, r.mesh.num_tets(), r.blocks.num_blocks, r.blocks.num_inner_block_faces,
+              r.blocks.num_boundary_block_faces, r.blocks.hexes.size(), r.blocks.nodes.size(),
+              c.min_sj, c.mean_sj, r.blocks.min_scaled_jacobian, r.blocks.mean_scaled_jacobian, c.volume_error,
+              c.max_boundary_distance, r.seconds);
+  assert_int_equal(r.blocks.num_blocks, expected_blocks);
+  // Blocks meet face to face: every block face is inner (counted once) or on the boundary.
+  assert_int_equal(r.blocks.num_inner_block_faces, expected_inner_faces);
+  assert_int_equal(r.blocks.num_boundary_block_faces, 6 * expected_blocks - 2 * expected_inner_faces);
+  assert_int_equal(c.components, 1);
+  assert_true(c.min_sj > 0.3);
+  assert_true(c.mean_sj > 0.85);
+  assert_true(std::abs(c.min_sj - r.blocks.min_scaled_jacobian) < 1e-9);
+  assert_true(c.volume_error < 0.01);
+  assert_true(c.max_boundary_distance < 1e-6);
+  // Every block has hexes, and hex block ids are in range.
+  std::vector<int> per_block(size_t(r.blocks.num_blocks), 0);
+  for (int32_t blk : r.blocks.hex_block) {
+    assert_true(blk >= 0 && blk < r.blocks.num_blocks);
+    ++per_block[size_t(blk)];
+  }
+  for (int n : per_block) assert_true(n > 0);
+}
+
+// ------------------------------------------------------------------ tests
+
+static const double kH = 0.15;
+
+static void box_is_one_block(void **) {
+  check_shape("box", kH, 1, 0);
+  check_shape("box", kH / 2, 1, 0);
+}
+static void rotated_box_is_one_block(void **) {
+  check_shape("rotated_box", kH, 1, 0);
+  check_shape("rotated_box", kH / 2, 1, 0);
+}
+static void l_prism_is_three_blocks(void **) {
+  check_shape("l_prism", kH, 3, 2);
+  check_shape("l_prism", kH / 2, 3, 2);
+}
+static void t_prism_is_four_blocks(void **) {
+  check_shape("t_prism", kH, 4, 3);
+  check_shape("t_prism", kH / 2, 4, 3);
+}
+
+// A box with no classification (features from the dihedral angle) and unequal sides; the
+// hex size from Params is honoured along every axis.
+static void structured_box_with_hex_size(void **) {
+  Params p;
+  p.hex_size = 0.1;
+  const Run r = run_pipeline(hbtest::structured_box_mesh(6, 5, 4, 1.2, 0.8, 0.4), p);
+  assert_int_equal(int(r.status), int(Status::Ok));
+  const Checks c = check_hex_mesh(r);
+  std::printf("  structured box 1.2x0.8x0.4, hex size 0.1: blocks %d hexes %zu  SJ min %.4f\n", r.blocks.num_blocks,
+              r.blocks.hexes.size(), c.min_sj);
+  assert_int_equal(r.blocks.num_blocks, 1);
+  assert_int_equal(r.blocks.hexes.size(), 12 * 8 * 4);
+  assert_true(c.min_sj > 0.999);
+}
+
+// A tapered box (z stretched by 1 + taper x: the top face is a tilted plane, so the smoothed
+// field bends and the polycube map is a real deformation, not the identity): still one block,
+// valid hexes whose boundary nodes stay on the tilted face, and the smoothing pass never
+// lowers the minimum scaled Jacobian.
+static void tapered_box_is_one_deformed_block(void **) {
+  MeshInput in = hbtest::structured_box_mesh(10, 10, 10, 1.0, 1.0, 1.0);
+  const double taper = 0.3;
+  for (size_t v = 0; v < in.xyz.size(); v += 3) in.xyz[v + 2] *= 1.0 + taper * in.xyz[v];
+  Params p;
+  p.hex_size = 0.1;
+  const Run r = run_pipeline(in, p);
+  if (r.status != Status::Ok) std::printf("  tapered box: status %d: %s\n", int(r.status), r.message.c_str());
+  assert_int_equal(int(r.status), int(Status::Ok));
+  const Checks c = check_hex_mesh(r);
+  std::printf("  tapered box (taper %.1f): singular faces %lld  blocks %d  hexes %zu  SJ min %.4f (before smoothing "
+              "%.4f) mean %.4f  volume error %.2e  boundary distance %.1e  %.2fs\n",
+              taper, (long long)r.graph.num_singular_faces, r.blocks.num_blocks, r.blocks.hexes.size(), c.min_sj,
+              r.blocks.min_scaled_jacobian_unsmoothed, c.mean_sj, c.volume_error, c.max_boundary_distance, r.seconds);
+  assert_int_equal(r.blocks.num_blocks, 1);
+  assert_int_equal(c.components, 1);
+  assert_true(c.min_sj > 0.3);
+  assert_true(c.mean_sj > 0.85);
+  assert_true(r.blocks.min_scaled_jacobian >= r.blocks.min_scaled_jacobian_unsmoothed);
+  assert_true(c.volume_error < 0.01);
+  assert_true(c.max_boundary_distance < 1e-6);
+}
+
+// Fields with singular lines are beyond this slice: a clear NotImplemented, no result.
+static void singular_fields_are_not_implemented(void **) {
+  for (const char *shape : {"cylinder", "tri_prism"}) {
+    const Run r = run_pipeline(hbtest::mesh_shape(shape, 0.12));
+    std::printf("  %-10s singular faces %lld: status %d: %s\n", shape, (long long)r.graph.num_singular_faces,
+                int(r.status), r.message.c_str());
+    assert_int_equal(int(r.status), int(Status::NotImplemented));
+    assert_true(r.message.find("not implemented yet") != std::string::npos);
+    if (r.graph.num_singular_faces > 0)
+      assert_true(r.message.find("block structures around singular lines are not implemented yet (" +
+                                 std::to_string(r.graph.num_singular_faces) + " singular faces)") != std::string::npos);
+  }
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(box_is_one_block),
+      cmocka_unit_test(rotated_box_is_one_block),
+      cmocka_unit_test(l_prism_is_three_blocks),
+      cmocka_unit_test(t_prism_is_four_blocks),
+      cmocka_unit_test(structured_box_with_hex_size),
+      cmocka_unit_test(tapered_box_is_one_deformed_block),
+      cmocka_unit_test(singular_fields_are_not_implemented),
+  };
+  return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
