@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # THE main job command: installs the Debian packages, builds HexBlocks in build/ and runs the
-# command-line tool with no argument (its built-in example).
+# command-line tool with no argument (its built-in example), in build/example/ so that the
+# files it writes (VTK, JSON) do not land in the source tree.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -12,5 +13,7 @@ if [ ! -x "$exe" ]; then
   echo "run-example: (cli/CMakeLists.txt missing or HB_BUILD_CLI=OFF); nothing to run" >&2
   exit 1
 fi
-echo "run-example: $exe"
-exec "$exe"
+mkdir -p build/example
+cd build/example
+echo "run-example: $exe (output in build/example/)"
+exec ../bin/hexblocks

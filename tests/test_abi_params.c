@@ -36,7 +36,7 @@ static const param_spec kSpecs[] = {
     {HB_PARAM_HEX_SIZE, "hex_size", 0, 0, 0, 0, 0, 0, 1},
     {HB_PARAM_SMOOTH_VARIABLES, "smooth_variables", 1, HB_SMOOTH_RELATIVE_EULER, 0, 1, 0, 0, 0},
     {HB_PARAM_FRONT_RADIUS, "front_radius", 0, 3, 0.5, 1000, 0, 0, 0},
-    {HB_PARAM_RECONNECT_DISTANCE, "reconnect_distance", 0, 0.5, 0, 10, 1, 0, 0},
+    {HB_PARAM_RECONNECT_DISTANCE, "reconnect_distance", 0, 1.0, 0, 10, 1, 0, 0},
     {HB_PARAM_SURFACES_FIRST, "surfaces_first", 1, 1, 0, 1, 0, 0, 0},
     {HB_PARAM_SMOOTH_SURFACE_NODES, "smooth_surface_nodes", 1, 1, 0, 1, 0, 0, 0},
 };

@@ -1082,6 +1082,23 @@ static void check_blocks(const hb_context *ctx) {
   assert_int_equal(nh, 8 * h);
   assert_int_equal(nb, h);
   for (i = 0; i < nh; ++i) assert_in_range(hexes[i], 0, m - 1);
+  for (i = 0; i < nx; ++i) assert_true(isfinite(xyz[i]));
+  /* "Gmsh node order, positive volume": a positive Jacobian at every corner of every hex
+   * (Gmsh order: 0-3 the bottom face counter-clockwise seen from the top, 4-7 above them) */
+  {
+    static const int nb3[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7},
+                                  {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
+    int64_t bad = 0;
+    int c;
+    for (i = 0; i < h; ++i)
+      for (c = 0; c < 8; ++c) {
+        const int64_t *hx = hexes + 8 * i;
+        const int64_t t[4] = {hx[c], hx[nb3[c][0]], hx[nb3[c][1]], hx[nb3[c][2]]};
+        if (!(hbt_six_volume(xyz, t) > 0)) ++bad;
+      }
+    if (bad) print_message("%ld hex corners with a non-positive Jacobian\n", (long)bad);
+    assert_int_equal(bad, 0);
+  }
   for (i = 0; i < m; ++i) assert_in_range(cls[i], HB_HEX_NODE_BLOCK_INTERIOR, HB_HEX_NODE_CORNER);
   for (i = 0; i < h; ++i) assert_in_range(block[i], 0, result_int(ctx, HB_RESULT_NUM_BLOCKS) - 1);
   jmin = result_double(ctx, HB_RESULT_HEX_MIN_SCALED_JACOBIAN);

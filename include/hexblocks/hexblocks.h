@@ -137,12 +137,12 @@ typedef enum hb_param {
   HB_PARAM_SMOOTH_MAX_ITERATIONS = 4,/* int, L-BFGS iteration limit; default 200, 0..1000000 */
   HB_PARAM_SMOOTH_TOLERANCE = 5,     /* double, stop when |grad| < tol*|grad0| or E falls by less
                                         than tol*E over 5 iterations; default 1e-5, (0,1) */
-  HB_PARAM_HEX_SIZE = 6,             /* double, target hex edge length; 0 = from the tet sizes (default) */
+  HB_PARAM_HEX_SIZE = 6,             /* double, target hex edge length; 0 = the mean tet edge length (default) */
   HB_PARAM_SMOOTH_VARIABLES = 7,     /* int, hb_smooth_variables; default HB_SMOOTH_RELATIVE_EULER */
   HB_PARAM_FRONT_RADIUS = 8,         /* double, ball radius of the steadiness integral (Eq. 3) in units
                                         of the mean edge length; default 3, [0.5, 1000] */
   HB_PARAM_RECONNECT_DISTANCE = 9,   /* double, boundary line reconnection distance in units of the
-                                        hex size; default 0.5, (0, 10] */
+                                        hex size; default 1, (0, 10] */
   HB_PARAM_SURFACES_FIRST = 10,      /* int 0/1, fill all surface nodes before the volume; default 1 */
   HB_PARAM_SMOOTH_SURFACE_NODES = 11 /* int 0/1, let surface frames turn about the normal; default 1 */
 } hb_param;

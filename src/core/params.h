@@ -16,7 +16,7 @@ struct Params {
   double hex_size = 0.0;            // 0: derived from the tet sizes
   SmoothVariables smooth_variables = SmoothVariables::RelativeEuler;
   double front_radius = 3.0;        // ball radius of Eq. 3, in mean edge lengths
-  double reconnect_distance = 0.5;  // in hex sizes
+  double reconnect_distance = 1.0;  // in hex sizes
   bool surfaces_first = true;
   bool smooth_surface_nodes = true;
 };

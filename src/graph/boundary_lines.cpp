@@ -11,7 +11,7 @@
 namespace hb {
 
 double effective_hex_size(const TetMesh &mesh, const Params &params) {
-  return params.hex_size > 0 ? params.hex_size : 2.0 * mesh.mean_edge_length;
+  return params.hex_size > 0 ? params.hex_size : mesh.mean_edge_length;
 }
 
 namespace {

@@ -10,7 +10,8 @@
 
 namespace hb {
 
-// The hex size the graph and blocks work with: params.hex_size, or 2 mean tet edge lengths.
+// The hex size the graph and blocks work with: params.hex_size, or the mean tet edge length
+// (hexes about as fine as the tets the user chose).
 double effective_hex_size(const TetMesh &mesh, const Params &params);
 
 void build_boundary_lines(const TetMesh &mesh, const FrameField &field, const FaceSingularities &fs,
