@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   # build
-  cmake make g++ gfortran binutils
+  cmake make g++ gfortran binutils pkg-config
   # engine dependencies
   libeigen3-dev liblbfgspp-dev libtet1.5-dev
   # Gmsh: the program (plugin tests), the SDK (CLI, tests), the private headers (plugin), Python API
