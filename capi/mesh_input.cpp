@@ -39,7 +39,8 @@ void check_nodes(const hb_context *ctx, const int64_t *idx, int64_t count, const
 namespace hbc {
 void rebuild_features_if_stale(hb_context *ctx) {
   if (!ctx->features_stale) return;
-  hb::classify_features(*ctx->mesh, ctx->input, ctx->params, ctx->progress(HB_STAGE_MESH));
+  // Reported as part of the field stage, which is the call the user made.
+  hb::classify_features(*ctx->mesh, ctx->input, ctx->params, ctx->progress(HB_STAGE_FIELD));
   ctx->features_stale = false;
   refresh_node_arrays(ctx);
 }

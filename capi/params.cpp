@@ -39,6 +39,9 @@ const ParamSpec *find(hb_param key) {
 // The one place that knows where each key lives in hb::Params.
 double read(const hb::Params &p, hb_param key) {
   switch (key) {
+    case HB_PARAM_ENUM_MIN_:
+    case HB_PARAM_ENUM_MAX_:
+      break;
     case HB_PARAM_NUM_THREADS: return p.num_threads;
     case HB_PARAM_FEATURE_ANGLE: return p.feature_angle_deg;
     case HB_PARAM_INIT_METHOD: return double(p.init_method);
@@ -56,6 +59,9 @@ double read(const hb::Params &p, hb_param key) {
 
 void write(hb::Params &p, hb_param key, double v) {
   switch (key) {
+    case HB_PARAM_ENUM_MIN_:
+    case HB_PARAM_ENUM_MAX_:
+      break;
     case HB_PARAM_NUM_THREADS: p.num_threads = int(v); break;
     case HB_PARAM_FEATURE_ANGLE: p.feature_angle_deg = v; break;
     case HB_PARAM_INIT_METHOD: p.init_method = hb::InitMethod(int(v)); break;

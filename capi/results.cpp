@@ -24,6 +24,9 @@ Scalar scalar(const hb_context *ctx, hb_result key) {
     return double(n);
   };
   switch (key) {
+    case HB_RESULT_ENUM_MIN_:
+    case HB_RESULT_ENUM_MAX_:
+      break;
     case HB_RESULT_NUM_NODES: return {need(ctx, HB_STAGE_MESH), true, m ? double(m->num_nodes()) : 0};
     case HB_RESULT_NUM_TETS: return {need(ctx, HB_STAGE_MESH), true, m ? double(m->num_tets()) : 0};
     case HB_RESULT_NUM_EDGES: return {need(ctx, HB_STAGE_MESH), true, m ? double(m->num_edges()) : 0};
@@ -83,6 +86,9 @@ ArrayRef ref(hb_status s, Type t, const std::vector<T> &v) {
 ArrayRef array(const hb_context *ctx, hb_array key) {
   const auto &c = ctx->graph_arrays;
   switch (key) {
+    case HB_ARRAY_ENUM_MIN_:
+    case HB_ARRAY_ENUM_MAX_:
+      break;
     case HB_ARRAY_NODE_KIND: return ref(need(ctx, HB_STAGE_MESH), Type::Int32, ctx->node_kind);
     case HB_ARRAY_NODE_NORMAL: return ref(need(ctx, HB_STAGE_MESH), Type::Double, ctx->node_normal);
     case HB_ARRAY_FRAMES: return ref(need(ctx, HB_STAGE_FIELD), Type::Double, ctx->frames_flat);

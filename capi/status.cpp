@@ -5,6 +5,9 @@ extern "C" {
 
 HB_API const char *hb_status_string(hb_status status) {
   switch (status) {
+    case HB_STATUS_ENUM_MIN_:
+    case HB_STATUS_ENUM_MAX_:
+      break;
     case HB_OK: return "success";
     case HB_ERR_NULL_ARGUMENT: return "a required pointer argument is NULL";
     case HB_ERR_INVALID_ARGUMENT: return "invalid argument";
@@ -18,7 +21,7 @@ HB_API const char *hb_status_string(hb_status status) {
     case HB_ERR_CANCELLED: return "cancelled by the progress callback";
     case HB_ERR_MESH_EMPTY: return "the mesh has no node or no tetrahedron";
     case HB_ERR_MESH_NONFINITE: return "the mesh has a NaN or infinite coordinate";
-    case HB_ERR_MESH_INDEX: return "a tetrahedron refers to a node that does not exist";
+    case HB_ERR_MESH_INDEX: return "a node index (of a tetrahedron, triangle or segment) is out of range";
     case HB_ERR_MESH_DEGENERATE: return "a tetrahedron is degenerate (repeated node or zero volume)";
     case HB_ERR_MESH_NONMANIFOLD: return "the mesh or its boundary is not manifold";
     case HB_ERR_CLASSIFICATION: return "the CAD classification does not match the mesh";
@@ -45,6 +48,9 @@ HB_API int hb_version_number(void) { return HB_VERSION_NUMBER; }
 
 HB_API const char *hb_stage_name(hb_stage stage) {
   switch (stage) {
+    case HB_STAGE_ENUM_MIN_:
+    case HB_STAGE_ENUM_MAX_:
+      break;
     case HB_STAGE_NONE: return "none";
     case HB_STAGE_MESH: return "mesh";
     case HB_STAGE_FIELD: return "field";

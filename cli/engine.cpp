@@ -60,6 +60,8 @@ const char *stage_label(hb_stage s) {
     case HB_STAGE_SMOOTH: return "smooth";
     case HB_STAGE_GRAPH: return "graph";
     case HB_STAGE_BLOCKS: return "blocks";
+    case HB_STAGE_ENUM_MIN_:
+    case HB_STAGE_ENUM_MAX_: break;
   }
   return "?";
 }

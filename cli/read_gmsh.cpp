@@ -10,6 +10,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "msh2_check.h"
 #include "classification.h"
 #include "input_mesh.h"
 
@@ -158,6 +159,7 @@ TetInput read_with_gmsh(const std::string &path, bool is_cad, const MeshingOptio
   m.kind = is_cad ? "cad" : "tet mesh";
   m.mesher = is_cad ? "gmsh" : "none";
   Silence quiet(!mo.verbose);
+  if (!is_cad) check_msh2_node_references(path);
   gmsh_call("cannot read '" + path + "'", [&] { gmsh::open(path); });
 
   gmsh::vectorpair vols;

@@ -25,6 +25,7 @@ hb_cli_test(cli_no_argument_says ARGS "" RC 0 DEFS "-DSTDOUT_MATCH=bundled examp
 hb_cli_test(cli_missing_file ARGS "${_cli_data}/does_not_exist.msh" RC 1
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=cannot open")
 hb_cli_test(cli_corrupt_msh ARGS "${_cli_data}/corrupt.msh" RC 1 DEFS "-DSTDERR_LINES=1")
+hb_cli_test(cli_msh2_undefined_node ARGS "${_cli_data}/bad_node_v2.msh" RC 1 DEFS "-DSTDERR_LINES=1")
 hb_cli_test(cli_truncated_stl ARGS "${_cli_data}/truncated.stl" RC 1
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=truncated")
 hb_cli_test(cli_truncated_binary_stl ARGS "${_cli_data}/truncated_binary.stl" RC 1

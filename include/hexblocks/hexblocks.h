@@ -75,13 +75,18 @@ typedef enum hb_status {
   HB_ERR_SINGULARITY = 17,       /* the frame field has singularities no block structure can follow */
   HB_ERR_BLOCKS = 18,            /* the block structure built is not valid (see hb_last_error) */
   HB_ERR_NUMERICAL = 19,         /* a numerical method failed (non-finite energy, ...) */
-  HB_ERR_INTERNAL = 20           /* a bug: please report with the input */
+  HB_ERR_INTERNAL = 20,          /* a bug: please report with the input */
+  /* Not statuses: they make the enum span every int, so that any value a C caller passes is
+   * a valid value of the type (answered with an error, never undefined behaviour). */
+  HB_STATUS_ENUM_MIN_ = INT32_MIN,
+  HB_STATUS_ENUM_MAX_ = INT32_MAX
 } hb_status;
 
 /* Constant English description of a status; never NULL. */
 HB_API const char *hb_status_string(hb_status status);
 
-/* The specific message of the last failed call on ctx ("" after a success, never NULL).
+/* The specific message of the last failed call on ctx, never NULL. Calls that change ctx clear it
+ * on success; getters (hb_get_*) leave it as it was, except to explain a wrong-type request.
  * Valid until the next call on ctx. NULL ctx gives a constant message. */
 HB_API const char *hb_last_error(const hb_context *ctx);
 
@@ -101,7 +106,9 @@ typedef enum hb_stage {
   HB_STAGE_FIELD = 2,   /* hb_init_field */
   HB_STAGE_SMOOTH = 3,  /* hb_smooth */
   HB_STAGE_GRAPH = 4,   /* hb_extract_graph */
-  HB_STAGE_BLOCKS = 5   /* hb_mesh_blocks */
+  HB_STAGE_BLOCKS = 5,  /* hb_mesh_blocks */
+  HB_STAGE_ENUM_MIN_ = INT32_MIN, /* not stages: see HB_STATUS_ENUM_MIN_ */
+  HB_STAGE_ENUM_MAX_ = INT32_MAX
 } hb_stage;
 
 /* Last stage that completed successfully on ctx (HB_STAGE_NONE after hb_create). */
@@ -111,7 +118,8 @@ HB_API const char *hb_stage_name(hb_stage stage); /* "field", "smooth", ...; nev
 /* ------------------------------------------------------------- mesh input */
 /* Nodes: xyz[3*num_nodes]. Tetrahedra: tets[4*num_tets], 0-based node indices.
  * Inverted tetrahedra are reoriented (counted in HB_RESULT_NUM_REORIENTED_TETS).
- * Discards any previous mesh, classification and result. */
+ * Discards any previous mesh, classification and result, even when the new mesh is rejected;
+ * only a call refused before reading its arrays (NULL pointer, negative count) changes nothing. */
 HB_API hb_status hb_set_mesh(hb_context *ctx, int64_t num_nodes, const double *xyz,
                              int64_t num_tets, const int64_t *tets);
 
@@ -144,7 +152,9 @@ typedef enum hb_param {
   HB_PARAM_RECONNECT_DISTANCE = 9,   /* double, boundary line reconnection distance in units of the
                                         hex size; default 1, (0, 10] */
   HB_PARAM_SURFACES_FIRST = 10,      /* int 0/1, fill all surface nodes before the volume; default 1 */
-  HB_PARAM_SMOOTH_SURFACE_NODES = 11 /* int 0/1, let surface frames turn about the normal; default 1 */
+  HB_PARAM_SMOOTH_SURFACE_NODES = 11,/* int 0/1, let surface frames turn about the normal; default 1 */
+  HB_PARAM_ENUM_MIN_ = INT32_MIN,    /* not keys: see HB_STATUS_ENUM_MIN_ */
+  HB_PARAM_ENUM_MAX_ = INT32_MAX
 } hb_param;
 
 typedef enum hb_init_method {
@@ -212,7 +222,9 @@ typedef enum hb_result {
   HB_RESULT_SECONDS_GRAPH = 29,       /* double */
   HB_RESULT_SECONDS_BLOCKS = 30,      /* double */
   HB_RESULT_SECONDS_MESH = 31,        /* double */
-  HB_RESULT_NUM_BOUNDARY_SINGULAR_POINTS = 32 /* int graph */
+  HB_RESULT_NUM_BOUNDARY_SINGULAR_POINTS = 32, /* int graph */
+  HB_RESULT_ENUM_MIN_ = INT32_MIN,    /* not keys: see HB_STATUS_ENUM_MIN_ */
+  HB_RESULT_ENUM_MAX_ = INT32_MAX
 } hb_result;
 
 HB_API hb_status hb_get_result_int(const hb_context *ctx, hb_result key, int64_t *value);
@@ -241,7 +253,9 @@ typedef enum hb_array {
   HB_ARRAY_HEXES = 15,            /* int64 [8h]: Gmsh node order, positive volume (blocks) */
   HB_ARRAY_HEX_BLOCK = 16,        /* int32 [h]: block id of each hex (blocks) */
   HB_ARRAY_IMPROPER_FACE_XYZ = 17,/* double [3k]: centroid of each improper singular face (graph) */
-  HB_ARRAY_DANGLING_XYZ = 18      /* double [3k]: where lines end inside the volume (graph) */
+  HB_ARRAY_DANGLING_XYZ = 18,     /* double [3k]: where lines end inside the volume (graph) */
+  HB_ARRAY_ENUM_MIN_ = INT32_MIN, /* not keys: see HB_STATUS_ENUM_MIN_ */
+  HB_ARRAY_ENUM_MAX_ = INT32_MAX
 } hb_array;
 
 typedef enum hb_point_kind {
