@@ -52,6 +52,9 @@ foreach(_ex box lshape cylinder)
     COMMAND ${HB_SYSTEM_PYTHON} ${_src}/check_geo.py ${PROJECT_SOURCE_DIR}/examples/plugin_${_ex}.geo
             --example ${PROJECT_SOURCE_DIR}/examples/${_ex}.geo)
 endforeach()
+# (1b) the whole pipeline in a .geo script: the saved file holds real hexes
+hb_gmsh_test(gmsh_geo_hexes ENV ${_env_real}
+  COMMAND ${HB_SYSTEM_PYTHON} ${_src}/check_hexes.py ${_src}/hexes.geo)
 # (2) the Python and C++ APIs
 hb_gmsh_test(gmsh_python_api ENV ${_env_real}
   COMMAND ${HB_SYSTEM_PYTHON} ${_src}/test_python_api.py)

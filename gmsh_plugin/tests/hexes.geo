@@ -1,0 +1,13 @@
+// The whole pipeline on an L-shaped prism in a .geo script: the saved file must hold the hexes.
+// A physical volume is set on purpose: the plugin must then give the hexes a physical group of
+// their own, or Save (Mesh.SaveAll = 0) would drop them.
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 1, 1, 0.5};
+Box(2) = {0.5, 0.5, -1, 1, 1, 3};
+BooleanDifference{ Volume{1}; Delete; }{ Volume{2}; Delete; }
+Physical Volume("solid") = {1};
+Mesh.MeshSizeMax = 0.12;
+Mesh 3;
+Plugin(HexBlocks).NumThreads = 1;
+Plugin(HexBlocks).Run;
+Save "hexes.msh";
