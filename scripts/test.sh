@@ -2,7 +2,8 @@
 # THE test command of HexBlocks.
 #   1. installs the Debian packages (scripts/install-deps.sh);
 #   2. build/: configure + build (RelWithDebInfo, everything ON), ctest --output-on-failure;
-#   3. build-asan/: the same with -DHB_SANITIZE="address;undefined", and its ctest.
+#   3. build-asan/: the same with -DHB_SANITIZE="address;undefined", and its ctest;
+#   4. build-fuzz/: a bounded libFuzzer run on mesh input through the ABI (scripts/fuzz.sh).
 # The plugin is left out of the sanitizer build (-DHB_BUILD_PLUGIN=OFF): it is a shared object
 # dlopen'ed by the gmsh program, which is not built with ASan, and the ASan runtime has to be
 # the first library of the process ("ASan runtime does not come first in initial library
@@ -100,6 +101,20 @@ if [ "${HB_SKIP_ASAN:-0}" != 1 ]; then
     UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}" \
     LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}" \
       ctest_run build-asan "build-asan/" -LE no_asan -E "${HB_ASAN_EXCLUDE:-^cli_stl_cube_field\$}"
+  fi
+fi
+
+# 4. A bounded libFuzzer run on mesh input through the ABI (clang, ASan+UBSan): 60 s by default
+# (HB_FUZZ_SECONDS), HB_SKIP_FUZZ=1 to skip. The CLI-reader fuzzing (fuzz/fuzz_cli_inputs.sh)
+# stays in the manual scripts/fuzz.sh: it exercises Gmsh's own readers, whose crashes on
+# malformed files are Gmsh's, guarded one by one in cli/ as they are found.
+if [ "${HB_SKIP_FUZZ:-0}" != 1 ]; then
+  step "build-fuzz/: libFuzzer on the ABI (${HB_FUZZ_SECONDS:-60}s)"
+  if HB_FUZZ_SECONDS=${HB_FUZZ_SECONDS:-60} HB_FUZZ_SKIP_CLI=1 HB_FUZZ_BUILD=build-fuzz bash scripts/fuzz.sh; then
+    passed=$((passed + 1))
+  else
+    failures+=("build-fuzz/: fuzz_mesh_abi found a crash or did not build (build-fuzz/fuzz-artifacts/)")
+    failed=$((failed + 1))
   fi
 fi
 

@@ -292,7 +292,7 @@ static void tapered_box_is_one_deformed_block(void **) {
 
 // Fields with singular lines are beyond this slice: a clear NotImplemented, no result.
 static void singular_fields_are_not_implemented(void **) {
-  for (const char *shape : {"cylinder", "tri_prism"}) {
+  for (const char *shape : {"sphere", "torus"}) {  // curved, not extrusions: no block structure yet
     const Run r = run_pipeline(hbtest::mesh_shape(shape, 0.12));
     std::printf("  %-10s singular faces %lld: status %d: %s\n", shape, (long long)r.graph.num_singular_faces,
                 int(r.status), r.message.c_str());

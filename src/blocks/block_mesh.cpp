@@ -10,6 +10,7 @@
 #include "blocks/hex_quality.h"
 #include "blocks/param_locator.h"
 #include "blocks/polycube_map.h"
+#include "blocks/sweep_blocks.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
 
@@ -17,9 +18,9 @@ namespace hb {
 
 BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
                             const Params &params, const Progress &progress) {
-  if (graph.num_singular_faces > 0)
-    fail(Status::NotImplemented, "block structures around singular lines are not implemented yet (" +
-                                     std::to_string(graph.num_singular_faces) + " singular faces)");
+  // Singular lines: only extruded domains so far (the sweep slice); it throws NotImplemented,
+  // with the reason, for everything else.
+  if (graph.num_singular_faces > 0) return mesh_swept_blocks(mesh, graph, params, progress);
   if (mesh.num_components != 1)
     fail(Status::NotImplemented, "block structures of meshes with " + std::to_string(mesh.num_components) +
                                      " connected components are not implemented yet");

@@ -1,0 +1,14 @@
+// Sweep slice of hb_mesh_blocks: fields with singular lines on extruded domains (right prisms
+// of any, possibly curved or multiply connected, cross-section) whose inner singular lines all
+// run cap to cap along the axis. The bottom cap's block structure (separatrices + outline) is
+// quad-meshed and swept along the axis: one 3D block per 2D block. Anything else throws
+// Status::NotImplemented saying why; never a wrong mesh.
+#pragma once
+#include "blocks/block_mesh.h"
+
+namespace hb {
+
+BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
+                                  const Progress &progress);
+
+}  // namespace hb

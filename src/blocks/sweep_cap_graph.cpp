@@ -1,0 +1,445 @@
+#include "blocks/sweep_cap_graph.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+namespace hb {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double cross2(const Vec2 &a, const Vec2 &b) { return a.x() * b.y() - a.y() * b.x(); }
+
+double poly_length(const std::vector<Vec2> &p) {
+  double l = 0;
+  for (size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
+  return l;
+}
+
+// n points evenly spaced by arc length (ends included).
+std::vector<Vec2> resample2(const std::vector<Vec2> &p, int n) {
+  std::vector<double> s(p.size(), 0.0);
+  for (size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
+  std::vector<Vec2> out;
+  size_t j = 0;
+  for (int k = 0; k < n; ++k) {
+    const double target = s.back() * k / (n - 1);
+    while (j + 2 < p.size() && s[j + 1] < target) ++j;
+    const double seg = s[j + 1] - s[j];
+    const double a = seg > 0 ? std::clamp((target - s[j]) / seg, 0.0, 1.0) : 0.0;
+    out.push_back((1 - a) * p[j] + a * p[j + 1]);
+  }
+  return out;
+}
+
+// Where a point sits on the outline: loop, and s = segment index + fraction along it.
+struct OutlineSpot {
+  int loop = -1;
+  double s = 0;
+};
+
+struct Outline {
+  std::vector<std::vector<Vec2>> loops;
+  std::vector<std::vector<double>> arc;  // cumulative arc length at each node, size n+1
+  Vec2 at(const OutlineSpot &o) const {
+    const auto &l = loops[size_t(o.loop)];
+    const size_t i = size_t(std::floor(o.s)) % l.size();
+    const double t = o.s - std::floor(o.s);
+    return (1 - t) * l[i] + t * l[(i + 1) % l.size()];
+  }
+  double arclength(const OutlineSpot &o) const {
+    const auto &a = arc[size_t(o.loop)];
+    const size_t i = size_t(std::floor(o.s));
+    return a[i] + (o.s - double(i)) * (a[i + 1] - a[i]);
+  }
+  double nearest(const Vec2 &q, OutlineSpot &o) const {
+    double best = 1e300;
+    for (size_t l = 0; l < loops.size(); ++l)
+      for (size_t i = 0; i < loops[l].size(); ++i) {
+        const Vec2 &a = loops[l][i], &b = loops[l][(i + 1) % loops[l].size()];
+        const Vec2 ab = b - a;
+        const double t = ab.squaredNorm() > 0 ? std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+        const double d = (a + t * ab - q).norm();
+        if (d < best) {
+          best = d;
+          o.loop = int(l);
+          o.s = std::min(double(i) + t, double(loops[l].size()) - 1e-12);
+        }
+      }
+    return best;
+  }
+};
+
+// A separatrix piece on the cap; an end is a vertex, or (vertex -1) a spot on the outline.
+struct Run {
+  std::vector<Vec2> poly;
+  std::array<int, 2> vertex{{-1, -1}};
+  std::array<OutlineSpot, 2> spot;
+};
+
+// Proper crossing of segments ab and cd (touching does not count).
+bool segments_cross(const Vec2 &a, const Vec2 &b, const Vec2 &c, const Vec2 &d) {
+  const double eps = 1e-12 * ((b - a).squaredNorm() + (d - c).squaredNorm());
+  const double o1 = cross2(b - a, c - a), o2 = cross2(b - a, d - a);
+  const double o3 = cross2(d - c, a - c), o4 = cross2(d - c, b - c);
+  return ((o1 > eps && o2 < -eps) || (o1 < -eps && o2 > eps)) && ((o3 > eps && o4 < -eps) || (o3 < -eps && o4 > eps));
+}
+
+}  // namespace
+
+int half_tail(const CapGraph &g, int h) { return g.edges[size_t(h / 2)].v[size_t(h % 2)]; }
+int half_head(const CapGraph &g, int h) { return g.edges[size_t(h / 2)].v[size_t(1 - h % 2)]; }
+std::vector<Vec2> half_poly(const CapGraph &g, int h) {
+  std::vector<Vec2> p = g.edges[size_t(h / 2)].poly;
+  if (h % 2) std::reverse(p.begin(), p.end());
+  return p;
+}
+
+std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, const Extrusion &ex, int cap,
+                            double reconnect, double hex_size, CapGraph &out) {
+  out = CapGraph();
+  const double level = cap ? ex.height : 0.0;
+  // Singular points are exact; separatrix points less so: a line traced from both ends is the
+  // blend of two traces, which cuts the cap-to-side turn a little above the cap.
+  const double point_tol = 1e-3 * mesh.bbox_diagonal, line_tol = 0.25 * hex_size;
+  auto on_plane = [&](const Vec3 &p) { return std::abs(ex.level(p) - level) < line_tol; };
+
+  // The outline, and its geometric corners: CAD corners, or turns sharper than 30 degrees.
+  Outline outline;
+  std::vector<OutlineSpot> sharp_spots;
+  for (const auto &loop : ex.outline[cap]) {
+    const size_t n = loop.size();
+    outline.loops.emplace_back();
+    for (Index v : loop) outline.loops.back().push_back(ex.to2d(mesh.points[size_t(v)]));
+    const auto &p = outline.loops.back();
+    outline.arc.emplace_back(1, 0.0);
+    for (size_t i = 0; i < n; ++i) outline.arc.back().push_back(outline.arc.back().back() + (p[(i + 1) % n] - p[i]).norm());
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2 a = (p[i] - p[(i + n - 1) % n]).normalized(), b = (p[(i + 1) % n] - p[i]).normalized();
+      const bool turn = a.dot(b) < std::cos(30.0 * kPi / 180.0);
+      if (turn || mesh.node_kind[size_t(loop[i])] == NodeKind::Corner)
+        sharp_spots.push_back({int(outline.loops.size() - 1), double(i)});
+    }
+  }
+
+  // Singular vertices: boundary singular points on this cap that end a graph line.
+  std::map<int64_t, int> singular_vertex;
+  for (const GraphLine &l : graph.lines) {
+    if (l.kind == LineKind::Feature) continue;
+    for (int64_t p : l.end) {
+      if (p < 0 || singular_vertex.count(p)) continue;
+      const GraphPoint &gp = graph.points[size_t(p)];
+      if (gp.kind != PointKind::Boundary || gp.face < 0 || std::abs(ex.level(gp.position) - level) > point_tol) continue;
+      singular_vertex[p] = int(out.vertices.size());
+      CapVertex v;
+      v.p = ex.to2d(gp.position);
+      v.singular = true;
+      v.valence = gp.valence;
+      out.vertices.push_back(v);
+      ++out.num_singular;
+    }
+  }
+
+  // Separatrix pieces: maximal runs of boundary-line points on the cap plane.
+  std::vector<Run> runs;
+  for (const GraphLine &l : graph.lines) {
+    if (l.kind != LineKind::Boundary) continue;
+    const size_t n = l.polyline.size();
+    size_t a = 0;
+    while (a < n) {
+      if (!on_plane(l.polyline[a])) {
+        ++a;
+        continue;
+      }
+      size_t b = a;
+      while (b + 1 < n && on_plane(l.polyline[b + 1])) ++b;
+      if (b > a) {
+        Run r;
+        for (size_t i = a; i <= b; ++i) r.poly.push_back(ex.to2d(l.polyline[i]));
+        const size_t idx[2] = {a, b};
+        for (int e = 0; e < 2; ++e) {
+          const bool line_end = idx[e] == (e ? n - 1 : 0);
+          const int64_t gp = l.end[e];
+          if (line_end && gp >= 0 && singular_vertex.count(gp)) {
+            r.vertex[size_t(e)] = singular_vertex[gp];
+            continue;
+          }
+          const Vec2 q = r.poly[e ? r.poly.size() - 1 : 0];
+          const double dist = outline.nearest(q, r.spot[size_t(e)]);
+          if (dist > reconnect)
+            return "a separatrix on cap " + std::to_string(cap) + " ends at (" + std::to_string(q.x()) + ", " +
+                   std::to_string(q.y()) + "), away from singular points and from the outline";
+        }
+        // A piece from outline to outline passing close to a singular point is a separatrix
+        // that missed its end there (traced from the other cap): the point's own separatrices
+        // cover its path, and keeping it would cross them.
+        bool missed = false;
+        if (r.vertex[0] < 0 && r.vertex[1] < 0)
+          for (const CapVertex &v : out.vertices)
+            for (const Vec2 &q : r.poly) missed = missed || (q - v.p).norm() < 2 * reconnect;
+        if (!missed && poly_length(r.poly) > 1e-9 * mesh.bbox_diagonal) runs.push_back(std::move(r));
+      }
+      a = b + 1;
+    }
+  }
+
+  // A separatrix lost in tracing (two graph lines sharing one path on the cap): when a singular
+  // point has exactly one direction fewer than its valence and the widest gap between its
+  // directions is about two sectors, the missing one is restored as a straight segment along
+  // the gap's bisector to the outline (the crossing check below still applies).
+  for (size_t vi = 0; vi < out.vertices.size(); ++vi) {
+    const CapVertex &sv = out.vertices[vi];
+    if (!sv.singular || sv.valence < 3) continue;
+    std::vector<double> dirs;
+    for (const Run &r : runs)
+      for (int e = 0; e < 2; ++e) {
+        if (r.vertex[size_t(e)] != int(vi)) continue;
+        const Vec2 q = r.poly[e ? (r.poly.size() > 3 ? r.poly.size() - 4 : 0) : std::min<size_t>(3, r.poly.size() - 1)];
+        const double a = std::atan2(q.y() - sv.p.y(), q.x() - sv.p.x());
+        bool dup = false;
+        for (double b : dirs) dup = dup || std::abs(std::remainder(a - b, 2 * kPi)) < 10.0 * kPi / 180.0;
+        if (!dup) dirs.push_back(a);
+      }
+    if (int(dirs.size()) != sv.valence - 1) continue;
+    std::sort(dirs.begin(), dirs.end());
+    double gap = 0, start = 0;
+    for (size_t i = 0; i < dirs.size(); ++i) {
+      const double g = i + 1 < dirs.size() ? dirs[i + 1] - dirs[i] : dirs[0] + 2 * kPi - dirs[i];
+      if (g > gap) {
+        gap = g;
+        start = dirs[i];
+      }
+    }
+    const double sector = 2 * kPi / sv.valence;
+    if (std::abs(gap - 2 * sector) > 0.5 * sector) continue;
+    const Vec2 dir(std::cos(start + 0.5 * gap), std::sin(start + 0.5 * gap));
+    double tmin = 1e300;
+    for (const auto &loop : outline.loops)
+      for (size_t i = 0; i < loop.size(); ++i) {
+        const Vec2 a = loop[i], ab = loop[(i + 1) % loop.size()] - a;
+        const double den = cross2(dir, ab);
+        if (std::abs(den) < 1e-15) continue;
+        const double t = cross2(a - sv.p, ab) / den, u = cross2(a - sv.p, dir) / den;
+        if (t > 0 && u >= 0 && u <= 1) tmin = std::min(tmin, t);
+      }
+    if (tmin > 1e299) continue;
+    Run r;
+    for (int k = 0; k <= 8; ++k) r.poly.push_back(sv.p + (tmin * k / 8.0) * dir);
+    r.vertex[0] = int(vi);
+    outline.nearest(r.poly.back(), r.spot[1]);
+    if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "cap %d: restored a separatrix at vertex %zu\n", cap, vi);
+    runs.push_back(std::move(r));
+  }
+
+  // Outline vertices: the sharp corners and the separatrix ends, merged when closer along the
+  // outline than a quarter hex (a separatrix reaching a corner ends there).
+  struct Mark {
+    OutlineSpot spot;
+    bool sharp;
+    int run, end;
+  };
+  std::vector<std::vector<Mark>> marks(outline.loops.size());
+  for (const OutlineSpot &s : sharp_spots) marks[size_t(s.loop)].push_back({s, true, -1, -1});
+  for (size_t r = 0; r < runs.size(); ++r)
+    for (int e = 0; e < 2; ++e)
+      if (runs[r].vertex[size_t(e)] < 0) marks[size_t(runs[r].spot[size_t(e)].loop)].push_back({runs[r].spot[size_t(e)], false, int(r), e});
+  const double merge = 0.25 * hex_size;
+  struct Split {
+    double s;
+    int vertex;
+  };
+  std::vector<std::vector<Split>> splits(outline.loops.size());
+  for (size_t l = 0; l < marks.size(); ++l) {
+    auto &m = marks[l];
+    if (m.empty()) return "an outline loop of cap " + std::to_string(cap) + " meets no separatrix and has no corner";
+    std::sort(m.begin(), m.end(), [](const Mark &x, const Mark &y) { return x.spot.s < y.spot.s; });
+    const double total = outline.arc[l].back();
+    // Clusters of consecutive marks; the last cluster may wrap onto the first.
+    std::vector<std::vector<size_t>> clusters;
+    for (size_t i = 0; i < m.size(); ++i) {
+      if (!clusters.empty() && outline.arclength(m[i].spot) - outline.arclength(m[clusters.back().back()].spot) < merge)
+        clusters.back().push_back(i);
+      else
+        clusters.push_back({i});
+    }
+    if (clusters.size() > 1 &&
+        outline.arclength(m[clusters.front().front()].spot) + total - outline.arclength(m[clusters.back().back()].spot) < merge) {
+      for (size_t i : clusters.front()) clusters.back().push_back(i);
+      clusters.erase(clusters.begin());
+    }
+    for (const auto &c : clusters) {
+      size_t rep = c.front();
+      for (size_t i : c)
+        if (m[i].sharp) rep = i;
+      CapVertex v;
+      v.p = outline.at(m[rep].spot);
+      v.on_outline = true;
+      v.sharp = m[rep].sharp;
+      const int id = int(out.vertices.size());
+      out.vertices.push_back(v);
+      splits[l].push_back({m[rep].spot.s, id});
+      for (size_t i : c)
+        if (m[i].run >= 0) {
+          Run &r = runs[size_t(m[i].run)];
+          r.vertex[size_t(m[i].end)] = id;
+          (m[i].end ? r.poly.back() : r.poly.front()) = v.p;
+        }
+    }
+    std::sort(splits[l].begin(), splits[l].end(), [](const Split &x, const Split &y) { return x.s < y.s; });
+  }
+
+  // Separatrix edges; a separatrix found twice (same ends, close) is kept once.
+  for (const Run &r : runs) {
+    if (std::getenv("HB_DEBUG"))
+      std::fprintf(stderr, "cap %d run %d -> %d  (%.3f %.3f) -> (%.3f %.3f) n %zu\n", cap, r.vertex[0], r.vertex[1],
+                   r.poly.front().x(), r.poly.front().y(), r.poly.back().x(), r.poly.back().y(), r.poly.size());
+    if (r.vertex[0] == r.vertex[1] && poly_length(r.poly) < 2 * reconnect) continue;  // a stub
+    const std::vector<Vec2> a = resample2(r.poly, 16);
+    bool dup = false;
+    for (const CapEdge &e : out.edges) {
+      const bool same = e.v[0] == r.vertex[0] && e.v[1] == r.vertex[1];
+      const bool rev = e.v[0] == r.vertex[1] && e.v[1] == r.vertex[0];
+      if (!same && !rev) continue;
+      std::vector<Vec2> b = resample2(e.poly, 16);
+      if (rev) std::reverse(b.begin(), b.end());
+      double gap = 0;
+      for (size_t k = 0; k < 16; ++k) gap += (a[k] - b[k]).norm() / 16.0;
+      dup = dup || gap < reconnect;
+    }
+    if (dup) continue;
+    CapEdge e;
+    e.v = r.vertex;
+    e.poly = r.poly;
+    out.edges.push_back(std::move(e));
+  }
+  const size_t num_separatrices = out.edges.size();
+  for (size_t i = 0; i < num_separatrices; ++i)
+    for (size_t j = i + 1; j < num_separatrices; ++j) {
+      const auto &p = out.edges[i].poly, &q = out.edges[j].poly;
+      for (size_t a = 0; a + 1 < p.size(); ++a)
+        for (size_t b = 0; b + 1 < q.size(); ++b)
+          if (segments_cross(p[a], p[a + 1], q[b], q[b + 1]))
+            return "crossing separatrices on cap " + std::to_string(cap) + " near (" + std::to_string(p[a].x()) + ", " +
+                   std::to_string(p[a].y()) + ")";
+    }
+
+  // Outline edges between consecutive outline vertices, along the outline's mesh edges.
+  for (size_t l = 0; l < splits.size(); ++l) {
+    const auto &sp = splits[l];
+    const auto &pts = outline.loops[l];
+    const double n = double(pts.size());
+    for (size_t k = 0; k < sp.size(); ++k) {
+      const Split &a = sp[k], &b = sp[(k + 1) % sp.size()];
+      double sb = b.s;
+      if (sb <= a.s) sb += n;  // wraps (or a single vertex: the whole loop)
+      CapEdge e;
+      e.v = {{a.vertex, b.vertex}};
+      e.outline = true;
+      e.poly.push_back(out.vertices[size_t(a.vertex)].p);
+      for (double i = std::floor(a.s) + 1; i < sb - 1e-9; i += 1.0)
+        if (i > a.s + 1e-9) e.poly.push_back(pts[size_t(std::fmod(i, n))]);
+      e.poly.push_back(out.vertices[size_t(b.vertex)].p);
+      out.edges.push_back(std::move(e));
+    }
+  }
+
+  // Connected?
+  std::vector<int> parent(out.vertices.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
+    return x;
+  };
+  for (const CapEdge &e : out.edges) parent[size_t(find(e.v[0]))] = find(e.v[1]);
+  for (size_t v = 0; v < out.vertices.size(); ++v)
+    if (find(int(v)) != find(0)) return "the block structure of cap " + std::to_string(cap) + " is not connected";
+
+  // Half-edges around each vertex, counter-clockwise by their direction a little way out.
+  const int nh = int(2 * out.edges.size());
+  std::vector<double> angle(static_cast<size_t>(nh));
+  std::vector<std::vector<int>> around(out.vertices.size());
+  for (int h = 0; h < nh; ++h) {
+    const std::vector<Vec2> p = half_poly(out, h);
+    const double reach = std::min(0.5 * hex_size, 0.4 * poly_length(p));
+    Vec2 dir = p.back() - p.front();
+    double s = 0;
+    for (size_t i = 1; i < p.size(); ++i) {
+      s += (p[i] - p[i - 1]).norm();
+      if (s >= reach) {
+        dir = p[i] - p.front();
+        break;
+      }
+    }
+    angle[size_t(h)] = std::atan2(dir.y(), dir.x());
+    around[size_t(half_tail(out, h))].push_back(h);
+  }
+  for (size_t v = 0; v < around.size(); ++v) {
+    auto &a = around[v];
+    std::sort(a.begin(), a.end(), [&](int x, int y) { return angle[size_t(x)] < angle[size_t(y)]; });
+    out.vertices[v].degree = int(a.size());
+  }
+  // next(h): at the head, the outgoing half-edge just clockwise of the twin.
+  auto next = [&](int h) {
+    const auto &a = around[size_t(half_head(out, h))];
+    const size_t i = size_t(std::find(a.begin(), a.end(), h ^ 1) - a.begin());
+    return a[(i + a.size() - 1) % a.size()];
+  };
+  std::vector<char> seen(size_t(nh), 0);
+  for (int h0 = 0; h0 < nh; ++h0) {
+    if (seen[size_t(h0)]) continue;
+    CapFace f;
+    bool inside = true;
+    int h = h0;
+    do {
+      seen[size_t(h)] = 1;
+      f.half_edges.push_back(h);
+      inside = inside && !(out.edges[size_t(h / 2)].outline && h % 2 == 1);
+      h = next(h);
+    } while (h != h0 && int(f.half_edges.size()) <= nh);
+    if (h != h0) return "the block structure of cap " + std::to_string(cap) + " is not a planar graph";
+    if (!inside) continue;
+    // Corners: forced where 3 or more sides meet or at a singular point, else where the face
+    // turns by more than 45 degrees (interior angle below 135).
+    const size_t k = f.half_edges.size();
+    std::vector<size_t> corners;
+    for (size_t i = 0; i < k; ++i) {
+      const int hout = f.half_edges[i], hin = f.half_edges[(i + k - 1) % k];
+      const CapVertex &v = out.vertices[size_t(half_tail(out, hout))];
+      double interior = std::fmod(angle[size_t(hin ^ 1)] - angle[size_t(hout)] + 4 * kPi, 2 * kPi);
+      if (interior < 1e-9) interior = 2 * kPi;
+      if (v.degree >= 3 || v.singular || interior < 135.0 * kPi / 180.0) corners.push_back(i);
+    }
+    if (corners.size() != 4 && std::getenv("HB_DEBUG")) {
+      for (size_t i = 0; i < k; ++i) {
+        const int hout = f.half_edges[i], hin = f.half_edges[(i + k - 1) % k];
+        const CapVertex &v = out.vertices[size_t(half_tail(out, hout))];
+        std::fprintf(stderr, "  v%d (%.3f %.3f) deg %d sing %d outline %d sharp %d interior %.1f deg\n", half_tail(out, hout), v.p.x(),
+                     v.p.y(), v.degree, int(v.singular), int(v.on_outline), int(v.sharp),
+                     std::fmod(angle[size_t(hin ^ 1)] - angle[size_t(hout)] + 4 * kPi, 2 * kPi) * 180 / kPi);
+      }
+    }
+    if (corners.size() != 4) {
+      const Vec2 c = out.vertices[size_t(half_tail(out, f.half_edges[0]))].p;
+      return "2D block " + std::to_string(out.faces.size()) + " of cap " + std::to_string(cap) + " (near (" +
+             std::to_string(c.x()) + ", " + std::to_string(c.y()) + ")) has " + std::to_string(corners.size()) +
+             " corners, not 4";
+    }
+    for (int c = 0; c < 4; ++c) f.corner[size_t(c)] = int(corners[size_t(c)]);
+    out.faces.push_back(std::move(f));
+  }
+  if (out.faces.empty()) return "cap " + std::to_string(cap) + " has no 2D block";
+  // A singular point missing a separatrix (lost in tracing) would merge two blocks.
+  for (const CapVertex &v : out.vertices)
+    if (v.singular && v.degree != v.valence)
+      return "on cap " + std::to_string(cap) + " the singular point at (" + std::to_string(v.p.x()) + ", " +
+             std::to_string(v.p.y()) + ") of valence " + std::to_string(v.valence) + " has " + std::to_string(v.degree) +
+             " separatrices";
+  return "";
+}
+
+}  // namespace hb

@@ -1,0 +1,43 @@
+// Sweep slice, step 0: is the domain a right prism (an extrusion along a unit axis d)? Two
+// planar caps with outward normals -d (bottom) and +d (top), every other surface parallel to
+// d, and every boundary node projecting onto the bottom cap's outline or into the caps: then
+// a quad mesh of the bottom cap, swept along d, is a hex mesh of the domain.
+#pragma once
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "mesh/tet_mesh.h"
+
+namespace hb {
+
+using Vec2 = Eigen::Vector2d;
+
+struct Extrusion {
+  Vec3 d, e1, e2;    // right-handed frame: e1 x e2 = d, d points from the bottom cap to the top
+  Vec3 origin;       // a point of the bottom cap plane
+  double height = 0; // distance between the cap planes
+  std::vector<Index> lateral_tris;  // boundary triangles (indices into boundary_tris) off the caps
+  // Outline loops of each cap (mesh node ids, closed: the last connects to the first), oriented
+  // so that the cap lies on their left in the (e1, e2) plane.
+  std::vector<std::vector<Index>> outline[2];  // [0] bottom, [1] top
+
+  Vec2 to2d(const Vec3 &p) const {
+    const Vec3 q = p - origin;
+    return {q.dot(e1), q.dot(e2)};
+  }
+  double level(const Vec3 &p) const { return (p - origin).dot(d); }
+  Vec3 to3d(const Vec2 &q, double w) const { return origin + q.x() * e1 + q.y() * e2 + w * d; }
+};
+
+// Empty string when the mesh is a right prism (ex filled), else why not.
+std::string detect_extrusion(const TetMesh &mesh, Extrusion &ex);
+
+// The same for one given axis d (the bottom cap has outward normal -d); used to sweep from the
+// other cap by asking for -d.
+std::string extrusion_along(const TetMesh &mesh, const Vec3 &d, Extrusion &ex);
+
+// Distance from q to the closed polyline loops of 2D points (the projected outline).
+double distance_to_loops(const std::vector<std::vector<Vec2>> &loops, const Vec2 &q);
+
+}  // namespace hb

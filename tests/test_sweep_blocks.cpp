@@ -1,0 +1,245 @@
+// Stage 4 (hb_mesh_blocks), sweep slice: extruded domains whose field has singular lines. The
+// real pipeline (build_tet_mesh -> init_field -> smooth_field -> extract_graph -> mesh_blocks)
+// on prisms, checked from the outside: block counts, an independent scaled Jacobian,
+// conformity, volume, boundary nodes on the tet boundary; non-extrusions say NotImplemented.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "blocks/block_mesh.h"
+#include "core/error.h"
+#include "field/frame_field.h"
+#include "graph/singularity_graph.h"
+#include "mesh/tet_mesh.h"
+#include "smooth/smooth_field.h"
+#include "test_shapes.h"
+
+#include "cmocka_cpp.h"  // last: it drops cmocka's fail() macro
+
+using namespace hb;
+
+struct Run {
+  TetMesh mesh;
+  SingularityGraph graph;
+  BlockMeshResult blocks;
+  Status status = Status::Ok;
+  std::string message;
+};
+
+static Run run_pipeline(const MeshInput &in, const Params &params = Params()) {
+  Run r;
+  r.mesh = build_tet_mesh(in, params, Progress());
+  const FrameField init = init_field(r.mesh, params, Progress());
+  const SmoothResult sm = smooth_field(r.mesh, init, params, Progress());
+  r.graph = extract_graph(r.mesh, sm.frames, params, Progress());
+  try {
+    r.blocks = mesh_blocks(r.mesh, sm.frames, r.graph, params, Progress());
+  } catch (const Error &e) {
+    r.status = e.status();
+    r.message = e.what();
+  }
+  return r;
+}
+
+// Verdict's hex scaled Jacobian from the corner's local coordinates (a, b, c) in {0,1}^3: the
+// three edges towards the neighbours flipping a, b, c, turned to point along +u, +v, +w,
+// normalised; det; min over the 8 corners.
+static int gmsh_corner(int a, int b, int c) {
+  static const int bottom[2][2] = {{0, 3}, {1, 2}};
+  return bottom[a][b] + 4 * c;
+}
+
+static double scaled_jacobian(const std::vector<Vec3> &x, const std::array<Index, 8> &h) {
+  double worst = 1e300;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+      for (int c = 0; c < 2; ++c) {
+        const Vec3 &o = x[h[gmsh_corner(a, b, c)]];
+        const Vec3 eu = (x[h[gmsh_corner(1 - a, b, c)]] - o) * (a ? -1.0 : 1.0);
+        const Vec3 ev = (x[h[gmsh_corner(a, 1 - b, c)]] - o) * (b ? -1.0 : 1.0);
+        const Vec3 ew = (x[h[gmsh_corner(a, b, 1 - c)]] - o) * (c ? -1.0 : 1.0);
+        worst = std::min(worst, eu.normalized().dot(ev.normalized().cross(ew.normalized())));
+      }
+  return worst;
+}
+
+static const int kFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+
+static std::array<Index, 4> face_key(const std::array<Index, 8> &h, int f) {
+  std::array<Index, 4> k{{h[kFaces[f][0]], h[kFaces[f][1]], h[kFaces[f][2]], h[kFaces[f][3]]}};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+// 24 tets (centroid, face centre, edge): exact for planar faces, consistent across shared faces.
+static double hex_volume(const std::vector<Vec3> &x, const std::array<Index, 8> &h) {
+  Vec3 c = Vec3::Zero();
+  for (Index v : h) c += x[v];
+  c /= 8.0;
+  double vol = 0;
+  for (const auto &f : kFaces) {
+    const Vec3 fc = (x[h[f[0]]] + x[h[f[1]]] + x[h[f[2]]] + x[h[f[3]]]) / 4.0;
+    for (int e = 0; e < 4; ++e) {
+      const Vec3 &p = x[h[f[e]]], &q = x[h[f[(e + 1) % 4]]];
+      vol += (p - c).dot((q - c).cross(fc - c)) / 6.0;
+    }
+  }
+  return vol;
+}
+
+static double point_triangle_distance(const Vec3 &p, const Vec3 &a, const Vec3 &b, const Vec3 &c) {
+  // Barycentric projection, clamped to the edges when outside (independent of the engine's).
+  const Vec3 n = (b - a).cross(c - a);
+  const Vec3 q = p - n.dot(p - a) / n.squaredNorm() * n;
+  const double wa = (c - b).cross(q - b).dot(n), wb = (a - c).cross(q - c).dot(n), wc = (b - a).cross(q - a).dot(n);
+  if (wa >= 0 && wb >= 0 && wc >= 0) return (p - q).norm();
+  auto seg = [&](const Vec3 &u, const Vec3 &v) {
+    const double t = std::clamp((p - u).dot(v - u) / (v - u).squaredNorm(), 0.0, 1.0);
+    return (u + t * (v - u) - p).norm();
+  };
+  return std::min(seg(a, b), std::min(seg(b, c), seg(c, a)));
+}
+
+struct Checks {
+  double min_sj = 1e300, mean_sj = 0, volume_error = 0, max_boundary_distance = 0;
+};
+
+static Checks check_hex_mesh(const Run &r) {
+  const BlockMeshResult &b = r.blocks;
+  const std::vector<Vec3> &x = b.nodes;
+  assert_int_equal(b.hexes.size(), b.hex_block.size());
+  assert_int_equal(x.size(), b.node_class.size());
+  assert_true(!b.hexes.empty());
+  Checks c;
+  for (const auto &h : b.hexes) {
+    const double q = scaled_jacobian(x, h);
+    c.min_sj = std::min(c.min_sj, q);
+    c.mean_sj += q;
+  }
+  c.mean_sj /= double(b.hexes.size());
+  // Conformity: every quad in 1 or 2 hexes; the boundary quads close up (each of their edges
+  // in exactly 2 boundary quads); the node classes agree with that boundary.
+  std::map<std::array<Index, 4>, std::vector<size_t>> faces;
+  for (size_t h = 0; h < b.hexes.size(); ++h)
+    for (int f = 0; f < 6; ++f) faces[face_key(b.hexes[h], f)].push_back(h);
+  std::map<std::pair<Index, Index>, int> boundary_edges;
+  std::vector<char> on_boundary(x.size(), 0);
+  for (const auto &kv : faces) {
+    assert_true(kv.second.size() == 1 || kv.second.size() == 2);
+    if (kv.second.size() == 2) continue;
+    const auto &h = b.hexes[kv.second[0]];
+    for (int f = 0; f < 6; ++f) {
+      if (face_key(h, f) != kv.first) continue;
+      for (int e = 0; e < 4; ++e) {
+        const Index p = h[kFaces[f][e]], q = h[kFaces[f][(e + 1) % 4]];
+        on_boundary[p] = 1;
+        ++boundary_edges[{std::min(p, q), std::max(p, q)}];
+      }
+    }
+  }
+  for (const auto &kv : boundary_edges) assert_int_equal(kv.second, 2);
+  for (size_t v = 0; v < x.size(); ++v)
+    assert_int_equal(on_boundary[v] != 0, int(b.node_class[v]) >= int(HexNodeClass::Surface));
+
+  double hex_vol = 0, tet_vol = 0;
+  for (const auto &h : b.hexes) hex_vol += hex_volume(x, h);
+  for (const auto &t : r.mesh.tets) {
+    const auto &p = r.mesh.points;
+    tet_vol += (p[t[1]] - p[t[0]]).dot((p[t[2]] - p[t[0]]).cross(p[t[3]] - p[t[0]])) / 6.0;
+  }
+  c.volume_error = std::abs(hex_vol - tet_vol) / tet_vol;
+  for (size_t v = 0; v < x.size(); ++v) {
+    if (!on_boundary[v]) continue;
+    double d = 1e300;
+    for (const auto &t : r.mesh.boundary_tris)
+      d = std::min(d, point_triangle_distance(x[v], r.mesh.points[t[0]], r.mesh.points[t[1]], r.mesh.points[t[2]]));
+    c.max_boundary_distance = std::max(c.max_boundary_distance, d / r.mesh.bbox_diagonal);
+  }
+  return c;
+}
+
+static void check_prism(const char *shape, double h, int expected_blocks) {
+  const Run r = run_pipeline(hbtest::mesh_shape(shape, h));
+  if (r.status != Status::Ok) std::printf("  %s: status %d: %s\n", shape, int(r.status), r.message.c_str());
+  assert_int_equal(int(r.status), int(Status::Ok));
+  const Checks c = check_hex_mesh(r);
+  std::printf("  %-10s h %.3f  singular faces %lld  blocks %d (faces %d inner, %d boundary)  hexes %zu  SJ min %.4f "
+              "mean %.4f (engine %.4f/%.4f)  volume error %.2e  boundary distance %.1e\n",
+              shape, h, (long long)r.graph.num_singular_faces, r.blocks.num_blocks, r.blocks.num_inner_block_faces,
+              r.blocks.num_boundary_block_faces, r.blocks.hexes.size(), c.min_sj, c.mean_sj,
+              r.blocks.min_scaled_jacobian, r.blocks.mean_scaled_jacobian, c.volume_error, c.max_boundary_distance);
+  assert_int_equal(r.blocks.num_blocks, expected_blocks);
+  assert_int_equal(r.blocks.num_boundary_block_faces, 6 * expected_blocks - 2 * r.blocks.num_inner_block_faces);
+  // Reached: min >= 0.56, mean >= 0.94 on these shapes (the O-grid's thin outer blocks and the
+  // 135-degree corners at its singular points bound the cylinder's minimum).
+  assert_true(c.min_sj > 0.5);
+  assert_true(c.mean_sj > 0.9);
+  assert_true(std::abs(c.min_sj - r.blocks.min_scaled_jacobian) < 1e-9);
+  assert_true(c.volume_error < 0.01);
+  assert_true(c.max_boundary_distance < 1e-3);
+  std::vector<int> per_block(size_t(r.blocks.num_blocks), 0);
+  for (int32_t blk : r.blocks.hex_block) {
+    assert_true(blk >= 0 && blk < r.blocks.num_blocks);
+    ++per_block[size_t(blk)];
+  }
+  for (int n : per_block) assert_true(n > 0);
+}
+
+static void cylinder_is_five_block_o_grid(void **) {
+  check_prism("cylinder", 0.12, 5);
+  check_prism("cylinder", 0.08, 5);
+}
+static void tri_prism_is_three_blocks(void **) {
+  check_prism("tri_prism", 0.12, 3);
+  check_prism("tri_prism", 0.08, 3);
+}
+static void pent_prism_is_five_blocks(void **) {
+  check_prism("pent_prism", 0.12, 5);
+  check_prism("pent_prism", 0.08, 5);
+}
+
+// Not an extrusion: still NotImplemented, saying why.
+static void sphere_is_not_implemented(void **) {
+  const Run r = run_pipeline(hbtest::mesh_shape("sphere", 0.12));
+  std::printf("  sphere: singular faces %lld: status %d: %s\n", (long long)r.graph.num_singular_faces, int(r.status),
+              r.message.c_str());
+  assert_int_equal(int(r.status), int(Status::NotImplemented));
+  assert_true(r.message.find("not an extrusion") != std::string::npos);
+}
+
+// A box with a cylindrical through-hole: a multiply connected cross-section. Its field has 4
+// valence-5 singular lines around the hole; their separatrices cut the cap into 12 blocks.
+static void box_hole_is_twelve_blocks(void **) {
+  check_prism("box_hole", 0.12, 12);
+  check_prism("box_hole", 0.08, 12);
+}
+
+// The pipe's field has no singular line: it goes to the polycube slice, which does not handle
+// holes yet. Reported; whatever comes back must be NotImplemented or a checked mesh.
+static void pipe_report(void **) {
+  const Run r = run_pipeline(hbtest::mesh_shape("pipe", 0.12));
+  std::printf("  pipe: singular faces %lld: status %d %s\n", (long long)r.graph.num_singular_faces, int(r.status),
+              r.message.c_str());
+  if (r.status == Status::Ok) {
+    const Checks c = check_hex_mesh(r);
+    assert_true(c.min_sj > 0);
+  } else {
+    assert_int_equal(int(r.status), int(Status::NotImplemented));
+  }
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(cylinder_is_five_block_o_grid),
+      cmocka_unit_test(tri_prism_is_three_blocks),
+      cmocka_unit_test(pent_prism_is_five_blocks),
+      cmocka_unit_test(sphere_is_not_implemented),
+      cmocka_unit_test(box_hole_is_twelve_blocks),
+      cmocka_unit_test(pipe_report),
+  };
+  return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
