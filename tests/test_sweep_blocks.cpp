@@ -16,11 +16,13 @@
 #include "graph/singularity_graph.h"
 #include "mesh/tet_mesh.h"
 #include "smooth/smooth_field.h"
+#include "hex_checks.h"
 #include "test_shapes.h"
 
 #include "cmocka_cpp.h"  // last: it drops cmocka's fail() macro
 
 using namespace hb;
+using namespace hbtest;
 
 struct Run {
   TetMesh mesh;
@@ -45,65 +47,7 @@ static Run run_pipeline(const MeshInput &in, const Params &params = Params()) {
   return r;
 }
 
-// Verdict's hex scaled Jacobian from the corner's local coordinates (a, b, c) in {0,1}^3: the
-// three edges towards the neighbours flipping a, b, c, turned to point along +u, +v, +w,
-// normalised; det; min over the 8 corners.
-static int gmsh_corner(int a, int b, int c) {
-  static const int bottom[2][2] = {{0, 3}, {1, 2}};
-  return bottom[a][b] + 4 * c;
-}
-
-static double scaled_jacobian(const std::vector<Vec3> &x, const std::array<Index, 8> &h) {
-  double worst = 1e300;
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b)
-      for (int c = 0; c < 2; ++c) {
-        const Vec3 &o = x[h[gmsh_corner(a, b, c)]];
-        const Vec3 eu = (x[h[gmsh_corner(1 - a, b, c)]] - o) * (a ? -1.0 : 1.0);
-        const Vec3 ev = (x[h[gmsh_corner(a, 1 - b, c)]] - o) * (b ? -1.0 : 1.0);
-        const Vec3 ew = (x[h[gmsh_corner(a, b, 1 - c)]] - o) * (c ? -1.0 : 1.0);
-        worst = std::min(worst, eu.normalized().dot(ev.normalized().cross(ew.normalized())));
-      }
-  return worst;
-}
-
-static const int kFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-
-static std::array<Index, 4> face_key(const std::array<Index, 8> &h, int f) {
-  std::array<Index, 4> k{{h[kFaces[f][0]], h[kFaces[f][1]], h[kFaces[f][2]], h[kFaces[f][3]]}};
-  std::sort(k.begin(), k.end());
-  return k;
-}
-
-// 24 tets (centroid, face centre, edge): exact for planar faces, consistent across shared faces.
-static double hex_volume(const std::vector<Vec3> &x, const std::array<Index, 8> &h) {
-  Vec3 c = Vec3::Zero();
-  for (Index v : h) c += x[v];
-  c /= 8.0;
-  double vol = 0;
-  for (const auto &f : kFaces) {
-    const Vec3 fc = (x[h[f[0]]] + x[h[f[1]]] + x[h[f[2]]] + x[h[f[3]]]) / 4.0;
-    for (int e = 0; e < 4; ++e) {
-      const Vec3 &p = x[h[f[e]]], &q = x[h[f[(e + 1) % 4]]];
-      vol += (p - c).dot((q - c).cross(fc - c)) / 6.0;
-    }
-  }
-  return vol;
-}
-
-static double point_triangle_distance(const Vec3 &p, const Vec3 &a, const Vec3 &b, const Vec3 &c) {
-  // Barycentric projection, clamped to the edges when outside (independent of the engine's).
-  const Vec3 n = (b - a).cross(c - a);
-  const Vec3 q = p - n.dot(p - a) / n.squaredNorm() * n;
-  const double wa = (c - b).cross(q - b).dot(n), wb = (a - c).cross(q - c).dot(n), wc = (b - a).cross(q - a).dot(n);
-  if (wa >= 0 && wb >= 0 && wc >= 0) return (p - q).norm();
-  auto seg = [&](const Vec3 &u, const Vec3 &v) {
-    const double t = std::clamp((p - u).dot(v - u) / (v - u).squaredNorm(), 0.0, 1.0);
-    return (u + t * (v - u) - p).norm();
-  };
-  return std::min(seg(a, b), std::min(seg(b, c), seg(c, a)));
-}
-
+// The independent geometric checks (scaled Jacobian, faces, volume) are in support/hex_checks.h.
 struct Checks {
   double min_sj = 1e300, mean_sj = 0, volume_error = 0, max_boundary_distance = 0;
 };
@@ -135,7 +79,7 @@ static Checks check_hex_mesh(const Run &r) {
     for (int f = 0; f < 6; ++f) {
       if (face_key(h, f) != kv.first) continue;
       for (int e = 0; e < 4; ++e) {
-        const Index p = h[kFaces[f][e]], q = h[kFaces[f][(e + 1) % 4]];
+        const Index p = h[kHexFaces[f][e]], q = h[kHexFaces[f][(e + 1) % 4]];
         on_boundary[p] = 1;
         ++boundary_edges[{std::min(p, q), std::max(p, q)}];
       }

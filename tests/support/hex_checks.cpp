@@ -1,0 +1,76 @@
+#include "hex_checks.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hbtest {
+
+int gmsh_corner(int a, int b, int c) {
+  static const int bottom[2][2] = {{0, 3}, {1, 2}};  // [a][b]
+  return bottom[a][b] + 4 * c;
+}
+
+double scaled_jacobian(const std::vector<Vec3> &x, const std::array<Index, 8> &h) {
+  double worst = 1e300;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+      for (int c = 0; c < 2; ++c) {
+        const Vec3 &o = x[h[gmsh_corner(a, b, c)]];
+        const Vec3 eu = (x[h[gmsh_corner(1 - a, b, c)]] - o) * (a ? -1.0 : 1.0);
+        const Vec3 ev = (x[h[gmsh_corner(a, 1 - b, c)]] - o) * (b ? -1.0 : 1.0);
+        const Vec3 ew = (x[h[gmsh_corner(a, b, 1 - c)]] - o) * (c ? -1.0 : 1.0);
+        const double d = eu.normalized().dot(ev.normalized().cross(ew.normalized()));
+        worst = std::min(worst, d);
+      }
+  return worst;
+}
+
+const int kHexFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+
+std::array<Index, 4> face_key(const std::array<Index, 8> &h, int f) {
+  std::array<Index, 4> k{{h[kHexFaces[f][0]], h[kHexFaces[f][1]], h[kHexFaces[f][2]], h[kHexFaces[f][3]]}};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+// Hex volume: 24 tets (centroid, face centre, edge), exact for planar faces, and the same
+// face split seen from both sides of an inner face.
+double hex_volume(const std::vector<Vec3> &x, const std::array<Index, 8> &h) {
+  Vec3 c = Vec3::Zero();
+  for (Index v : h) c += x[v];
+  c /= 8.0;
+  double vol = 0;
+  for (const auto &f : kHexFaces) {
+    // kHexFaces go clockwise seen from outside: orient each tet positively.
+    const Vec3 fc = (x[h[f[0]]] + x[h[f[1]]] + x[h[f[2]]] + x[h[f[3]]]) / 4.0;
+    for (int e = 0; e < 4; ++e) {
+      const Vec3 &p = x[h[f[e]]], &q = x[h[f[(e + 1) % 4]]];
+      vol += (p - c).dot((q - c).cross(fc - c)) / 6.0;
+    }
+  }
+  return vol;
+}
+
+double point_triangle_distance(const Vec3 &p, const Vec3 &a, const Vec3 &b, const Vec3 &c) {
+  // Ericson, Real-Time Collision Detection, 5.1.5.
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return (p - a).norm();
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return (p - b).norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + ab * (d1 / (d1 - d3)))).norm();
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return (p - c).norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + ac * (d2 / (d2 - d6)))).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return (p - (b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))))).norm();
+  const double den = 1.0 / (va + vb + vc);
+  return (p - (a + ab * (vb * den) + ac * (vc * den))).norm();
+}
+
+}  // namespace hbtest

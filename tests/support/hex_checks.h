@@ -1,0 +1,28 @@
+// Independent checks of hex meshes for the tests: Verdict's hex scaled Jacobian, the six
+// faces of a hex, its volume, point-to-triangle distance. Written from the definitions, not
+// shared with the engine, so that the tests do not grade the mesher with its own code.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "mesh/tet_mesh.h"
+
+namespace hbtest {
+
+using hb::Index;
+using hb::Vec3;
+
+// Corner (a, b, c) in {0,1}^3 of a hex in Gmsh node order.
+int gmsh_corner(int a, int b, int c);
+// Verdict: min over the 8 corners of det of the three normalised edge vectors (1 for a cube,
+// <= 0 for an inverted corner).
+double scaled_jacobian(const std::vector<Vec3> &x, const std::array<Index, 8> &h);
+// The 6 faces of a Gmsh hex, clockwise seen from outside.
+extern const int kHexFaces[6][4];
+// The sorted nodes of face f of hex h (the key under which two hexes share it).
+std::array<Index, 4> face_key(const std::array<Index, 8> &h, int f);
+// 24 tets (centroid, face centre, edge): exact for planar faces, consistent across shared faces.
+double hex_volume(const std::vector<Vec3> &x, const std::array<Index, 8> &h);
+double point_triangle_distance(const Vec3 &p, const Vec3 &a, const Vec3 &b, const Vec3 &c);
+
+}  // namespace hbtest
