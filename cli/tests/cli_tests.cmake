@@ -36,6 +36,14 @@ hb_cli_test(cli_open_surface_off ARGS "${_cli_data}/open_box.off" RC 1
 hb_cli_test(cli_stl_cube_field ARGS "${_cli_data}/cube.stl@@--stage@@field@@--json@@--vtk@@--quiet@@-o@@cube" RC "0@@3"
   DEFS "-DRC_3_STDERR=stage (mesh|field) is not implemented yet; stopping after" "-DEXPECT_FILES=cube.json"
        "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py" "-DPY_ARGS=cube.json@@field")
+# TetGen's own formats, features from the dihedral angle, through to hexes.
+foreach(_fmt poly smesh)
+  hb_cli_test(cli_${_fmt}_cube_hexes ARGS "${_cli_data}/cube.${_fmt}@@--json@@--quiet@@--threads@@1@@-o@@cube_${_fmt}" RC 0
+    DEFS "-DEXPECT_FILES=cube_${_fmt}.json@@cube_${_fmt}.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py"
+         "-DPY_ARGS=cube_${_fmt}.json@@hexes")
+  # TetGen is loaded with RTLD_DEEPBIND, which AddressSanitizer refuses: not in the ASan run.
+  set_tests_properties(cli_${_fmt}_cube_hexes PROPERTIES LABELS no_asan)
+endforeach()
 hb_cli_test(cli_geo_box_json ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--json@@--quiet@@--stage@@field" RC "0@@3"
   DEFS "-DEXPECT_FILES=box.json" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py" "-DPY_ARGS=box.json")
 
