@@ -111,21 +111,9 @@ static Checks check_hex_mesh(const Run &r) {
   for (size_t v = 0; v < x.size(); ++v)
     assert_int_equal(on_boundary[v] != 0, int(b.node_class[v]) >= int(HexNodeClass::Surface));
 
-  double hex_vol = 0, tet_vol = 0;
-  for (const auto &h : b.hexes) hex_vol += hex_volume(x, h);
-  for (const auto &t : r.mesh.tets) {
-    const auto &p = r.mesh.points;
-    tet_vol += (p[t[1]] - p[t[0]]).dot((p[t[2]] - p[t[0]]).cross(p[t[3]] - p[t[0]])) / 6.0;
-  }
-  c.volume_error = std::abs(hex_vol - tet_vol) / tet_vol;
+  c.volume_error = relative_volume_error(x, b.hexes, r.mesh);
 
-  for (size_t v = 0; v < x.size(); ++v) {
-    if (!on_boundary[v]) continue;
-    double d = 1e300;
-    for (const auto &t : r.mesh.boundary_tris)
-      d = std::min(d, point_triangle_distance(x[v], r.mesh.points[t[0]], r.mesh.points[t[1]], r.mesh.points[t[2]]));
-    c.max_boundary_distance = std::max(c.max_boundary_distance, d / r.mesh.bbox_diagonal);
-  }
+  c.max_boundary_distance = max_boundary_distance(x, on_boundary, r.mesh);
   return c;
 }
 

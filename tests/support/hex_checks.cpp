@@ -73,4 +73,26 @@ double point_triangle_distance(const Vec3 &p, const Vec3 &a, const Vec3 &b, cons
   return (p - (a + ab * (vb * den) + ac * (vc * den))).norm();
 }
 
+double relative_volume_error(const std::vector<Vec3> &x, const std::vector<std::array<Index, 8>> &hexes,
+                             const hb::TetMesh &mesh) {
+  double hex_vol = 0, tet_vol = 0;
+  for (const auto &h : hexes) hex_vol += hex_volume(x, h);
+  const auto &p = mesh.points;
+  for (const auto &t : mesh.tets) tet_vol += (p[t[1]] - p[t[0]]).dot((p[t[2]] - p[t[0]]).cross(p[t[3]] - p[t[0]])) / 6.0;
+  return std::abs(hex_vol - tet_vol) / tet_vol;
+}
+
+double max_boundary_distance(const std::vector<Vec3> &x, const std::vector<char> &on_boundary,
+                             const hb::TetMesh &mesh) {
+  double worst = 0;
+  for (size_t v = 0; v < x.size(); ++v) {
+    if (!on_boundary[v]) continue;
+    double d = 1e300;
+    for (const auto &t : mesh.boundary_tris)
+      d = std::min(d, point_triangle_distance(x[v], mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]));
+    worst = std::max(worst, d / mesh.bbox_diagonal);
+  }
+  return worst;
+}
+
 }  // namespace hbtest

@@ -24,5 +24,11 @@ std::array<Index, 4> face_key(const std::array<Index, 8> &h, int f);
 // 24 tets (centroid, face centre, edge): exact for planar faces, consistent across shared faces.
 double hex_volume(const std::vector<Vec3> &x, const std::array<Index, 8> &h);
 double point_triangle_distance(const Vec3 &p, const Vec3 &a, const Vec3 &b, const Vec3 &c);
+// |hex volume - tet volume| / tet volume.
+double relative_volume_error(const std::vector<Vec3> &x, const std::vector<std::array<Index, 8>> &hexes,
+                             const hb::TetMesh &mesh);
+// Largest distance of the flagged hex nodes to the tet mesh's boundary, over its bbox diagonal.
+double max_boundary_distance(const std::vector<Vec3> &x, const std::vector<char> &on_boundary,
+                             const hb::TetMesh &mesh);
 
 }  // namespace hbtest
