@@ -1,4 +1,5 @@
-// Stage 4 (hb_mesh_blocks), sweep slice: extruded domains whose field has singular lines. The
+// Stage 4 (hb_mesh_blocks), sweep slice: swept domains (straight or curved, with or without
+// singular lines). The
 // real pipeline (build_tet_mesh -> init_field -> smooth_field -> extract_graph -> mesh_blocks)
 // on prisms, checked from the outside: block counts, an independent scaled Jacobian,
 // conformity, volume, boundary nodes on the tet boundary; non-extrusions say NotImplemented.
@@ -87,6 +88,7 @@ static Checks check_hex_mesh(const Run &r) {
   }
   for (const auto &kv : boundary_edges) assert_int_equal(kv.second, 2);
   for (size_t v = 0; v < x.size(); ++v)
+  for (size_t v = 0; v < x.size(); ++v)
     assert_int_equal(on_boundary[v] != 0, int(b.node_class[v]) >= int(HexNodeClass::Surface));
 
   c.volume_error = relative_volume_error(x, b.hexes, r.mesh);
@@ -99,9 +101,10 @@ static void check_prism(const char *shape, double h, int expected_blocks) {
   if (r.status != Status::Ok) std::printf("  %s: status %d: %s\n", shape, int(r.status), r.message.c_str());
   assert_int_equal(int(r.status), int(Status::Ok));
   const Checks c = check_hex_mesh(r);
-  std::printf("  %-10s h %.3f  singular faces %lld  blocks %d (faces %d inner, %d boundary)  hexes %zu  SJ min %.4f "
-              "mean %.4f (engine %.4f/%.4f)  volume error %.2e  boundary distance %.1e\n",
-              shape, h, (long long)r.graph.num_singular_faces, r.blocks.num_blocks, r.blocks.num_inner_block_faces,
+  std::printf("  %-10s h %.3f  singular faces %lld (lines ignored %d)  blocks %d (faces %d inner, %d boundary)  "
+              "hexes %zu  SJ min %.4f mean %.4f (engine %.4f/%.4f)  volume error %.2e  boundary distance %.1e\n",
+              shape, h, (long long)r.graph.num_singular_faces, r.blocks.num_ignored_lines, r.blocks.num_blocks,
+              r.blocks.num_inner_block_faces,
               r.blocks.num_boundary_block_faces, r.blocks.hexes.size(), c.min_sj, c.mean_sj,
               r.blocks.min_scaled_jacobian, r.blocks.mean_scaled_jacobian, c.volume_error, c.max_boundary_distance);
   assert_int_equal(r.blocks.num_blocks, expected_blocks);
@@ -150,19 +153,26 @@ static void box_hole_is_twelve_blocks(void **) {
   check_prism("box_hole", 0.08, 12);
 }
 
-// The pipe's field has no singular line: it goes to the polycube slice, which does not handle
-// holes yet. Reported; whatever comes back must be NotImplemented or a checked mesh.
-static void pipe_report(void **) {
-  const Run r = run_pipeline(hbtest::mesh_shape("pipe", 0.12));
-  std::printf("  pipe: singular faces %lld: status %d %s\n", (long long)r.graph.num_singular_faces, int(r.status),
-              r.message.c_str());
-  if (r.status == Status::Ok) {
-    const Checks c = check_hex_mesh(r);
-    assert_true(c.min_sj > 0);
-  } else {
-    assert_int_equal(int(r.status), int(Status::NotImplemented));
-  }
+// The pipe's field has no singular line, and turns around the hole: no polycube. It is a
+// sweep of a ring with no separatrix, which four cuts along the hole's normals split into four
+// blocks (the O-grid of a ring).
+static void pipe_is_four_blocks(void **) {
+  check_prism("pipe", 0.12, 4);
+  check_prism("pipe", 0.06, 4);
 }
+
+// Curved sweeps (the harmonic sweep coordinate): a ring and a disc swept a quarter turn about
+// an axis. The ring's four cuts and the disc's O-grid follow the bend. The ring's wall is 0.15
+// thick: at h = 0.1 its hole is a 9-gon and the hexes' chords lose 1.7% of the volume, so the
+// sizes start at 0.07. From h = 0.08 on, the smoothed field of the ring holds valence-3/5 line
+// pairs across the wall, which the sweep leaves out (num_ignored_lines).
+static void quarter_bend_is_four_blocks(void **) {
+  check_prism("quarter_bend", 0.07, 4);
+  check_prism("quarter_bend", 0.05, 4);
+}
+// The solid bend keeps its four cap-to-cap lines only at some sizes (at 0.065 and below one of
+// them leaves through the side: then the sweep refuses, NotImplemented): one size here.
+static void bend_rod_is_five_block_o_grid(void **) { check_prism("bend_rod", 0.07, 5); }
 
 int main(void) {
   const struct CMUnitTest tests[] = {
@@ -171,7 +181,9 @@ int main(void) {
       cmocka_unit_test(pent_prism_is_five_blocks),
       cmocka_unit_test(sphere_is_not_implemented),
       cmocka_unit_test(box_hole_is_twelve_blocks),
-      cmocka_unit_test(pipe_report),
+      cmocka_unit_test(pipe_is_four_blocks),
+      cmocka_unit_test(quarter_bend_is_four_blocks),
+      cmocka_unit_test(bend_rod_is_five_block_o_grid),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

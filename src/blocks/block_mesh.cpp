@@ -32,7 +32,20 @@ BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const 
   const std::vector<Mat3> frames = consistent_frames(mesh, field);
   progress.report(0.1, "polycube parametrization");
   // Planes closer than a third of a hex would give slabs of one squashed hex layer: one plane.
-  const PolycubeMap map = compute_polycube_map(mesh, frames, out.hex_size / 3.0);
+  // A singularity-free field that is no polycube (its frames turn around a hole: a pipe, a
+  // bend) may still be a sweep of a ring; the polycube's reason is kept when that fails too.
+  PolycubeMap map;
+  try {
+    map = compute_polycube_map(mesh, frames, out.hex_size / 3.0);
+  } catch (const Error &e) {
+    if (e.status() != Status::NotImplemented) throw;
+    try {
+      return mesh_swept_blocks(mesh, graph, params, progress);
+    } catch (const Error &sweep) {
+      if (sweep.status() != Status::NotImplemented) throw;
+      fail(Status::NotImplemented, std::string(e.what()) + "; as a sweep: " + sweep.what());
+    }
+  }
 
   progress.report(0.5, "block structure");
   const ParamLocator locator(mesh, map.uvw);

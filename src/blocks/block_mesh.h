@@ -32,6 +32,9 @@ struct BlockMeshResult {
   double hex_size = 0.0;                     // target edge length used
   double min_scaled_jacobian = 0.0, mean_scaled_jacobian = 0.0;
   double min_scaled_jacobian_unsmoothed = 0.0;  // before the smoothing pass (diagnostics)
+  // Inner singular lines the block structure does not follow: valence-3/valence-5 pairs
+  // between two side points of a sweep (see sweep_blocks.cpp); 0 elsewhere.
+  int num_ignored_lines = 0;
 };
 
 // Throws Error: NotImplemented (singular field, disconnected or non simply connected mesh,

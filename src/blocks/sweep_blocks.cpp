@@ -7,10 +7,11 @@
 #include "blocks/hex_quality.h"
 #include "blocks/sweep_cap_graph.h"
 #include "blocks/sweep_extrusion.h"
+#include "blocks/sweep_harmonic.h"
 #include "blocks/sweep_quads.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
-#include "mesh/spatial_grid.h"
+#include "blocks/sweep_projector.h"
 
 namespace hb {
 
@@ -21,172 +22,96 @@ namespace {
                                    std::to_string(graph.num_singular_faces) + " singular faces): " + why);
 }
 
-// Every inner singular line runs from one cap to the other, nearly along the axis.
-std::string check_inner_lines(const SingularityGraph &graph, const Extrusion &ex, double tol, int &count) {
-  count = 0;
+// The inner singular lines of a sweep: each runs from one cap to the other (on_cap(c, p): p is
+// on cap c), and, for a straight extrusion, nearly along the axis. A smoothed field may also
+// hold pairs of short lines between two points of the side surface, a valence-3 and a
+// valence-5 one (a dipole: the smoothing stopped short of the swept field's minimum, seen on
+// bends whose wall is two or three tets thick). Those touch no cap, and together they have no
+// index: the sweep does not follow them, they are counted in `ignored`. Anything else, or an
+// unbalanced set of such lines, is not a sweep.
+template <class OnCap>
+std::string check_inner_lines(const SingularityGraph &graph, const OnCap &on_cap, const Extrusion *straight,
+                              int &count, int &ignored, std::vector<char> &ignored_points) {
+  count = ignored = 0;
+  ignored_points.assign(graph.points.size(), 0);
+  int balance = 0;  // valence-3 minus valence-5 lines among the ignored ones
   for (size_t i = 0; i < graph.lines.size(); ++i) {
     const GraphLine &l = graph.lines[i];
     if (l.kind != LineKind::Inner) continue;
-    ++count;
     if (l.closed || l.polyline.size() < 2) return "inner singular line " + std::to_string(i) + " is closed";
     const Vec3 &a = l.polyline.front(), &b = l.polyline.back();
-    const double la = ex.level(a), lb = ex.level(b);
-    const bool cap_to_cap = (std::abs(la) < tol && std::abs(lb - ex.height) < tol) ||
-                            (std::abs(lb) < tol && std::abs(la - ex.height) < tol);
-    if (!cap_to_cap) return "inner singular line " + std::to_string(i) + " does not run from cap to cap";
+    const bool cap_to_cap = (on_cap(0, a) && on_cap(1, b)) || (on_cap(1, a) && on_cap(0, b));
+    if (!cap_to_cap) {
+      bool side_to_side = true;
+      for (int e = 0; e < 2; ++e) {
+        const Vec3 &p = e ? b : a;
+        side_to_side = side_to_side && l.end[e] >= 0 && graph.points[size_t(l.end[e])].kind == PointKind::Boundary &&
+                       !on_cap(0, p) && !on_cap(1, p);
+      }
+      if (!side_to_side) return "inner singular line " + std::to_string(i) + " does not run from cap to cap";
+      ++ignored;
+      balance += l.valence == 3 ? 1 : -1;
+      ignored_points[size_t(l.end[0])] = ignored_points[size_t(l.end[1])] = 1;
+      continue;
+    }
+    ++count;
+    if (!straight) continue;
     // Nearly along the axis: within 20 degrees of it everywhere along the chord.
+    const Extrusion &ex = *straight;
+    const bool a_low = on_cap(0, a);
     const Vec2 a2 = ex.to2d(a), b2 = ex.to2d(b);
     for (const Vec3 &p : l.polyline) {
       const double t = std::clamp(ex.level(p) / ex.height, 0.0, 1.0);
-      const Vec2 on_axis = (std::abs(la) < tol) ? (1 - t) * a2 + t * b2 : t * a2 + (1 - t) * b2;
+      const Vec2 on_axis = a_low ? (1 - t) * a2 + t * b2 : t * a2 + (1 - t) * b2;
       if ((ex.to2d(p) - on_axis).norm() > std::tan(20.0 * 3.14159265358979 / 180.0) * ex.height)
         return "inner singular line " + std::to_string(i) + " is not parallel to the axis";
     }
   }
-  return count == 0 ? "no inner singular line" : "";
+  if (balance != 0)
+    return std::to_string(ignored) + " inner singular lines touch no cap and are no valence-3/valence-5 pairs";
+  return "";  // no line at all: a singularity-free section (a ring), cut into blocks on the cap
 }
 
-double point_triangle_closest(const Vec3 &p, const Vec3 &a, const Vec3 &b, const Vec3 &c, Vec3 &q) {
-  // Ericson, Real-Time Collision Detection, 5.1.5.
-  const Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return (p - (q = a)).norm();
-  const Vec3 bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return (p - (q = b)).norm();
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (q = a + ab * (d1 / (d1 - d3)))).norm();
-  const Vec3 cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return (p - (q = c)).norm();
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (q = a + ac * (d2 / (d2 - d6)))).norm();
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
-    return (p - (q = b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))))).norm();
-  const double den = 1.0 / (va + vb + vc);
-  return (p - (q = a + ab * (vb * den) + ac * (vc * den))).norm();
-}
-
-// Projects side-surface nodes onto the tet mesh's side triangles: the swept outline is a
-// polygon through a curved section, the side triangles are another; the nearest triangle is
-// among those around the nearest side node and their neighbours.
-class SideProjector {
- public:
-  SideProjector(const TetMesh &mesh, const Extrusion &ex) : mesh_(mesh) {
-    std::vector<char> is_side(mesh.boundary_tris.size(), 0);
-    for (Index t : ex.lateral_tris) is_side[size_t(t)] = 1;
-    for (Index t : ex.lateral_tris)
-      for (Index v : mesh.boundary_tris[size_t(t)]) nodes_.push_back(v);
-    std::sort(nodes_.begin(), nodes_.end());
-    nodes_.erase(std::unique(nodes_.begin(), nodes_.end()), nodes_.end());
-    std::vector<Vec3> pts;
-    for (Index v : nodes_) pts.push_back(mesh.points[size_t(v)]);
-    grid_.build(pts, mesh.mean_edge_length);
-    is_side_ = std::move(is_side);
-  }
-  Vec3 project(const Vec3 &p) const {
-    const Index k = grid_.nearest(p);
-    if (k < 0) return p;
-    const Index v = nodes_[size_t(k)];
-    std::vector<Index> ring{v};
-    for (Index i = mesh_.node_btri_offsets[size_t(v)]; i < mesh_.node_btri_offsets[size_t(v) + 1]; ++i)
-      for (Index w : mesh_.boundary_tris[size_t(mesh_.node_btris[size_t(i)])]) ring.push_back(w);
-    double best = 1e300;
-    Vec3 out = p;
-    for (Index w : ring)
-      for (Index i = mesh_.node_btri_offsets[size_t(w)]; i < mesh_.node_btri_offsets[size_t(w) + 1]; ++i) {
-        const Index t = mesh_.node_btris[size_t(i)];
-        if (!is_side_[size_t(t)]) continue;
-        const auto &f = mesh_.boundary_tris[size_t(t)];
-        Vec3 q;
-        const double d = point_triangle_closest(p, mesh_.points[size_t(f[0])], mesh_.points[size_t(f[1])],
-                                                mesh_.points[size_t(f[2])], q);
-        if (d < best) {
-          best = d;
-          out = q;
-        }
-      }
-    return out;
-  }
-
- private:
-  const TetMesh &mesh_;
-  std::vector<Index> nodes_;
-  std::vector<char> is_side_;
-  SpatialGrid grid_;
-};
-
-}  // namespace
-
-BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
-                                  const Progress &progress) {
-  if (mesh.num_components != 1)
-    not_implemented(graph, "the mesh has " + std::to_string(mesh.num_components) + " connected components");
-  BlockMeshResult out;
-  out.hex_size = effective_hex_size(mesh, params);
-  if (!(out.hex_size > 0)) fail(Status::InvalidArgument, "mesh_blocks: the hex size must be positive");
-  progress.report(0.0, "extrusion");
-  Extrusion ex;
-  std::string why = detect_extrusion(mesh, ex);
-  if (!why.empty()) not_implemented(graph, why);
-  int num_inner = 0;
-  why = check_inner_lines(graph, ex, 1e-3 * mesh.bbox_diagonal, num_inner);
-  if (!why.empty()) not_implemented(graph, why);
-
-  progress.report(0.1, "cap block structure");
-  const double reconnect = params.reconnect_distance * out.hex_size;
-  // Either cap can be the base of the sweep: both when both give a block structure (then they
-  // must agree), else the one that does (a separatrix lost in tracing spoils only one cap).
+// The base cap's block structure: either cap can be the base; both when both give one (then
+// they must agree), else the one that does (a separatrix lost in tracing spoils only one cap).
+// caps[c] is cap c seen as the bottom of a sweep (its plane frame, outline[0] its loops).
+// Returns the base (0 or 1); throws NotImplemented when neither cap works.
+int choose_base_cap(const TetMesh &mesh, const SingularityGraph &graph, const Extrusion caps[2], double reconnect,
+                    double hex_size, int num_inner, const std::vector<char> &skip_points, CapGraph &base) {
   CapGraph cap[2];
-  std::string cap_why[2];
-  for (int c = 0; c < 2; ++c) cap_why[c] = build_cap_graph(mesh, graph, ex, c, reconnect, out.hex_size, cap[c]);
-  if (!cap_why[0].empty() && !cap_why[1].empty()) not_implemented(graph, cap_why[0] + "; " + cap_why[1]);
-  if (cap_why[0].empty() && cap_why[1].empty() &&
+  std::string why[2];
+  for (int c = 0; c < 2; ++c) why[c] = build_cap_graph(mesh, graph, caps[c], 0, reconnect, hex_size, skip_points, cap[c]);
+  if (!why[0].empty() && !why[1].empty()) not_implemented(graph, why[0] + "; " + why[1]);
+  if (why[0].empty() && why[1].empty() &&
       (cap[0].vertices.size() != cap[1].vertices.size() || cap[0].edges.size() != cap[1].edges.size() ||
        cap[0].faces.size() != cap[1].faces.size() || cap[0].num_singular != cap[1].num_singular))
     not_implemented(graph, "the block structures of the two caps differ (" + std::to_string(cap[0].faces.size()) +
                                " and " + std::to_string(cap[1].faces.size()) + " 2D blocks)");
-  if (!cap_why[0].empty()) {
-    // Sweep from the top: the extrusion seen along -d, whose bottom cap is the old top.
-    const Vec3 up = -ex.d;
-    why = extrusion_along(mesh, up, ex);
-    if (!why.empty()) fail(Status::Internal, "mesh_blocks: the flipped extrusion fails: " + why);
-    why = build_cap_graph(mesh, graph, ex, 0, reconnect, out.hex_size, cap[0]);
-    if (!why.empty()) fail(Status::Internal, "mesh_blocks: the flipped cap fails: " + why);
-  }
-  if (cap[0].num_singular != num_inner)
+  const int b = why[0].empty() ? 0 : 1;
+  if (cap[b].num_singular != num_inner)
     not_implemented(graph, std::to_string(num_inner) + " inner singular lines but " +
-                               std::to_string(cap[0].num_singular) + " singular points on the cap");
+                               std::to_string(cap[b].num_singular) + " singular points on the cap");
+  base = std::move(cap[b]);
+  return b;
+}
 
-  progress.report(0.3, "cap quad mesh");
-  CapQuadMesh quads;
-  why = build_cap_quads(cap[0], out.hex_size, quads);
-  if (!why.empty()) not_implemented(graph, why);
-
-  progress.report(0.6, "sweep");
-  const int layers = std::max(1, int(std::lround(ex.height / out.hex_size)));
+// Hex nodes (layer by layer, the cap's quad nodes in each), their classes and the hexes, from
+// the swept node positions layer[k * nq + q].
+void assemble_sweep(const CapQuadMesh &quads, int layers, std::vector<Vec3> layer, BlockMeshResult &out) {
   const size_t nq = quads.nodes.size();
-  const SideProjector side(mesh, ex);
   for (int k = 0; k <= layers; ++k) {
     const bool on_cap = k == 0 || k == layers;
-    const double w = k == layers ? ex.height : ex.height * k / layers;
     for (size_t q = 0; q < nq; ++q) {
-      Vec3 p = ex.to3d(quads.nodes[q], w);
       HexNodeClass cls;
-      if (quads.on_outline[q]) {
-        // Cap outline nodes lie on the mesh's outline edges already; side nodes are pulled
-        // onto the side triangles.
-        if (!on_cap) p = side.project(p);
+      if (quads.on_outline[q])
         cls = quads.sharp[q] ? (on_cap ? HexNodeClass::Corner : HexNodeClass::Curve)
                              : (on_cap ? HexNodeClass::Curve : HexNodeClass::Surface);
-      } else if (on_cap) {
+      else if (on_cap)
         cls = HexNodeClass::Surface;
-      } else {
+      else
         cls = quads.on_side[q] ? HexNodeClass::BlockFace : HexNodeClass::BlockInterior;
-      }
-      out.nodes.push_back(p);
-      out.node_param.emplace_back(quads.nodes[q].x(), quads.nodes[q].y(), w);  // the extrusion frame
+      out.nodes.push_back(layer[size_t(k) * nq + q]);
+      out.node_param.emplace_back(quads.nodes[q].x(), quads.nodes[q].y(), double(k) / layers);
       out.node_class.push_back(cls);
     }
   }
@@ -198,7 +123,7 @@ BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &g
         h[size_t(c)] = Index(size_t(k) * nq + size_t(qd[size_t(c)]));
         h[size_t(c + 4)] = Index(size_t(k + 1) * nq + size_t(qd[size_t(c)]));
       }
-      // Counter-clockwise about d below, d up: positive. Checked anyway (orientation of e1, e2).
+      // Counter-clockwise about the sweep below, the next layer above: positive. Checked anyway.
       const Vec3 &o = out.nodes[size_t(h[0])];
       if ((out.nodes[size_t(h[1])] - o).cross(out.nodes[size_t(h[3])] - o).dot(out.nodes[size_t(h[4])] - o) < 0) {
         std::swap(h[1], h[3]);
@@ -208,10 +133,138 @@ BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &g
       out.hex_block.push_back(quads.quad_face[f]);
     }
   }
-  out.num_blocks = int(cap[0].faces.size());
   out.num_inner_block_faces = quads.num_inner_sides;
-  out.num_boundary_block_faces = 2 * out.num_blocks + quads.num_outline_sides;
   out.num_planes = {{0, 0, 0}};
+}
+
+// Straight extrusion: the cap's quad nodes translated along the axis, side nodes pulled onto
+// the side triangles.
+std::vector<Vec3> straight_layers(const TetMesh &mesh, const Extrusion &ex, const CapQuadMesh &quads, int layers) {
+  const SideProjector side(mesh, ex.lateral_tris);
+  std::vector<Vec3> layer;
+  for (int k = 0; k <= layers; ++k) {
+    const bool on_cap = k == 0 || k == layers;
+    const double w = k == layers ? ex.height : ex.height * k / layers;
+    for (size_t q = 0; q < quads.nodes.size(); ++q) {
+      Vec3 p = ex.to3d(quads.nodes[q], w);
+      // Cap outline nodes lie on the mesh's outline edges already.
+      if (quads.on_outline[q] && !on_cap) p = side.onto_surface(p);
+      layer.push_back(p);
+    }
+  }
+  return layer;
+}
+
+// Curved sweep: each quad node carried along its streamline of grad t; as many layers as the
+// mean streamline length holds hexes.
+std::vector<Vec3> curved_layers(const TetMesh &mesh, const CurvedSweep &sw, const CapQuadMesh &quads, double hex_size,
+                                const Progress &progress, int &layers, std::string &why) {
+  const StreamTracer tracer(mesh, sw);
+  const int fine = std::max(64, int(std::ceil(8 * mesh.bbox_diagonal / hex_size)));
+  const size_t nq = quads.nodes.size();
+  std::vector<std::vector<Vec3>> lines(nq);
+  double length = 0;
+  for (size_t q = 0; q < nq; ++q) {
+    const int side = quads.on_outline[q] ? (quads.sharp[q] ? 2 : 1) : 0;
+    lines[q] = tracer.trace(sw.cap[0].to3d(quads.nodes[q], 0.0), fine, side);
+    if (lines[q].empty()) {
+      why = "the streamline from (" + std::to_string(quads.nodes[q].x()) + ", " + std::to_string(quads.nodes[q].y()) +
+            ") on the base cap does not reach the other cap";
+      return {};
+    }
+    for (size_t i = 1; i < lines[q].size(); ++i) length += (lines[q][i] - lines[q][i - 1]).norm();
+    if (q % 256 == 0) progress.report(0.6 + 0.3 * double(q) / double(nq), "sweep");
+  }
+  layers = std::max(1, int(std::lround(length / double(nq) / hex_size)));
+  std::vector<Vec3> layer(size_t(layers + 1) * nq);
+  for (int k = 0; k <= layers; ++k) {
+    const double s = double(fine) * k / layers;
+    const int i = std::min(fine - 1, int(std::floor(s)));
+    const double a = s - i;
+    for (size_t q = 0; q < nq; ++q) {
+      Vec3 p = (1 - a) * lines[q][size_t(i)] + a * lines[q][size_t(i + 1)];
+      if (quads.on_outline[q] && k > 0 && k < layers)
+        p = quads.sharp[q] ? tracer.projector().onto_curve(p) : tracer.projector().onto_surface(p);
+      layer[size_t(k) * nq + q] = p;
+    }
+  }
+  return layer;
+}
+
+}  // namespace
+
+BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
+                                  const Progress &progress) {
+  if (mesh.num_components != 1)
+    not_implemented(graph, "the mesh has " + std::to_string(mesh.num_components) + " connected components");
+  BlockMeshResult out;
+  out.hex_size = effective_hex_size(mesh, params);
+  if (!(out.hex_size > 0)) fail(Status::InvalidArgument, "mesh_blocks: the hex size must be positive");
+  const double reconnect = params.reconnect_distance * out.hex_size;
+  const double tol = 1e-3 * mesh.bbox_diagonal;
+  progress.report(0.0, "extrusion");
+
+  // A straight extrusion first (exact: the layers are planes), then a curved sweep.
+  Extrusion ex;
+  CurvedSweep sw;
+  bool curved = false;
+  int num_inner = 0;
+  int num_ignored = 0;
+  std::vector<char> ignored_points;
+  std::string why = detect_extrusion(mesh, ex);
+  if (why.empty()) {
+    auto on_cap = [&](int c, const Vec3 &p) { return std::abs(ex.level(p) - (c ? ex.height : 0.0)) < tol; };
+    why = check_inner_lines(graph, on_cap, &ex, num_inner, num_ignored, ignored_points);
+    if (!why.empty()) not_implemented(graph, why);
+  } else {
+    std::string curved_why;
+    for (const auto &caps : sweep_cap_candidates(mesh)) {
+      curved_why = build_curved_sweep(mesh, caps, sw);
+      auto on_cap = [&](int c, const Vec3 &p) { return std::abs(sw.cap[c].level(p)) < tol; };
+      if (curved_why.empty()) curved_why = check_inner_lines(graph, on_cap, nullptr, num_inner, num_ignored, ignored_points);
+      if (curved_why.empty()) break;
+    }
+    if (sweep_cap_candidates(mesh).empty()) curved_why = "no two planar surfaces that all others join";
+    if (!curved_why.empty()) not_implemented(graph, why + "; not a curved sweep: " + curved_why);
+    curved = true;
+  }
+
+  progress.report(0.1, "cap block structure");
+  CapGraph cap;
+  Extrusion caps[2];
+  if (curved) {
+    caps[0] = sw.cap[0];
+    caps[1] = sw.cap[1];
+  } else {
+    caps[0] = ex;
+    why = extrusion_along(mesh, -ex.d, caps[1]);  // the top cap as the bottom of the reverse sweep
+    if (!why.empty()) fail(Status::Internal, "mesh_blocks: the flipped extrusion fails: " + why);
+  }
+  const int base = choose_base_cap(mesh, graph, caps, reconnect, out.hex_size, num_inner, ignored_points, cap);
+  if (base == 1) {
+    if (curved) flip_curved_sweep(sw);
+    else ex = caps[1];
+  }
+
+  progress.report(0.3, "cap quad mesh");
+  CapQuadMesh quads;
+  why = build_cap_quads(cap, out.hex_size, quads);
+  if (!why.empty()) not_implemented(graph, why);
+
+  progress.report(0.6, "sweep");
+  int layers = 0;
+  std::vector<Vec3> layer;
+  if (curved) {
+    layer = curved_layers(mesh, sw, quads, out.hex_size, progress, layers, why);
+    if (!why.empty()) not_implemented(graph, why);
+  } else {
+    layers = std::max(1, int(std::lround(ex.height / out.hex_size)));
+    layer = straight_layers(mesh, ex, quads, layers);
+  }
+  assemble_sweep(quads, layers, std::move(layer), out);
+  out.num_blocks = int(cap.faces.size());
+  out.num_ignored_lines = num_ignored;
+  out.num_boundary_block_faces = 2 * out.num_blocks + quads.num_outline_sides;
 
   progress.report(0.9, "hex quality");
   hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);

@@ -7,6 +7,8 @@
 #include <map>
 #include <numeric>
 
+#include "blocks/sweep_cap_cuts.h"
+
 namespace hb {
 
 namespace {
@@ -101,7 +103,8 @@ std::vector<Vec2> half_poly(const CapGraph &g, int h) {
 }
 
 std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, const Extrusion &ex, int cap,
-                            double reconnect, double hex_size, CapGraph &out) {
+                            double reconnect, double hex_size, const std::vector<char> &skip_points, CapGraph &out) {
+  auto skipped = [&](int64_t p) { return p >= 0 && size_t(p) < skip_points.size() && skip_points[size_t(p)]; };
   out = CapGraph();
   const double level = cap ? ex.height : 0.0;
   // Singular points are exact; separatrix points less so: a line traced from both ends is the
@@ -109,7 +112,10 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
   const double point_tol = 1e-3 * mesh.bbox_diagonal, line_tol = 0.25 * hex_size;
   auto on_plane = [&](const Vec3 &p) { return std::abs(ex.level(p) - level) < line_tol; };
 
-  // The outline, and its geometric corners: CAD corners, or turns sharper than 30 degrees.
+  // The outline, and its geometric corners: mesh corners (CAD corners, or where feature curves
+  // meet), or kinks of a curve sharper than 60 degrees (a polygon through a smooth curve turns
+  // by less unless it has fewer than 6 segments around; 30 made every node of a small hole's
+  // polygon a corner).
   Outline outline;
   std::vector<OutlineSpot> sharp_spots;
   for (const auto &loop : ex.outline[cap]) {
@@ -121,7 +127,7 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
     for (size_t i = 0; i < n; ++i) outline.arc.back().push_back(outline.arc.back().back() + (p[(i + 1) % n] - p[i]).norm());
     for (size_t i = 0; i < n; ++i) {
       const Vec2 a = (p[i] - p[(i + n - 1) % n]).normalized(), b = (p[(i + 1) % n] - p[i]).normalized();
-      const bool turn = a.dot(b) < std::cos(30.0 * kPi / 180.0);
+      const bool turn = a.dot(b) < std::cos(60.0 * kPi / 180.0);
       if (turn || mesh.node_kind[size_t(loop[i])] == NodeKind::Corner)
         sharp_spots.push_back({int(outline.loops.size() - 1), double(i)});
     }
@@ -148,7 +154,7 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
   // Separatrix pieces: maximal runs of boundary-line points on the cap plane.
   std::vector<Run> runs;
   for (const GraphLine &l : graph.lines) {
-    if (l.kind != LineKind::Boundary) continue;
+    if (l.kind != LineKind::Boundary || skipped(l.end[0]) || skipped(l.end[1])) continue;
     const size_t n = l.polyline.size();
     size_t a = 0;
     while (a < n) {
@@ -195,15 +201,24 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
   for (size_t vi = 0; vi < out.vertices.size(); ++vi) {
     const CapVertex &sv = out.vertices[vi];
     if (!sv.singular || sv.valence < 3) continue;
+    // Its separatrices, each once: a separatrix found twice (traced from both of its ends, or
+    // from both caps' points) starts in nearly the same direction or ends at the same place.
     std::vector<double> dirs;
+    std::vector<Vec2> far_ends;
     for (const Run &r : runs)
       for (int e = 0; e < 2; ++e) {
         if (r.vertex[size_t(e)] != int(vi)) continue;
         const Vec2 q = r.poly[e ? (r.poly.size() > 3 ? r.poly.size() - 4 : 0) : std::min<size_t>(3, r.poly.size() - 1)];
+        const Vec2 far = e ? r.poly.front() : r.poly.back();
         const double a = std::atan2(q.y() - sv.p.y(), q.x() - sv.p.x());
         bool dup = false;
-        for (double b : dirs) dup = dup || std::abs(std::remainder(a - b, 2 * kPi)) < 10.0 * kPi / 180.0;
-        if (!dup) dirs.push_back(a);
+        for (size_t k = 0; k < dirs.size(); ++k)
+          dup = dup || std::abs(std::remainder(a - dirs[k], 2 * kPi)) < 10.0 * kPi / 180.0 ||
+                (far - far_ends[k]).norm() < reconnect;
+        if (!dup) {
+          dirs.push_back(a);
+          far_ends.push_back(far);
+        }
       }
     if (int(dirs.size()) != sv.valence - 1) continue;
     std::sort(dirs.begin(), dirs.end());
@@ -234,6 +249,39 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
     outline.nearest(r.poly.back(), r.spot[1]);
     if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "cap %d: restored a separatrix at vertex %zu\n", cap, vi);
     runs.push_back(std::move(r));
+  }
+
+  // Holes that no separatrix links to the outer outline (a ring-shaped face otherwise) are cut
+  // to it along their normals (sweep_cap_cuts.h).
+  {
+    const size_t nl = outline.loops.size();
+    std::vector<int> parent(nl + out.vertices.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](int x) {
+      while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
+      return x;
+    };
+    auto end_node = [&](const Run &r, int e) {
+      return r.vertex[size_t(e)] >= 0 ? int(nl) + r.vertex[size_t(e)] : r.spot[size_t(e)].loop;
+    };
+    for (const Run &r : runs) parent[size_t(find(end_node(r, 0)))] = find(end_node(r, 1));
+    size_t outer = 0;
+    for (size_t l = 1; l < nl; ++l)
+      if (loop_signed_area(outline.loops[l]) > loop_signed_area(outline.loops[outer])) outer = l;
+    std::vector<char> linked(nl, 0);
+    for (size_t l = 0; l < nl; ++l) linked[l] = find(int(l)) == find(int(outer));
+    std::vector<std::vector<Vec2>> obstacles;
+    for (const Run &r : runs) obstacles.push_back(r.poly);
+    std::vector<CapCut> cuts;
+    const std::string why = cut_isolated_holes(outline.loops, linked, obstacles, cuts);
+    if (!why.empty()) return "cap " + std::to_string(cap) + ": " + why;
+    for (CapCut &c : cuts) {
+      Run r;
+      r.poly = std::move(c.poly);
+      outline.nearest(r.poly.front(), r.spot[0]);
+      outline.nearest(r.poly.back(), r.spot[1]);
+      runs.push_back(std::move(r));
+    }
   }
 
   // Outline vertices: the sharp corners and the separatrix ends, merged when closer along the

@@ -40,8 +40,10 @@ struct CapGraph {
 };
 
 // Empty string on success, else why the cap has no valid block structure.
+// skip_points: graph points (by index, may be empty) whose boundary lines are left out: the
+// ends of inner lines the sweep does not follow.
 std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, const Extrusion &ex, int cap,
-                            double reconnect, double hex_size, CapGraph &out);
+                            double reconnect, double hex_size, const std::vector<char> &skip_points, CapGraph &out);
 
 // Tail and head vertex of half-edge h, and its polyline in its own direction.
 int half_tail(const CapGraph &g, int h);

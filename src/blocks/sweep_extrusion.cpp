@@ -144,6 +144,37 @@ double distance_to_loops(const std::vector<std::vector<Vec2>> &loops, const Vec2
   return best;
 }
 
+std::string planar_cap(const TetMesh &mesh, const std::vector<char> &in_cap, Extrusion &ex) {
+  ex = Extrusion();
+  Vec3 mean = Vec3::Zero();
+  for (size_t t = 0; t < in_cap.size(); ++t)
+    if (in_cap[t]) mean += tri_normal(mesh, Index(t));
+  if (!(mean.norm() > 0)) return "the cap has no area";
+  mean.normalize();
+  const double tol = 1e-3 * mesh.bbox_diagonal;
+  double lo = 1e300, hi = -1e300;
+  for (size_t t = 0; t < in_cap.size(); ++t) {
+    if (!in_cap[t]) continue;
+    if (tri_normal(mesh, Index(t)).normalized().dot(mean) < std::cos(kAngleTol)) return "the cap is not planar";
+    for (Index v : mesh.boundary_tris[t]) {
+      lo = std::min(lo, mesh.points[size_t(v)].dot(mean));
+      hi = std::max(hi, mesh.points[size_t(v)].dot(mean));
+    }
+  }
+  if (hi - lo > tol) return "the cap is not planar";
+  ex.d = -mean;
+  ex.e1 = (std::abs(ex.d.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(ex.d).normalized();
+  ex.e2 = ex.d.cross(ex.e1);
+  const double level = 0.5 * (lo + hi);
+  for (size_t t = 0; t < in_cap.size(); ++t)
+    if (in_cap[t]) {
+      const Vec3 &p = mesh.points[size_t(mesh.boundary_tris[t][0])];
+      ex.origin = p - (p.dot(mean) - level) * mean;
+      break;
+    }
+  return outline_loops(mesh, in_cap, true, ex.outline[0]);
+}
+
 std::string extrusion_along(const TetMesh &mesh, const Vec3 &d, Extrusion &ex) {
   std::vector<Vec3> unit_n(mesh.boundary_tris.size());
   for (size_t t = 0; t < unit_n.size(); ++t) unit_n[t] = tri_normal(mesh, Index(t)).normalized();

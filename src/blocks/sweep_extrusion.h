@@ -14,8 +14,9 @@ namespace hb {
 using Vec2 = Eigen::Vector2d;
 
 struct Extrusion {
-  Vec3 d, e1, e2;    // right-handed frame: e1 x e2 = d, d points from the bottom cap to the top
-  Vec3 origin;       // a point of the bottom cap plane
+  // Right-handed frame: e1 x e2 = d, d points from the bottom cap to the top.
+  Vec3 d = Vec3::UnitZ(), e1 = Vec3::UnitX(), e2 = Vec3::UnitY();
+  Vec3 origin = Vec3::Zero();  // a point of the bottom cap plane
   double height = 0; // distance between the cap planes
   std::vector<Index> lateral_tris;  // boundary triangles (indices into boundary_tris) off the caps
   // Outline loops of each cap (mesh node ids, closed: the last connects to the first), oriented
@@ -36,6 +37,12 @@ std::string detect_extrusion(const TetMesh &mesh, Extrusion &ex);
 // The same for one given axis d (the bottom cap has outward normal -d); used to sweep from the
 // other cap by asking for -d.
 std::string extrusion_along(const TetMesh &mesh, const Vec3 &d, Extrusion &ex);
+
+// The plane frame of one planar cap, given as a set of boundary triangles (in_cap, indexed like
+// mesh.boundary_tris): d its inward normal, e1 x e2 = d, origin on its plane, outline[0] its
+// loops (cap on their left), height 0 and no lateral triangles. Empty string on success, else
+// why it is no planar cap. For the curved sweep, whose two caps need not be parallel.
+std::string planar_cap(const TetMesh &mesh, const std::vector<char> &in_cap, Extrusion &ex);
 
 // Distance from q to the closed polyline loops of 2D points (the projected outline).
 double distance_to_loops(const std::vector<std::vector<Vec2>> &loops, const Vec2 &q);

@@ -234,6 +234,28 @@ std::string build_cap_quads(const CapGraph &g, double hex_size, CapQuadMesh &out
       if (worst_around(v) < before) out.nodes[v] = old;
     }
   out.min_quality = global_min();
+
+  // Outline vertices that are no block corner (a turn of the outline below the corner angle)
+  // are skipped by the arc-length points of their side: drop such unused nodes.
+  std::vector<int> renum(out.nodes.size(), -1);
+  for (const auto &q : out.quads)
+    for (int v : q) renum[size_t(v)] = 0;
+  int used = 0;
+  for (size_t v = 0; v < renum.size(); ++v)
+    if (renum[v] == 0) {
+      renum[v] = used;
+      out.nodes[size_t(used)] = out.nodes[v];
+      out.on_outline[size_t(used)] = out.on_outline[v];
+      out.sharp[size_t(used)] = out.sharp[v];
+      out.on_side[size_t(used)] = out.on_side[v];
+      ++used;
+    }
+  out.nodes.resize(size_t(used));
+  out.on_outline.resize(size_t(used));
+  out.sharp.resize(size_t(used));
+  out.on_side.resize(size_t(used));
+  for (auto &q : out.quads)
+    for (int &v : q) v = renum[size_t(v)];
   return "";
 }
 

@@ -107,6 +107,13 @@ void build_shape(const std::string &name) {
     occ::rotate(ring, 1, 0, 0, 1, 0, 0, pi / 2);
     gmsh::vectorpair out;
     occ::revolve(ring, 0, 0, 0, 0, 0, 1, pi / 2, out);
+  } else if (name == "bend_rod") {
+    // A disc in the plane y = 0 around (1, 0, 0), swept a quarter turn about the z axis: a
+    // curved cylinder, whose field has the cylinder's four valence-3 lines, bent.
+    const int disk = occ::addDisk(1, 0, 0, 0.3, 0.3);
+    occ::rotate({{2, disk}}, 1, 0, 0, 1, 0, 0, pi / 2);
+    gmsh::vectorpair out;
+    occ::revolve({{2, disk}}, 0, 0, 0, 0, 0, 1, pi / 2, out);
   } else if (name == "torus") {
     occ::addTorus(0, 0, 0, 0.5, 0.2);
   } else if (name == "notch") {
@@ -170,8 +177,8 @@ hb::MeshInput extract_mesh(bool with_classification) {
 const std::vector<std::string> &shape_names() {
   static const std::vector<std::string> names = {"box",      "rotated_box", "l_prism",  "t_prism",
                                                  "tri_prism", "pent_prism", "cylinder", "sphere",
-                                                 "pipe",     "box_hole",    "quarter_bend", "torus",
-                                                 "notch"};
+                                                 "pipe",     "box_hole",    "quarter_bend", "bend_rod",
+                                                 "torus",    "notch"};
   return names;
 }
 

@@ -1,0 +1,90 @@
+#include "blocks/sweep_projector.h"
+
+#include <algorithm>
+
+namespace hb {
+
+double point_triangle_closest(const Vec3 &p, const Vec3 &a, const Vec3 &b, const Vec3 &c, Vec3 &q) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return (p - (q = a)).norm();
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return (p - (q = b)).norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (q = a + ab * (d1 / (d1 - d3)))).norm();
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return (p - (q = c)).norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (q = a + ac * (d2 / (d2 - d6)))).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return (p - (q = b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))))).norm();
+  const double den = 1.0 / (va + vb + vc);
+  return (p - (q = a + ab * (vb * den) + ac * (vc * den))).norm();
+}
+
+SideProjector::SideProjector(const TetMesh &mesh, const std::vector<Index> &side_tris)
+    : mesh_(mesh), is_side_(mesh.boundary_tris.size(), 0) {
+  for (Index t : side_tris) {
+    is_side_[size_t(t)] = 1;
+    for (Index v : mesh.boundary_tris[size_t(t)]) nodes_.push_back(v);
+  }
+  std::sort(nodes_.begin(), nodes_.end());
+  nodes_.erase(std::unique(nodes_.begin(), nodes_.end()), nodes_.end());
+  std::vector<Vec3> pts;
+  for (Index v : nodes_) pts.push_back(mesh.points[size_t(v)]);
+  grid_.build(pts, mesh.mean_edge_length);
+}
+
+std::vector<Index> SideProjector::ring(const Vec3 &p) const {
+  const Index k = grid_.nearest(p);
+  if (k < 0) return {};
+  const Index v = nodes_[size_t(k)];
+  std::vector<Index> out{v};
+  for (Index i = mesh_.node_btri_offsets[size_t(v)]; i < mesh_.node_btri_offsets[size_t(v) + 1]; ++i)
+    for (Index w : mesh_.boundary_tris[size_t(mesh_.node_btris[size_t(i)])]) out.push_back(w);
+  return out;
+}
+
+Vec3 SideProjector::onto_surface(const Vec3 &p) const {
+  double best = 1e300;
+  Vec3 out = p;
+  for_each_side_tri(p, [&](const std::array<Index, 3> &f) {
+    Vec3 q;
+    const double d = point_triangle_closest(p, mesh_.points[size_t(f[0])], mesh_.points[size_t(f[1])],
+                                            mesh_.points[size_t(f[2])], q);
+    if (d < best) {
+      best = d;
+      out = q;
+    }
+  });
+  return out;
+}
+
+Vec3 SideProjector::onto_curve(const Vec3 &p) const {
+  double best = 1e300;
+  Vec3 out = p;
+  for_each_side_tri(p, [&](const std::array<Index, 3> &f) {
+    for (int k = 0; k < 3; ++k) {
+      const Index a = f[size_t(k)], b = f[size_t((k + 1) % 3)];
+      const Index e = mesh_.find_edge(a, b);
+      if (e < 0 || mesh_.edge_curve[size_t(e)] < 0) continue;
+      // A curve between two side triangles: the one a swept corner follows, not a cap outline.
+      const auto &bt = mesh_.edge_boundary_tris[size_t(e)];
+      if (bt[0] < 0 || bt[1] < 0 || !is_side_[size_t(bt[0])] || !is_side_[size_t(bt[1])]) continue;
+      const Vec3 &pa = mesh_.points[size_t(a)], ab = mesh_.points[size_t(b)] - pa;
+      const double s = std::clamp((p - pa).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      const Vec3 q = pa + s * ab;
+      const double d = (p - q).norm();
+      if (d < best) {
+        best = d;
+        out = q;
+      }
+    }
+  });
+  return best < 1e299 ? out : onto_surface(p);
+}
+
+}  // namespace hb
