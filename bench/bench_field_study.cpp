@@ -41,6 +41,8 @@ struct Outcome {
   size_t singular_tets = 0, lines = 0, lines3 = 0, lines5 = 0;
   long long improper = 0, dangling = 0;
   double min_line_distance = 0;
+  std::string closest;  // the two lines at that distance
+  long long improper_in_points = 0, turning = 0;
 };
 
 static double polyline_distance(const GraphLine &a, const GraphLine &b) {
@@ -67,6 +69,8 @@ static Outcome run(const TetMesh &mesh, const Params &p) {
   o.tets = mesh.num_tets();
   o.singular_tets = g.singular_tets.size();
   o.improper = g.num_improper_faces;
+  o.improper_in_points = g.num_improper_faces_in_points;
+  o.turning = g.num_turning_points;
   o.dangling = (long long)g.dangling_ends.size();
   std::vector<const GraphLine *> inner;
   for (const auto &l : g.lines)
@@ -85,7 +89,16 @@ static Outcome run(const TetMesh &mesh, const Params &p) {
       bool touch = false;
       for (int x = 0; x < 2; ++x)
         for (int y = 0; y < 2; ++y) touch = touch || (a->end[x] >= 0 && a->end[x] == b->end[y]);
-      if (!touch) o.min_line_distance = std::min(o.min_line_distance, polyline_distance(*a, *b));
+      if (touch) continue;
+      const double d = std::min(polyline_distance(*a, *b), polyline_distance(*b, *a));
+      if (d < o.min_line_distance) {
+        o.min_line_distance = d;
+        char buf[256];
+        std::snprintf(buf, sizeof buf, "v%d %zu pts, ends %lld-%lld / v%d %zu pts, ends %lld-%lld", a->valence,
+                      a->polyline.size(), (long long)a->end[0], (long long)a->end[1], b->valence, b->polyline.size(),
+                      (long long)b->end[0], (long long)b->end[1]);
+        o.closest = buf;
+      }
     }
   if (o.min_line_distance > 1e299) o.min_line_distance = NAN;
   return o;
@@ -141,8 +154,8 @@ int main(int argc, char **argv) {
   }
   if (want(argc, argv, "fig5")) {
     std::printf("\n# Table 3: the paper's Fig. 5, after smoothing (h = %.2f)\n", h);
-    std::printf("%-9s %-4s %7s %8s %6s %4s %4s %9s %8s\n", "domain", "init", "tets", "sing_tet", "lines", "v3", "v5", "min_dist",
-                "improper");
+    std::printf("%-9s %-4s %7s %8s %6s %4s %4s %9s %8s %9s  %s\n", "domain", "init", "tets", "sing_tet", "lines", "v3", "v5",
+                "min_dist", "improper", "in_points", "closest pair");
     for (const char *name : {"cylinder", "sphere", "s05"}) {
       const MeshInput in = load(name, h);
       if (in.xyz.empty()) continue;
@@ -151,16 +164,17 @@ int main(int argc, char **argv) {
         Params p = base;
         p.init_method = m ? InitMethod::NearestBoundary : InitMethod::AdvancingFront;
         const Outcome o = run(mesh, p);
-        std::printf("%-9s %-4s %7d %8zu %6zu %4zu %4zu %9.3f %8lld\n", name, m ? "NB" : "AF", o.tets, o.singular_tets, o.lines,
-                    o.lines3, o.lines5, o.min_line_distance, o.improper);
+        std::printf("%-9s %-4s %7d %8zu %6zu %4zu %4zu %9.3f %8lld %9lld  %s\n", name, m ? "NB" : "AF", o.tets,
+                    o.singular_tets, o.lines, o.lines3, o.lines5, o.min_line_distance, o.improper, o.improper_in_points,
+                    o.closest.c_str());
         std::fflush(stdout);
       }
     }
   }
   if (want(argc, argv, "refine")) {
     std::printf("\n# Table 4: refinement (the paper's Figs. 10-11)\n");
-    std::printf("%-9s %7s %8s %6s %4s %4s %8s %8s %7s\n", "domain", "tets", "sing_tet", "lines", "v3", "v5", "dangling",
-                "improper", "sec");
+    std::printf("%-9s %7s %8s %6s %4s %4s %8s %8s %8s %7s\n", "domain", "tets", "sing_tet", "lines", "v3", "v5", "dangling",
+                "improper", "turning", "sec");
     for (const char *name : {"cylinder", "s07"}) {
       // ~5k, ~50k, ~175k tets for a domain of volume ~0.8.
       for (double hh : {0.1, 0.047, 0.031}) {
@@ -168,8 +182,8 @@ int main(int argc, char **argv) {
         if (in.xyz.empty()) continue;
         const TetMesh mesh = build_tet_mesh(in, base, Progress());
         const Outcome o = run(mesh, base);
-        std::printf("%-9s %7d %8zu %6zu %4zu %4zu %8lld %8lld %7.1f\n", name, o.tets, o.singular_tets, o.lines, o.lines3,
-                    o.lines5, o.dangling, o.improper, o.seconds);
+        std::printf("%-9s %7d %8zu %6zu %4zu %4zu %8lld %8lld %8lld %7.1f\n", name, o.tets, o.singular_tets, o.lines,
+                    o.lines3, o.lines5, o.dangling, o.improper, o.turning, o.seconds);
         std::fflush(stdout);
       }
     }

@@ -1,6 +1,7 @@
 // Stage 3 (hb_extract_graph) on shapes whose singularities are known (issue: singularity graph):
 // none for boxes and axis-aligned prisms, four valence-3 lines for a cylinder (the O-grid), one
-// valence-3 line for a triangular prism, one valence-5 line for a pentagonal prism.
+// valence-3 line for a triangular prism, one valence-5 line for a pentagonal prism, a valence-5
+// and a valence-3 line for the notch (HexMe s07), eight valence-3 surface points for a ball.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -108,21 +109,99 @@ static void check_prism(const char *shape, int valence) {
 static void triangular_prism_has_one_valence3_line(void **) { check_prism("tri_prism", 3); }
 static void pentagonal_prism_has_one_valence5_line(void **) { check_prism("pent_prism", 5); }
 
-static void notch_line_follows_the_groove(void **) {
-  // HexMe s07: its section across the groove has five convex corners and one concave arc, so
-  // index theory asks for one valence-5 singularity in each section; the line runs along the
-  // groove (x from 0.1 to 0.5).
-  const Run r = run_pipeline(hbtest::mesh_shape("notch", 0.08));
+// Box [-0.5, 0.5] x [-0.5, 0.5] x [0, 1] minus the cylinder of radius 0.5 about the edge
+// y = 0.5, z = 0 for x >= 0.1 (HexMe s07 and the test shape "notch"). Index theory on the
+// boundary faces, for a field aligned with them: the face x = 0.5 (a square minus a quarter disc:
+// five right-angle corners and a concave arc that turns the boundary by -90 degrees) holds index
+// -1/4, a valence-5 point; the groove's end wall x = 0.1 (a quarter disc: three right-angle
+// corners and a convex arc, +90 degrees) holds +1/4, a valence-3 point; every other face holds 0.
+// So two singular lines must start there, one of valence 5 and one of valence 3, and they
+// cannot end at each other in a hex mesh (no hex vertex has one 3-edge, one 5-edge and four
+// regular edges). The smoothed field joins them at a turning point behind the end wall.
+static void check_notch(const Run &r, const char *what) {
   const auto lines = inner_lines(r.graph);
-  std::printf("  notch: %d tets, %zu inner lines\n", r.mesh.num_tets(), lines.size());
-  assert_true(lines.size() >= 1);
-  assert_int_equal(r.graph.dangling_ends.size(), 0);
-  int along = 0;
+  std::printf("  %s: %d tets, %zu inner lines, %lld turning points\n", what, r.mesh.num_tets(), lines.size(),
+              (long long)r.graph.num_turning_points);
   for (const auto *l : lines) {
     const Vec3 a = l->polyline.front(), b = l->polyline.back();
-    if (l->valence == 5 && std::abs(std::abs(a.x() - b.x()) - 0.4) < 0.05) ++along;
+    std::printf("    valence %d: (%.3f %.3f %.3f) -> (%.3f %.3f %.3f)\n", l->valence, a.x(), a.y(), a.z(), b.x(), b.y(),
+                b.z());
   }
-  assert_int_equal(along, 1);
+  assert_int_equal(lines.size(), 2);
+  assert_int_equal(r.graph.dangling_ends.size(), 0);
+  assert_int_equal(r.graph.num_improper_faces, 0);
+  const GraphLine *five = lines[0]->valence == 5 ? lines[0] : lines[1];
+  const GraphLine *three = five == lines[0] ? lines[1] : lines[0];
+  assert_int_equal(five->valence, 5);
+  assert_int_equal(three->valence, 3);
+  // Each has one end on its face (a boundary point of its valence) ...
+  auto boundary_end = [&](const GraphLine &l, double x) {
+    for (int k = 0; k < 2; ++k) {
+      if (l.end[k] < 0) continue;
+      const GraphPoint &p = r.graph.points[l.end[k]];
+      if (p.kind == PointKind::Boundary && p.valence == l.valence && std::abs(p.position.x() - x) < 1e-6) return true;
+    }
+    return false;
+  };
+  assert_true(boundary_end(*five, 0.5));
+  assert_true(boundary_end(*three, 0.1));
+  // ... on the face's part that is not the groove: outside the cylinder on x = 0.5, inside the
+  // end wall's quarter disc on x = 0.1.
+  for (const GraphLine *l : {five, three})
+    for (int k = 0; k < 2; ++k) {
+      const GraphPoint &p = r.graph.points[l->end[k]];
+      if (p.kind != PointKind::Boundary) continue;
+      const double rad = std::hypot(p.position.y() - 0.5, p.position.z());
+      assert_true(l == five ? rad > 0.5 : rad < 0.5);
+    }
+  // ... and the other at the same inner point, a turning point (the valence changes there).
+  assert_int_equal(r.graph.num_turning_points, 1);
+  int64_t shared = -1;
+  for (int x = 0; x < 2; ++x)
+    for (int y = 0; y < 2; ++y)
+      if (five->end[x] >= 0 && five->end[x] == three->end[y]) shared = five->end[x];
+  assert_true(shared >= 0);
+  assert_int_equal(int(r.graph.points[shared].kind), int(PointKind::Inner));
+  // The valence-5 line runs along the groove: from x = 0.5 past its end wall at x = 0.1.
+  const double x0 = std::min(five->polyline.front().x(), five->polyline.back().x());
+  const double x1 = std::max(five->polyline.front().x(), five->polyline.back().x());
+  assert_true(x1 > 0.5 - 1e-6 && x0 < 0.1);
+}
+
+static void notch_has_a_valence5_and_a_valence3_line(void **) {
+  check_notch(run_pipeline(hbtest::mesh_shape("notch", 0.08)), "notch h=0.08");
+  // The same on HexMe's own model, at HexMe's size (skipped without the shared data).
+  const std::string geo = hbtest::shared_dir() + "/data/hexme/s07o_notch.geo";
+  const MeshInput in = hbtest::mesh_geo_file(geo, 0.08);
+  if (in.xyz.empty()) {
+    print_message("skipped HexMe s07: %s not found\n", geo.c_str());
+    return;
+  }
+  check_notch(run_pipeline(in), "HexMe s07 h=0.08");
+}
+
+// A ball: the boundary cross field has index 2 (Poincare-Hopf on the sphere), so 8 valence-3
+// points on the surface, each the end of a valence-3 line. The faces whose holonomy is not a
+// quarter turn lie inside singular points (where lines meet and cross a face together), none
+// along a line.
+static void sphere_has_no_improper_face_outside_its_points(void **) {
+  const Run r = run_pipeline(hbtest::mesh_shape("sphere", 0.06));
+  const auto lines = inner_lines(r.graph);
+  int boundary3 = 0, boundary_other = 0;
+  for (const auto &p : r.graph.points)
+    if (p.kind == PointKind::Boundary) (p.valence == 3 ? boundary3 : boundary_other)++;
+  int valence3 = 0;
+  for (const auto *l : lines) valence3 += l->valence == 3;
+  std::printf("  sphere h=0.06: %d tets, %lld singular faces, %lld improper (+%lld inside points), %lld inner points, "
+              "%zu inner lines (%d of valence 3), %d + %d boundary points\n",
+              r.mesh.num_tets(), (long long)r.graph.num_singular_faces, (long long)r.graph.num_improper_faces,
+              (long long)r.graph.num_improper_faces_in_points, (long long)r.graph.num_inner_points, lines.size(), valence3,
+              boundary3, boundary_other);
+  assert_int_equal(r.graph.num_improper_faces, 0);
+  assert_int_equal(boundary3, 8);
+  assert_int_equal(boundary_other, 0);
+  assert_int_equal(valence3, int(lines.size()));
+  assert_int_equal(r.graph.dangling_ends.size(), 0);
 }
 
 static void graph_is_deterministic(void **) {
@@ -144,7 +223,8 @@ int main(void) {
       cmocka_unit_test(cylinder_has_four_axial_valence3_lines_in_a_square),
       cmocka_unit_test(triangular_prism_has_one_valence3_line),
       cmocka_unit_test(pentagonal_prism_has_one_valence5_line),
-      cmocka_unit_test(notch_line_follows_the_groove),
+      cmocka_unit_test(notch_has_a_valence5_and_a_valence3_line),
+      cmocka_unit_test(sphere_has_no_improper_face_outside_its_points),
       cmocka_unit_test(graph_is_deterministic),
   };
   return cmocka_run_group_tests_name("graph", tests, NULL, NULL);

@@ -9,15 +9,8 @@ SingularityGraph extract_graph(const TetMesh &mesh, const FrameField &field, con
   SingularityGraph graph;
   progress.report(0.0, "singular faces");
   const FaceSingularities fs = find_singular_faces(mesh, field, params.num_threads);
-  for (Index f = 0; f < mesh.num_faces(); ++f) {
-    if (fs.type[f] == FaceType::Regular) continue;
-    ++graph.num_singular_faces;
-    if (fs.type[f] == FaceType::Improper) {
-      ++graph.num_improper_faces;
-      const auto &v = mesh.faces[f];
-      graph.improper_face_centroids.push_back((mesh.points[v[0]] + mesh.points[v[1]] + mesh.points[v[2]]) / 3.0);
-    }
-  }
+  for (Index f = 0; f < mesh.num_faces(); ++f)
+    if (fs.type[f] != FaceType::Regular) ++graph.num_singular_faces;
   build_inner_lines(mesh, field, fs, graph, progress);
   smooth_polylines(graph, 10);
   build_boundary_lines(mesh, field, fs, params, graph, progress);

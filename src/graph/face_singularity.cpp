@@ -26,7 +26,43 @@ int face_holonomy(const TetMesh &mesh, const FaceSingularities &fs, Index f) {
   return cube_product(cube_product(ca, bc), ab);
 }
 
+// The quarter turn's axis in world coordinates (positive turn) and the face's normal (right
+// hand on a -> b -> c), both unit.
+void axis_and_normal(const TetMesh &mesh, const FrameField &field, Index f, int h, Vec3 &world, Vec3 &normal) {
+  const auto &v = mesh.faces[f];
+  const Quat &g = cube_group()[h];
+  Vec3 axis = g.vec();
+  if (g.w() < 0) axis = -axis;
+  world = (to_matrix(field[v[0]]) * axis).normalized();
+  normal = (mesh.points[v[1]] - mesh.points[v[0]]).cross(mesh.points[v[2]] - mesh.points[v[0]]).normalized();
+}
+
+// Holonomy and type of face f from the edge matchings.
+void classify_face(const TetMesh &mesh, const FrameField &field, FaceSingularities &fs, Index f) {
+  const int h = face_holonomy(mesh, fs, f);
+  fs.holonomy[f] = h;
+  fs.type[f] = FaceType::Regular;
+  if (h == 0) return;
+  if (cube_rotation_angle(h) != 90) {
+    fs.type[f] = FaceType::Improper;
+    return;
+  }
+  // The quarter turn's axis in world coordinates, against the face normal (right hand on
+  // a -> b -> c): a positive turn is index +1/4, valence 3.
+  Vec3 world, normal;
+  axis_and_normal(mesh, field, f, h, world, normal);
+  fs.type[f] = world.dot(normal) > 0 ? FaceType::Valence3 : FaceType::Valence5;
+}
+
 }  // namespace
+
+double face_axis_alignment(const TetMesh &mesh, const FrameField &field, const FaceSingularities &fs, Index f) {
+  const FaceType t = fs.type[f];
+  if (t != FaceType::Valence3 && t != FaceType::Valence5) return 0.0;
+  Vec3 world, normal;
+  axis_and_normal(mesh, field, f, fs.holonomy[f], world, normal);
+  return std::abs(world.dot(normal));
+}
 
 FaceSingularities find_singular_faces(const TetMesh &mesh, const FrameField &field, int num_threads) {
   FaceSingularities fs;
@@ -38,24 +74,7 @@ FaceSingularities find_singular_faces(const TetMesh &mesh, const FrameField &fie
   fs.type.assign(mesh.num_faces(), FaceType::Regular);
   fs.holonomy.assign(mesh.num_faces(), 0);
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (Index f = 0; f < mesh.num_faces(); ++f) {
-    const int h = face_holonomy(mesh, fs, f);
-    fs.holonomy[f] = h;
-    if (h == 0) continue;
-    if (cube_rotation_angle(h) != 90) {
-      fs.type[f] = FaceType::Improper;
-      continue;
-    }
-    // The quarter turn's axis in world coordinates, against the face normal (right hand on
-    // a -> b -> c): a positive turn is index +1/4, valence 3.
-    const auto &v = mesh.faces[f];
-    const Quat &g = cube_group()[h];
-    Vec3 axis = g.vec();
-    if (g.w() < 0) axis = -axis;
-    const Vec3 world = to_matrix(field[v[0]]) * axis;
-    const Vec3 normal = (mesh.points[v[1]] - mesh.points[v[0]]).cross(mesh.points[v[2]] - mesh.points[v[0]]);
-    fs.type[f] = world.dot(normal) > 0 ? FaceType::Valence3 : FaceType::Valence5;
-  }
+  for (Index f = 0; f < mesh.num_faces(); ++f) classify_face(mesh, field, fs, f);
   return fs;
 }
 

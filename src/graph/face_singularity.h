@@ -22,6 +22,12 @@ struct FaceSingularities {
 
 FaceSingularities find_singular_faces(const TetMesh &mesh, const FrameField &field, int num_threads);
 
+// |cos| of the angle between a proper singular face's quarter-turn axis (in world coordinates)
+// and the face's normal; 0 for regular and improper faces. The face's valence is the side of
+// the face the axis points to: near 0 the line runs (nearly) in the face's plane and the face
+// does not decide it (a line's valence flips where its tangent turns across the axis).
+double face_axis_alignment(const TetMesh &mesh, const FrameField &field, const FaceSingularities &fs, Index f);
+
 // Where the singular line crosses singular face f: the zero of the linearly interpolated
 // cross field (the frames projected onto the plane orthogonal to the line, the paper's
 // approach), the centroid when that is ill-conditioned.

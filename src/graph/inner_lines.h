@@ -6,7 +6,9 @@
 namespace hb {
 
 // Tets by their number of singular faces: 2, a line passes through; 3 or 4, a singular point
-// (face-adjacent such tets form one point); 1, a line ends inside the volume. Lines are chained
+// (face-adjacent such tets form one point, grown across improper faces); 1, a line ends inside
+// the volume. Counts the improper faces outside the points (graph.num_improper_faces) and
+// inside them. A chain whose faces change valence is split at the turn (num_turning_points). Lines are chained
 // face to face through the 2-face tets, from a point or the boundary to a point or the
 // boundary, or closed; their polyline runs through the face crossing points.
 void build_inner_lines(const TetMesh &mesh, const FrameField &field, const FaceSingularities &fs,

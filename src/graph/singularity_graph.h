@@ -33,11 +33,21 @@ struct SingularityGraph {
   std::vector<GraphLine> lines;
   // Per-face diagnosis.
   int64_t num_singular_faces = 0;
+  // Improper faces (holonomy not a quarter turn) outside the singular points: no hex mesh can
+  // follow them. Those inside a point (both tets in its cluster) are counted apart: there the
+  // point's lines cross a face together before they separate.
   int64_t num_improper_faces = 0;
-  std::vector<Vec3> improper_face_centroids;
+  int64_t num_improper_faces_in_points = 0;
+  int64_t num_faces_in_points = 0;         // singular faces inside point clusters (no line's)
+  std::vector<Vec3> improper_face_centroids;  // of the improper faces outside points
   std::vector<int64_t> singular_tets;      // tets with at least one singular face
   std::vector<Vec3> dangling_ends;         // lines ending inside the volume
   int64_t num_inner_points = 0;
+  // Inner points where a chain of singular faces changes valence (3 <-> 5): the line's tangent
+  // turns across the quarter turn's axis there. Each splits the chain into two lines; counted in
+  // num_inner_points too. No hex mesh has such a point (a 3-line and a 5-line cannot meet
+  // alone): the field is not meshable there.
+  int64_t num_turning_points = 0;
   int64_t num_boundary_points = 0;
   int64_t num_boundary_lines = 0;
 
