@@ -1,7 +1,7 @@
 // Stage 2 cost: seconds per energy+gradient evaluation of Eq. 5 (1 and 2 threads) and per
 // L-BFGS iteration, absolute vs relative Euler angles, on a synthetic structured mesh: an
 // n^3 grid of nodes, each cube split into 6 tets (Freudenthal: edges along the 7 directions
-// with components in {0, 1}). The TetMesh is made by hand (only what the smoother reads).
+// with components in {0, 1}), made by hand: hbtest::grid_tet_mesh (tests/support).
 //   bench_smooth [size ...]   sizes are approximate tet counts (default 100000 1000000)
 #include <algorithm>
 #include <cmath>
@@ -17,51 +17,9 @@
 #include "smooth/field_objective.h"
 #include "smooth/frame_parametrization.h"
 #include "smooth/smooth_field.h"
+#include "grid_tet_mesh.h"  // tests/support
 
 using namespace hb;
-
-static TetMesh grid_mesh(int n) {
-  TetMesh m;
-  const Index nn = Index(n) * n * n;
-  auto id = [n](int i, int j, int k) { return Index((k * n + j) * n + i); };
-  m.points.resize(nn);
-  m.node_kind.resize(nn);
-  m.node_normal.assign(nn, Vec3::Zero());
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const Index v = id(i, j, k);
-        m.points[v] = Vec3(i, j, k);
-        const int c[3] = {i, j, k};
-        int on = 0;
-        Vec3 normal = Vec3::Zero();
-        for (int a = 0; a < 3; ++a) {
-          if (c[a] == 0) normal[a] = -1, ++on;
-          if (c[a] == n - 1) normal[a] = 1, ++on;
-        }
-        m.node_kind[v] = on == 0 ? NodeKind::Inner : on == 1 ? NodeKind::Surface : on == 2 ? NodeKind::Curve : NodeKind::Corner;
-        if (on == 1) m.node_normal[v] = normal;
-      }
-  // Generated in (i,j,k) order, then sorted as TetMesh requires.
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        for (int d = 1; d < 8; ++d) {
-          const int di = d & 1, dj = (d >> 1) & 1, dk = (d >> 2) & 1;
-          if (i + di < n && j + dj < n && k + dk < n) m.edges.push_back({id(i, j, k), id(i + di, j + dj, k + dk)});
-        }
-  std::sort(m.edges.begin(), m.edges.end());
-  m.node_edge_offsets.assign(nn + 1, 0);
-  for (const auto &e : m.edges) ++m.node_edge_offsets[e[0] + 1], ++m.node_edge_offsets[e[1] + 1];
-  for (Index v = 0; v < nn; ++v) m.node_edge_offsets[v + 1] += m.node_edge_offsets[v];
-  m.node_edges.resize(m.node_edge_offsets[nn]);
-  std::vector<Index> fill(m.node_edge_offsets.begin(), m.node_edge_offsets.end() - 1);
-  for (Index e = 0; e < Index(m.edges.size()); ++e) {
-    m.node_edges[fill[m.edges[e][0]]++] = e;
-    m.node_edges[fill[m.edges[e][1]]++] = e;
-  }
-  return m;
-}
 
 // Frames with an axis on the normal at surface nodes. `noise` in radians around a smooth
 // twist of the box field (a rough stand-in for an initialised field); noise < 0: uniformly
@@ -123,7 +81,7 @@ int main(int argc, char **argv) {
   if (sizes.empty()) sizes = {1e5, 1e6};
   for (double tets : sizes) {
     const int n = std::max(3, int(std::lround(std::cbrt(tets / 6.0))) + 1);
-    const TetMesh m = grid_mesh(n);
+    const TetMesh m = hbtest::grid_tet_mesh(n);
     const double ntets = 6.0 * std::pow(n - 1, 3);
     std::printf("grid %d^3 nodes: %d nodes, %zu edges, %.0f tets\n", n, int(m.node_kind.size()), m.edges.size(), ntets);
     const FrameField random = make_field(m, n, -1.0, 1);

@@ -19,7 +19,11 @@ void check_msh2_node_references(const std::string &path) {
   {
     if (!std::getline(in, line)) return;
     std::istringstream f(line);
-    f >> version >> file_type;
+    // Gmsh reads any file type but 0 as binary: on a text file it then takes characters for
+    // counts and dies of an uncaught std::bad_alloc (tests/fuzz/fuzz_read_gmsh found it).
+    if (f >> version >> file_type && file_type != 0 && file_type != 1)
+      throw InputError("'" + path + "': $MeshFormat gives file type " + std::to_string(file_type) +
+                       "; only 0 (ASCII) and 1 (binary) exist");
   }
   if (!(version >= 2.0 && version < 3.0) || file_type != 0) return;
   std::unordered_set<long long> nodes;

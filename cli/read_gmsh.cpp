@@ -1,9 +1,7 @@
 // CAD files meshed to tets by the Gmsh API, and tet meshes Gmsh reads, with classification.
-#include <fcntl.h>
+// Gmsh runs in a child process (isolated.h) and sends back the raw mesh (a GmshDump); the
+// checks and the assembly into a TetInput are done here, in the caller.
 #include <gmsh.h>
-#include <unistd.h>
-
-#include <cstdio>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +11,7 @@
 #include "msh2_check.h"
 #include "classification.h"
 #include "input_mesh.h"
+#include "isolated.h"
 
 namespace hbcli {
 namespace {
@@ -34,38 +33,6 @@ struct GmshSession {
   }
   GmshSession(const GmshSession &) = delete;
   GmshSession &operator=(const GmshSession &) = delete;
-};
-
-// OpenCASCADE's STEP/IGES readers write to stdout/stderr themselves, past Gmsh's
-// General.Terminal; unless --verbose, both descriptors point to /dev/null meanwhile.
-class Silence {
- public:
-  explicit Silence(bool active) {
-    if (!active) return;
-    std::fflush(stdout);
-    std::fflush(stderr);
-    const int null_fd = open("/dev/null", O_WRONLY);
-    if (null_fd < 0) return;
-    saved_[0] = dup(1);
-    saved_[1] = dup(2);
-    dup2(null_fd, 1);
-    dup2(null_fd, 2);
-    close(null_fd);
-  }
-  ~Silence() {
-    std::fflush(stdout);
-    std::fflush(stderr);
-    for (int k = 0; k < 2; ++k)
-      if (saved_[k] >= 0) {
-        dup2(saved_[k], k + 1);
-        close(saved_[k]);
-      }
-  }
-  Silence(const Silence &) = delete;
-  Silence &operator=(const Silence &) = delete;
-
- private:
-  int saved_[2] = {-1, -1};
 };
 
 std::string gmsh_error(const std::string &fallback) {
@@ -142,7 +109,7 @@ void linear_elements(int dim, int tag, int corners, std::vector<std::size_t> &co
     gmsh::model::mesh::getElementProperties(t, name, d, order, nn, local, primary);
     std::vector<std::size_t> tags, nodes;
     gmsh::model::mesh::getElementsByType(t, tags, nodes, tag);
-    if (primary != corners || nn <= 0) {
+    if (primary != corners || nn <= 0 || nodes.size() < tags.size() * size_t(nn)) {
       others += int64_t(tags.size());
       continue;
     }
@@ -151,31 +118,85 @@ void linear_elements(int dim, int tag, int corners, std::vector<std::size_t> &co
   }
 }
 
-}  // namespace
 
-TetInput read_with_gmsh(const std::string &path, bool is_cad, const MeshingOptions &mo) {
+// The linear elements of one model entity, as Gmsh gave them (node tags, not indices).
+struct Block {
+  int32_t dim = 0, tag = 0;
+  int64_t others = 0;              // elements of that dimension that are not linear simplices
+  std::vector<std::size_t> conn;   // dim + 1 node tags per element
+};
+
+// What the child sends back: the whole mesh and its entities, unchecked.
+struct GmshDump {
+  double mesh_size = 0;
+  std::vector<std::size_t> node_tags;
+  std::vector<double> coord;
+  std::vector<Block> blocks;                       // volumes, then surfaces, then curves
+  std::vector<int32_t> entity_dim, entity_tag;     // every entity ...
+  std::vector<std::vector<std::size_t>> entity_nodes;  // ... and the nodes classified on it
+};
+
+void pack(std::string &out, const GmshDump &d) {
+  Packer p(out);
+  p.put(d.mesh_size);
+  p.put(d.node_tags);
+  p.put(d.coord);
+  p.put(uint64_t(d.blocks.size()));
+  for (const Block &b : d.blocks) {
+    p.put(b.dim);
+    p.put(b.tag);
+    p.put(b.others);
+    p.put(b.conn);
+  }
+  p.put(d.entity_dim);
+  p.put(d.entity_tag);
+  for (const auto &n : d.entity_nodes) p.put(n);
+}
+
+GmshDump unpack(std::string in) {
+  GmshDump d;
+  Unpacker u(std::move(in));
+  u.get(d.mesh_size);
+  u.get(d.node_tags);
+  u.get(d.coord);
+  uint64_t nb = 0;
+  u.get(nb);
+  for (uint64_t i = 0; i < nb; ++i) {
+    Block b;
+    u.get(b.dim);
+    u.get(b.tag);
+    u.get(b.others);
+    u.get(b.conn);
+    d.blocks.push_back(std::move(b));
+  }
+  u.get(d.entity_dim);
+  u.get(d.entity_tag);
+  if (d.entity_tag.size() != d.entity_dim.size()) throw InputError("Gmsh's answer is inconsistent");
+  d.entity_nodes.resize(d.entity_dim.size());
+  for (auto &n : d.entity_nodes) u.get(n);
+  return d;
+}
+
+// In the child: opens the file, meshes a CAD model, and dumps the mesh. Only Gmsh calls here;
+// everything that checks the data runs in the caller.
+GmshDump read_in_gmsh(const std::string &path, bool is_cad, const MeshingOptions &mo) {
   GmshSession session(mo.verbose);
-  TetInput m;
-  m.kind = is_cad ? "cad" : "tet mesh";
-  m.mesher = is_cad ? "gmsh" : "none";
-  Silence quiet(!mo.verbose);
-  if (!is_cad) check_msh2_node_references(path);
+  GmshDump d;
   gmsh_call("cannot read '" + path + "'", [&] { gmsh::open(path); });
-
-  gmsh::vectorpair vols;
-  gmsh::model::getEntities(vols, 3);
   if (is_cad) {
+    gmsh::vectorpair vols;
+    gmsh::model::getEntities(vols, 3);
     if (vols.empty()) throw InputError("'" + path + "' holds no volume to mesh");
     gmsh_call("meshing '" + path + "' failed", [&] {
       const bool already = count_tets() > 0;
       if (mo.size > 0) {
         set_size(mo.size);
-        m.mesh_size = mo.size;
+        d.mesh_size = mo.size;
       } else if (mo.tets > 0) {
         const double v = model_volume();
         if (!(v > 0)) throw InputError("'" + path + "': cannot estimate its volume for --tets");
-        m.mesh_size = std::cbrt(6.0 * std::sqrt(2.0) * v / double(mo.tets));
-        set_size(m.mesh_size);
+        d.mesh_size = std::cbrt(6.0 * std::sqrt(2.0) * v / double(mo.tets));
+        set_size(d.mesh_size);
       }
       if (!already || mo.size > 0 || mo.tets > 0) {
         gmsh::model::mesh::clear();
@@ -185,84 +206,107 @@ TetInput read_with_gmsh(const std::string &path, bool is_cad, const MeshingOptio
         const double got = double(count_tets());
         const double ratio = got / double(mo.tets);
         if (got > 0 && (ratio > 1.3 || ratio < 1 / 1.3)) {
-          m.mesh_size *= std::cbrt(ratio);
-          set_size(m.mesh_size);
+          d.mesh_size *= std::cbrt(ratio);
+          set_size(d.mesh_size);
           gmsh::model::mesh::clear();
           gmsh::model::mesh::generate(3);
         }
       }
     });
   }
-
   gmsh_call("cannot extract the mesh of '" + path + "'", [&] {
-    std::vector<std::size_t> node_tags;
-    std::vector<double> coord, param;
-    gmsh::model::mesh::getNodes(node_tags, coord, param, -1, -1, false, false);
-    std::unordered_map<std::size_t, int64_t> index;
-    index.reserve(node_tags.size());
-    for (size_t i = 0; i < node_tags.size(); ++i) index.emplace(node_tags[i], int64_t(i));
-    m.xyz = coord;
-    for (double c : m.xyz)
-      if (!std::isfinite(c)) throw InputError("'" + path + "' has a non-finite node coordinate");
-    auto node = [&](std::size_t tag) {
-      auto it = index.find(tag);
-      if (it == index.end()) throw InputError("'" + path + "': element refers to unknown node " + std::to_string(tag));
-      return it->second;
-    };
-
-    gmsh::model::getEntities(vols, 3);
-    int64_t non_tets = 0;
-    for (const auto &dt : vols) {
-      std::vector<std::size_t> conn;
-      linear_elements(3, dt.second, 4, conn, non_tets);
-      for (std::size_t t : conn) m.tets.push_back(node(t));
-      m.tet_volume.insert(m.tet_volume.end(), conn.size() / 4, dt.second);
+    std::vector<double> param;
+    gmsh::model::mesh::getNodes(d.node_tags, d.coord, param, -1, -1, false, false);
+    for (int dim = 3; dim >= 1; --dim) {
+      gmsh::vectorpair ents;
+      gmsh::model::getEntities(ents, dim);
+      for (const auto &dt : ents) {
+        Block b;
+        b.dim = dt.first;
+        b.tag = dt.second;
+        linear_elements(dim, dt.second, dim + 1, b.conn, b.others);
+        d.blocks.push_back(std::move(b));
+      }
     }
-    if (non_tets > 0)
-      throw InputError("'" + path + "' has " + std::to_string(non_tets) +
-                       " volume elements that are not tetrahedra; a pure tet mesh is needed");
-    if (m.tets.empty())
-      throw InputError("'" + path + "' holds no tetrahedron" +
-                       std::string(is_cad ? "" : " (a surface mesh? give it as .stl, .off or .ply)"));
-    std::vector<int32_t> present;
-    for (const auto &dt : vols) present.push_back(dt.second);
-    m.num_input_volumes = int(vols.size());
-
-    // Classification: surface triangles and curve segments per entity, node dim/tag.
-    gmsh::vectorpair surfs, curves;
-    gmsh::model::getEntities(surfs, 2);
-    gmsh::model::getEntities(curves, 1);
-    int64_t ignored = 0;
-    for (const auto &dt : surfs) {
-      std::vector<std::size_t> conn;
-      linear_elements(2, dt.second, 3, conn, ignored);
-      for (std::size_t t : conn) m.tris.push_back(node(t));
-      m.tri_surface.insert(m.tri_surface.end(), conn.size() / 3, dt.second);
-    }
-    if (m.tris.empty()) return;  // no surface mesh: no classification
-    for (const auto &dt : curves) {
-      std::vector<std::size_t> conn;
-      linear_elements(1, dt.second, 2, conn, ignored);
-      for (std::size_t t : conn) m.segs.push_back(node(t));
-      m.seg_curve.insert(m.seg_curve.end(), conn.size() / 2, dt.second);
-    }
-    const size_t n = m.xyz.size() / 3;
-    m.node_dim.assign(n, 3);
-    m.node_tag.assign(n, vols.empty() ? 1 : vols.front().second);
     gmsh::vectorpair all;
     gmsh::model::getEntities(all);
     for (const auto &dt : all) {
       std::vector<std::size_t> tags;
       std::vector<double> c, p;
       gmsh::model::mesh::getNodes(tags, c, p, dt.first, dt.second, false, false);
-      for (std::size_t t : tags) {
-        auto it = index.find(t);
-        if (it == index.end()) continue;
-        m.node_dim[size_t(it->second)] = dt.first;
-        m.node_tag[size_t(it->second)] = dt.second;
-      }
+      d.entity_dim.push_back(dt.first);
+      d.entity_tag.push_back(dt.second);
+      d.entity_nodes.push_back(std::move(tags));
     }
   });
+  return d;
+}
+
+}  // namespace
+
+TetInput read_with_gmsh(const std::string &path, bool is_cad, const MeshingOptions &mo) {
+  TetInput m;
+  m.kind = is_cad ? "cad" : "tet mesh";
+  m.mesher = is_cad ? "gmsh" : "none";
+  if (!is_cad) check_msh2_node_references(path);
+  const GmshDump d = unpack(run_isolated("cannot read '" + path + "'", "Gmsh", !mo.verbose,
+                                         [&](std::string &out) { pack(out, read_in_gmsh(path, is_cad, mo)); }));
+  m.mesh_size = d.mesh_size;
+
+  if (d.coord.size() != 3 * d.node_tags.size())
+    throw InputError("'" + path + "': Gmsh gave " + std::to_string(d.coord.size()) + " coordinates for " +
+                     std::to_string(d.node_tags.size()) + " nodes");
+  std::unordered_map<std::size_t, int64_t> index;
+  index.reserve(d.node_tags.size());
+  for (size_t i = 0; i < d.node_tags.size(); ++i) index.emplace(d.node_tags[i], int64_t(i));
+  m.xyz = d.coord;
+  for (double c : m.xyz)
+    if (!std::isfinite(c)) throw InputError("'" + path + "' has a non-finite node coordinate");
+
+  // The elements of every entity of dimension `dim` into conn (node indices) and tags (the
+  // entity's tag once per element); returns how many elements of that dimension were skipped.
+  auto gather = [&](int dim, std::vector<int64_t> &conn, std::vector<int32_t> &tags) {
+    int64_t others = 0;
+    for (const Block &b : d.blocks) {
+      if (b.dim != dim) continue;
+      others += b.others;
+      for (std::size_t t : b.conn) {
+        auto it = index.find(t);
+        if (it == index.end()) throw InputError("'" + path + "': element refers to unknown node " + std::to_string(t));
+        conn.push_back(it->second);
+      }
+      tags.insert(tags.end(), b.conn.size() / size_t(dim + 1), b.tag);
+    }
+    return others;
+  };
+
+  const int64_t non_tets = gather(3, m.tets, m.tet_volume);
+  if (non_tets > 0)
+    throw InputError("'" + path + "' has " + std::to_string(non_tets) +
+                     " volume elements that are not tetrahedra; a pure tet mesh is needed");
+  if (m.tets.empty())
+    throw InputError("'" + path + "' holds no tetrahedron" +
+                     std::string(is_cad ? "" : " (a surface mesh? give it as .stl, .off or .ply)"));
+  int32_t first_volume = 1;
+  m.num_input_volumes = 0;
+  for (const Block &b : d.blocks)
+    if (b.dim == 3 && m.num_input_volumes++ == 0) first_volume = b.tag;
+
+  // Classification: surface triangles and curve segments per entity, node dim/tag.
+  gather(2, m.tris, m.tri_surface);
+  if (!m.tris.empty()) {  // no surface mesh: no classification
+    gather(1, m.segs, m.seg_curve);
+    const size_t n = m.xyz.size() / 3;
+    m.node_dim.assign(n, 3);
+    m.node_tag.assign(n, first_volume);
+    for (size_t e = 0; e < d.entity_nodes.size(); ++e)
+      for (std::size_t t : d.entity_nodes[e]) {
+        auto it = index.find(t);
+        if (it == index.end()) continue;
+        m.node_dim[size_t(it->second)] = d.entity_dim[e];
+        m.node_tag[size_t(it->second)] = d.entity_tag[e];
+      }
+  }
 
   compact_nodes(m);
   reconcile_classification(m);

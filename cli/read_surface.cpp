@@ -257,6 +257,9 @@ Surface read_ply(const std::string &path) {
   for (const Elem &e : elems) {
     const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
     if (is_vertex) nv = e.count;
+    // Nothing to read: a count of 2^31 would only spin. (Not for the vertices: those without
+    // x, y, z are refused below -- skipping them let faces refer to vertices never read.)
+    if (e.props.empty() && !is_vertex) continue;
     for (long long i = 0; i < e.count; ++i) {
       double xyz[3] = {0, 0, 0};
       int have = 0;
@@ -305,9 +308,15 @@ Surface read_tetgen_plc(const std::string &path) {
   check_count(np, "nodes", path);
   long long base = -1;
   auto read_nodes = [&](Tokens &t, long long n, long long na, long long nm) {
+    // (checked: na + 1 and base + i must not overflow -- found by tests/fuzz/fuzz_read_poly)
+    check_count(na, "node attributes", t.path);
+    check_count(nm, "boundary markers", t.path);
     for (long long i = 0; i < n; ++i) {
       const long long id = t.integer("a node index");
-      if (base < 0) base = id;
+      if (base < 0) {
+        if (id != 0 && id != 1) throw InputError("'" + t.path + "': the first node index must be 0 or 1 (found " + std::to_string(id) + ")");
+        base = id;
+      }
       if (id != base + i) throw InputError("'" + t.path + "': node indices must be consecutive (found " + std::to_string(id) + ")");
       for (int k = 0; k < 3; ++k) s.xyz.push_back(t.real("a node coordinate"));
       for (long long a = 0; a < na + (nm > 0 ? 1 : 0); ++a) t.real("a node attribute or marker");
@@ -337,9 +346,9 @@ Surface read_tetgen_plc(const std::string &path) {
     if (k < 1 || k > 100000) throw InputError("'" + path + "': polygon with " + std::to_string(k) + " vertices");
     std::vector<int64_t> poly;
     for (long long j = 0; j < k; ++j) {
-      const long long v = tk.integer("a vertex index") - base;
-      if (v < 0 || v >= np) throw InputError("'" + path + "': vertex index out of range");
-      poly.push_back(v);
+      const long long v = tk.integer("a vertex index");
+      if (v < base || v - base >= np) throw InputError("'" + path + "': vertex index out of range");
+      poly.push_back(v - base);
     }
     return poly;
   };
@@ -365,6 +374,11 @@ Surface read_tetgen_plc(const std::string &path) {
 }
 
 void clean_and_validate(Surface &s, const std::string &path) {
+  // The readers check their indices; this keeps the code below safe from any that does not.
+  for (int64_t v : s.tris)
+    if (v < 0 || v >= s.num_vertices())
+      throw InputError("'" + path + "': a triangle refers to vertex " + std::to_string(v) + " of " +
+                       std::to_string(s.num_vertices()));
   for (double c : s.xyz)
     if (!std::isfinite(c)) throw InputError("'" + path + "' has a non-finite coordinate");
   // Merge equal points, then drop unused ones.

@@ -4,6 +4,10 @@
 // libgmsh carries its own, different copy of TetGen's tetgenmesh class with the same
 // symbol names. Linked normally, libtet's tetrahedralize() would bind to Gmsh's methods and
 // crash; so libtet is loaded here with dlopen(RTLD_DEEPBIND), which makes it use its own.
+// (HB_CLI_TETGEN_NO_DEEPBIND: a program without libgmsh -- the surface fuzz targets, whose
+// sanitizer runtime refuses RTLD_DEEPBIND -- loads it plainly.)
+// TetGen itself runs in a child process (isolated.h): it can crash on surfaces that pass the
+// checks of clean_and_validate (docs/reliability.md).
 #include <dlfcn.h>
 #include <tetgen.h>
 
@@ -13,6 +17,7 @@
 #include <string>
 
 #include "input_mesh.h"
+#include "isolated.h"
 #include "surface.h"
 
 namespace hbcli {
@@ -44,7 +49,11 @@ TetrahedralizeFn load_tetgen() {
       "libtet.so.1.5", "libtet.so"};
   std::string why;
   for (const char *name : names) {
+#ifdef HB_CLI_TETGEN_NO_DEEPBIND
+    void *h = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+#else
     void *h = dlopen(name, RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
+#endif
     if (!h) {
       const char *e = dlerror();
       why = e ? e : name;
@@ -65,7 +74,8 @@ TetrahedralizeFn load_tetgen() {
 // Regular-tet volume of edge h.
 double tet_volume_of_edge(double h) { return h * h * h / (6.0 * std::sqrt(2.0)); }
 
-void tetrahedralize_once(const Surface &s, double max_volume, bool verbose, TetInput &m) {
+// In the child: TetGen on the surface; answers the points and the corner indices of the tets.
+void run_tetgen(const Surface &s, double max_volume, bool verbose, TetrahedralizeFn run, std::string &answer) {
   tetgenio in, out;
   in.firstnumber = 0;
   in.numberofpoints = int(s.num_vertices());
@@ -83,7 +93,6 @@ void tetrahedralize_once(const Surface &s, double max_volume, bool verbose, TetI
     fc.polygonlist[0].vertexlist = new int[3];
     for (int k = 0; k < 3; ++k) fc.polygonlist[0].vertexlist[k] = int(s.tris[size_t(3 * f + k)]);
   }
-  const TetrahedralizeFn run = load_tetgen();
   char sw[64];
   std::snprintf(sw, sizeof sw, "pq1.414a%.6g%s", max_volume, verbose ? "" : "Q");
   try {
@@ -95,13 +104,26 @@ void tetrahedralize_once(const Surface &s, double max_volume, bool verbose, TetI
   }
   if (out.numberoftetrahedra <= 0 || out.numberofcorners < 4)
     throw InputError("TetGen produced no tetrahedron (is the surface closed and not self-intersecting?)");
-  const int base = out.firstnumber;
-  m.xyz.assign(out.pointlist, out.pointlist + 3 * size_t(out.numberofpoints));
-  m.tets.resize(4 * size_t(out.numberoftetrahedra));
+  std::vector<double> xyz(out.pointlist, out.pointlist + 3 * size_t(out.numberofpoints));
+  std::vector<int64_t> tets(4 * size_t(out.numberoftetrahedra));
   for (int t = 0; t < out.numberoftetrahedra; ++t)
     for (int k = 0; k < 4; ++k)
-      m.tets[4 * size_t(t) + size_t(k)] = out.tetrahedronlist[size_t(t) * size_t(out.numberofcorners) + size_t(k)] - base;
-  m.tet_volume.assign(size_t(out.numberoftetrahedra), 1);
+      tets[4 * size_t(t) + size_t(k)] =
+          out.tetrahedronlist[size_t(t) * size_t(out.numberofcorners) + size_t(k)] - out.firstnumber;
+  Packer p(answer);
+  p.put(xyz);
+  p.put(tets);
+}
+
+void tetrahedralize_once(const Surface &s, double max_volume, bool verbose, TetInput &m) {
+  const TetrahedralizeFn run = load_tetgen();  // here, so that a missing TetGen is said once
+  // TetGen 1.5 crashes (in tetgenmesh::freememory, unwinding its own error) on some
+  // self-intersecting surfaces that clean_and_validate lets through: hence the hint.
+  Unpacker u(run_isolated("TetGen could not tetrahedralize the surface (does it intersect itself?)", "TetGen", !verbose,
+                          [&](std::string &answer) { run_tetgen(s, max_volume, verbose, run, answer); }));
+  u.get(m.xyz);
+  u.get(m.tets);
+  m.tet_volume.assign(m.tets.size() / 4, 1);
   for (int64_t v : m.tets)
     if (v < 0 || v >= m.num_nodes()) throw InputError("TetGen returned an invalid node index");
 }

@@ -3,7 +3,8 @@
 #   1. installs the Debian packages (scripts/install-deps.sh);
 #   2. build/: configure + build (RelWithDebInfo, everything ON), ctest --output-on-failure;
 #   3. build-asan/: the same with -DHB_SANITIZE="address;undefined", and its ctest;
-#   4. build-fuzz/: a bounded libFuzzer run on mesh input through the ABI (scripts/fuzz.sh).
+#   4. build-fuzz/: a bounded libFuzzer run on mesh input through the ABI (scripts/fuzz.sh), and
+#      the CLI readers' fuzz targets with a fixed seed and a bounded number of runs.
 # The plugin is left out of the sanitizer build (-DHB_BUILD_PLUGIN=OFF): it is a shared object
 # dlopen'ed by the gmsh program, which is not built with ASan, and the ASan runtime has to be
 # the first library of the process ("ASan runtime does not come first in initial library
@@ -104,17 +105,26 @@ if [ "${HB_SKIP_ASAN:-0}" != 1 ]; then
   fi
 fi
 
-# 4. A bounded libFuzzer run on mesh input through the ABI (clang, ASan+UBSan): 60 s by default
-# (HB_FUZZ_SECONDS), HB_SKIP_FUZZ=1 to skip. The CLI-reader fuzzing (fuzz/fuzz_cli_inputs.sh)
-# stays in the manual scripts/fuzz.sh: it exercises Gmsh's own readers, whose crashes on
-# malformed files are Gmsh's, guarded one by one in cli/ as they are found.
+# 4. build-fuzz/ (clang, ASan+UBSan; HB_SKIP_FUZZ=1 to skip): a time-bounded libFuzzer run on
+# mesh input through the ABI, 60 s by default (HB_FUZZ_SECONDS), counted as one test; then the
+# CLI readers' targets (tests/fuzz/: Gmsh's .msh/.mesh/.vtk, and the project's .stl .off .ply
+# .poly .smesh readers with TetGen after them), each with a FIXED seed and a bounded number of
+# runs (-seed=1 -runs=N: the same inputs on every run, ~10-20 s each), as ctest -L fuzz_reader.
+# Gmsh and TetGen run in a child process there as in the CLI (cli/isolated.h), so their own
+# crashes are rejected inputs, not failures; the longer manual runs that look for them are
+# scripts/fuzz.sh's. The CLI-through-the-program mutation (fuzz/fuzz_cli_inputs.sh) stays manual.
 if [ "${HB_SKIP_FUZZ:-0}" != 1 ]; then
-  step "build-fuzz/: libFuzzer on the ABI (${HB_FUZZ_SECONDS:-60}s)"
-  if HB_FUZZ_SECONDS=${HB_FUZZ_SECONDS:-60} HB_FUZZ_SKIP_CLI=1 HB_FUZZ_BUILD=build-fuzz bash scripts/fuzz.sh; then
+  step "build-fuzz/: libFuzzer on the ABI (${HB_FUZZ_SECONDS:-60}s), reader targets built"
+  if HB_FUZZ_SECONDS=${HB_FUZZ_SECONDS:-60} HB_FUZZ_READER_SECONDS=0 HB_FUZZ_SKIP_CLI=1 HB_FUZZ_BUILD=build-fuzz \
+      bash scripts/fuzz.sh; then
     passed=$((passed + 1))
   else
-    failures+=("build-fuzz/: fuzz_mesh_abi found a crash or did not build (build-fuzz/fuzz-artifacts/)")
+    failures+=("build-fuzz/: fuzz_mesh_abi found a crash or a fuzz target did not build (build-fuzz/fuzz-artifacts/)")
     failed=$((failed + 1))
+  fi
+  if [ -x build-fuzz/fuzz_readers/fuzz_read_gmsh ]; then
+    step "build-fuzz/: reader fuzz targets, fixed seed (ctest -L fuzz_reader)"
+    ctest_run build-fuzz "build-fuzz/" -L fuzz_reader
   fi
 fi
 

@@ -163,59 +163,62 @@ static void test_serial_runs_bit_identical(void **state) {
   free(b.frames);
 }
 
-static void test_threads_one_omp_thread_bit_identical(void **state) {
+/* Runs the serial reference, then NUM_WORKERS threads at once (num_threads OpenMP threads and
+ * `repeat` runs each); checks that each succeeded with as many frames, then check(). */
+typedef void (*worker_check)(int i, const run_result *r, const run_result *ref);
+
+static void check_workers_against_serial(int num_threads, int repeat, worker_check check) {
   run_result ref;
   worker w[NUM_WORKERS];
   int i;
-  (void)state;
   run_pipeline(&g_grid, 1, 1, &ref);
   assert_run_ok(&ref, "reference");
-  run_workers(w, NUM_WORKERS, &g_grid, 1, 2);
+  run_workers(w, NUM_WORKERS, &g_grid, num_threads, repeat);
   for (i = 0; i < NUM_WORKERS; ++i) {
     char who[32];
     snprintf(who, sizeof who, "thread %d", i);
     assert_run_ok(&w[i].result, who);
     assert_int_equal(w[i].result.count, ref.count);
-    if (memcmp(w[i].result.frames, ref.frames, sizeof(double) * (size_t)ref.count) != 0)
-      print_message("thread %d: frames differ from the serial run\n", i);
-    assert_memory_equal(w[i].result.frames, ref.frames, sizeof(double) * (size_t)ref.count);
-    assert_memory_equal(&w[i].result.energy_smooth, &ref.energy_smooth, sizeof(double));
-    assert_memory_equal(&w[i].result.energy_init, &ref.energy_init, sizeof(double));
-    assert_int_equal(w[i].result.iterations, ref.iterations);
+    check(i, &w[i].result, &ref);
   }
   free_workers(w, NUM_WORKERS);
   free(ref.frames);
 }
 
-static void test_threads_with_openmp(void **state) {
-  run_result ref;
-  worker w[NUM_WORKERS];
-  int i;
-  (void)state;
-  run_pipeline(&g_grid, 1, 1, &ref);
-  assert_run_ok(&ref, "reference");
-  run_workers(w, NUM_WORKERS, &g_grid, 2, 1);
-  for (i = 0; i < NUM_WORKERS; ++i) {
-    char who[32];
-    int64_t k;
-    double worst = 0;
-    const run_result *r = &w[i].result;
-    snprintf(who, sizeof who, "thread %d", i);
-    assert_run_ok(r, who);
-    assert_int_equal(r->count, ref.count);
-    assert_true(fabs(r->energy_init - ref.energy_init) <= 1e-9 * (1 + ref.energy_init));
-    if (fabs(r->energy_smooth - ref.energy_smooth) > 1e-6 * (1 + ref.energy_smooth))
-      print_message("thread %d: energy %.17g, serial %.17g\n", i, r->energy_smooth, ref.energy_smooth);
-    assert_true(fabs(r->energy_smooth - ref.energy_smooth) <= 1e-6 * (1 + ref.energy_smooth));
-    for (k = 0; k < ref.count / 4; ++k) {
-      const double d = hbt_cross_distance(r->frames + 4 * k, ref.frames + 4 * k);
-      if (d > worst) worst = d;
-    }
-    if (worst > 1e-4) print_message("thread %d: frames differ from the serial ones by %g\n", i, worst);
-    assert_true(worst <= 1e-4);
+/* One OpenMP thread: the very same bits as the serial run. */
+static void check_bit_identical(int i, const run_result *r, const run_result *ref) {
+  if (memcmp(r->frames, ref->frames, sizeof(double) * (size_t)ref->count) != 0)
+    print_message("thread %d: frames differ from the serial run\n", i);
+  assert_memory_equal(r->frames, ref->frames, sizeof(double) * (size_t)ref->count);
+  assert_memory_equal(&r->energy_smooth, &ref->energy_smooth, sizeof(double));
+  assert_memory_equal(&r->energy_init, &ref->energy_init, sizeof(double));
+  assert_int_equal(r->iterations, ref->iterations);
+}
+
+/* Two OpenMP threads: sums in another order, the same field to a tolerance. */
+static void check_close(int i, const run_result *r, const run_result *ref) {
+  int64_t k;
+  double worst = 0;
+  assert_true(fabs(r->energy_init - ref->energy_init) <= 1e-9 * (1 + ref->energy_init));
+  if (fabs(r->energy_smooth - ref->energy_smooth) > 1e-6 * (1 + ref->energy_smooth))
+    print_message("thread %d: energy %.17g, serial %.17g\n", i, r->energy_smooth, ref->energy_smooth);
+  assert_true(fabs(r->energy_smooth - ref->energy_smooth) <= 1e-6 * (1 + ref->energy_smooth));
+  for (k = 0; k < ref->count / 4; ++k) {
+    const double d = hbt_cross_distance(r->frames + 4 * k, ref->frames + 4 * k);
+    if (d > worst) worst = d;
   }
-  free_workers(w, NUM_WORKERS);
-  free(ref.frames);
+  if (worst > 1e-4) print_message("thread %d: frames differ from the serial ones by %g\n", i, worst);
+  assert_true(worst <= 1e-4);
+}
+
+static void test_threads_one_omp_thread_bit_identical(void **state) {
+  (void)state;
+  check_workers_against_serial(1, 2, check_bit_identical);
+}
+
+static void test_threads_with_openmp(void **state) {
+  (void)state;
+  check_workers_against_serial(2, 1, check_close);
 }
 
 static void test_threads_mixed_stages(void **state) {

@@ -41,6 +41,7 @@
 #include <cmocka.h>
 
 #include "c_support/grid_mesh.h"
+#include "c_support/stage_calls.h"
 #include "hexblocks/hexblocks.h"
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
@@ -58,11 +59,7 @@ enum { MAX_ITERATIONS = 40, NUM_STAGES = 3 };
 
 /* ------------------------------------------------------------------ helpers */
 
-/* The three stages run by these tests, in order. */
-typedef hb_status (*stage_fn)(hb_context *);
-static const stage_fn k_stage_fn[NUM_STAGES] = {hb_init_field, hb_smooth, hb_extract_graph};
-static const hb_stage k_stage[NUM_STAGES] = {HB_STAGE_FIELD, HB_STAGE_SMOOTH, HB_STAGE_GRAPH};
-static const char *const k_stage_name[NUM_STAGES] = {"hb_init_field", "hb_smooth", "hb_extract_graph"};
+/* The three stages run by these tests, in order: the first NUM_STAGES entries of hbt_stage_calls (c_support/stage_calls.h): field, smooth, graph */
 
 /* Arrays of the field, smooth and graph stages (and of the mesh, always present). */
 typedef struct array_spec {
@@ -214,22 +211,8 @@ static double frames_max_diff(const double *a, const double *b, int64_t count) {
   return worst;
 }
 
-/* Progress: counts the calls, cancels at the cancel_at-th (1-based; 0 never). */
-typedef struct progress_state {
-  int calls;
-  int cancel_at;
-  int bad_fraction;
-  hb_stage last_stage;
-} progress_state;
-
-static int on_progress(void *user, hb_stage stage, double fraction, const char *message) {
-  progress_state *p = (progress_state *)user;
-  (void)message;
-  ++p->calls;
-  p->last_stage = stage;
-  if (!(fraction >= 0.0 && fraction <= 1.0)) ++p->bad_fraction;
-  return p->cancel_at > 0 && p->calls == p->cancel_at;
-}
+/* Progress (c_support/stage_calls.h): cancels on the cancel_at-th call only. */
+typedef hbt_progress progress_state;
 
 static hb_context *new_context(const hbt_grid *g, int num_threads) {
   hb_context *ctx = NULL;
@@ -245,12 +228,12 @@ static hb_context *new_context(const hbt_grid *g, int num_threads) {
   return ctx;
 }
 
-/* Runs stages first..last (indices into k_stage_fn), each must succeed. */
+/* Runs stages first..last (indices into hbt_stage_calls), each must succeed. */
 static void run_stages(hb_context *ctx, int first, int last) {
   int s;
   for (s = first; s <= last; ++s) {
-    const hb_status st = k_stage_fn[s](ctx);
-    if (st != HB_OK) print_message("%s: %s: %s\n", k_stage_name[s], hb_status_string(st), hb_last_error(ctx));
+    const hb_status st = hbt_stage_calls[s].run(ctx);
+    if (st != HB_OK) print_message("%s: %s: %s\n", hbt_stage_calls[s].name, hb_status_string(st), hb_last_error(ctx));
     assert_int_equal(st, HB_OK);
   }
 }
@@ -297,11 +280,10 @@ static void count_progress_calls(int calls[NUM_STAGES]) {
   progress_state p;
   hb_context *ctx = new_context(&g_grid, 1);
   int s;
-  memset(&p, 0, sizeof p);
-  assert_int_equal(hb_set_progress_callback(ctx, on_progress, &p), HB_OK);
+  assert_int_equal(hbt_watch(ctx, &p, 0), HB_OK);
   for (s = 0; s < NUM_STAGES; ++s) {
     p.calls = 0;
-    assert_int_equal(k_stage_fn[s](ctx), HB_OK);
+    assert_int_equal(hbt_stage_calls[s].run(ctx), HB_OK);
     calls[s] = p.calls;
     assert_int_equal(p.bad_fraction, 0);
   }
@@ -316,13 +298,11 @@ static void cancel_stage_at(int s, int k, int calls_in_stage) {
   hb_status st;
   if (s > 0) run_stages(ctx, 0, s - 1);
   snapshot_take(ctx, &before);
-  memset(&p, 0, sizeof p);
-  p.cancel_at = k;
-  assert_int_equal(hb_set_progress_callback(ctx, on_progress, &p), HB_OK);
-  st = k_stage_fn[s](ctx);
+  assert_int_equal(hbt_watch(ctx, &p, k), HB_OK);
+  st = hbt_stage_calls[s].run(ctx);
   if (k <= calls_in_stage) {
     if (st != HB_ERR_CANCELLED)
-      print_message("%s cancelled at call %d/%d: %s\n", k_stage_name[s], k, calls_in_stage, hb_status_string(st));
+      print_message("%s cancelled at call %d/%d: %s\n", hbt_stage_calls[s].name, k, calls_in_stage, hb_status_string(st));
     assert_int_equal(st, HB_ERR_CANCELLED);
     assert_int_equal(p.calls, k); /* no call after the one that cancelled */
     assert_true(strlen(hb_last_error(ctx)) > 0);
@@ -338,7 +318,7 @@ static void cancel_stage_at(int s, int k, int calls_in_stage) {
   p.cancel_at = 0;
   run_stages(ctx, st == HB_OK ? s + 1 : s, NUM_STAGES - 1);
   snapshot_take(ctx, &rerun);
-  assert_int_equal(stage_of(ctx), k_stage[NUM_STAGES - 1]);
+  assert_int_equal(stage_of(ctx), hbt_stage_calls[NUM_STAGES - 1].stage);
   assert_snapshots_identical(ref, &rerun, HB_STAGE_GRAPH, "re-run after cancelling");
   snapshot_free(&rerun);
   snapshot_free(&before);
@@ -350,7 +330,7 @@ static void test_cancel_every_call_of_every_stage(void **state) {
   (void)state;
   count_progress_calls(calls);
   for (s = 0; s < NUM_STAGES; ++s) {
-    print_message("%s: %d progress calls\n", k_stage_name[s], calls[s]);
+    print_message("%s: %d progress calls\n", hbt_stage_calls[s].name, calls[s]);
     assert_true(calls[s] >= 1); /* every stage can be cancelled */
     for (k = 1; k <= calls[s] + 1; ++k) {
       /* every call up to 64, then a sample (long stages on bigger meshes) */
@@ -368,8 +348,7 @@ static void test_cancel_repeatedly_on_one_context(void **state) {
   snapshot got;
   hb_context *ctx = new_context(&g_grid, 1);
   (void)state;
-  memset(&p, 0, sizeof p);
-  assert_int_equal(hb_set_progress_callback(ctx, on_progress, &p), HB_OK);
+  assert_int_equal(hbt_watch(ctx, &p, 0), HB_OK);
   run_stages(ctx, 0, 0);
   p.calls = 0;
   p.cancel_at = 1;
@@ -401,19 +380,16 @@ static void test_destroy_mid_pipeline(void **state) {
   for (last = -1; last < NUM_STAGES; ++last) {
     progress_state p;
     hb_context *ctx = new_context(&g_grid, 1);
-    memset(&p, 0, sizeof p);
-    assert_int_equal(hb_set_progress_callback(ctx, on_progress, &p), HB_OK);
+    assert_int_equal(hbt_watch(ctx, &p, 0), HB_OK);
     if (last >= 0) run_stages(ctx, 0, last);
     hb_destroy(ctx); /* with every stage's results alive */
   }
   for (last = 0; last < NUM_STAGES; ++last) {
     progress_state p;
     hb_context *ctx = new_context(&g_grid, 1);
-    memset(&p, 0, sizeof p);
     if (last > 0) run_stages(ctx, 0, last - 1);
-    p.cancel_at = 1;
-    assert_int_equal(hb_set_progress_callback(ctx, on_progress, &p), HB_OK);
-    assert_int_equal(k_stage_fn[last](ctx), HB_ERR_CANCELLED);
+    assert_int_equal(hbt_watch(ctx, &p, 1), HB_OK);
+    assert_int_equal(hbt_stage_calls[last].run(ctx), HB_ERR_CANCELLED);
     hb_destroy(ctx); /* right after a cancelled stage */
   }
   {
@@ -450,9 +426,7 @@ static void test_getters_after_failed_stage(void **state) {
   snapshot_free(&s);
   /* the whole pipeline, then a failed re-run of the first stage: every later result is gone */
   run_stages(ctx, 0, NUM_STAGES - 1);
-  memset(&p, 0, sizeof p);
-  p.cancel_at = 1;
-  assert_int_equal(hb_set_progress_callback(ctx, on_progress, &p), HB_OK);
+  assert_int_equal(hbt_watch(ctx, &p, 1), HB_OK);
   assert_int_equal(hb_init_field(ctx), HB_ERR_CANCELLED);
   assert_int_equal(stage_of(ctx), HB_STAGE_MESH);
   snapshot_take(ctx, &s); /* asserts HB_ERR_NO_RESULT for field, smooth and graph results */
@@ -583,7 +557,7 @@ static hb_status try_pipeline(int64_t nn, const double *xyz, int64_t nt, const i
   hb_context *ctx = new_context(NULL, 1);
   hb_status st = hb_set_mesh(ctx, nn, xyz, nt, tets);
   int s;
-  for (s = 0; st == HB_OK && s < NUM_STAGES; ++s) st = k_stage_fn[s](ctx);
+  for (s = 0; st == HB_OK && s < NUM_STAGES; ++s) st = hbt_stage_calls[s].run(ctx);
   *reached = stage_of(ctx);
   print_message("%s: %s after stage '%s'%s%s\n", what, hb_status_string(st), hb_stage_name(*reached),
                 st == HB_OK ? "" : ": ", st == HB_OK ? "" : hb_last_error(ctx));
@@ -676,7 +650,7 @@ static int oom_child(const hbt_grid *g, size_t margin) {
   lim.rlim_cur = lim.rlim_max = (rlim_t)pages * (rlim_t)sysconf(_SC_PAGESIZE) + margin;
   if (setrlimit(RLIMIT_AS, &lim) != 0) return 123;
   st = hb_set_mesh(ctx, g->num_nodes, g->xyz, g->num_tets, g->tets);
-  for (call = 0; st == HB_OK && call < NUM_STAGES; ++call) st = k_stage_fn[call](ctx);
+  for (call = 0; st == HB_OK && call < NUM_STAGES; ++call) st = hbt_stage_calls[call].run(ctx);
   if (st != HB_OK && hb_last_error(ctx) == NULL) return 124;
   hb_destroy(ctx); /* after a failure too: nothing leaks or crashes on the way out */
   return st == HB_OK ? 0 : (int)st + 32 * call;

@@ -16,6 +16,7 @@
 #include "smooth/frame_parametrization.h"
 #include "smooth/smooth_field.h"
 
+#include "grid_tet_mesh.h"
 #include "cmocka_cpp.h"  // last: it drops cmocka's fail() macro
 
 using namespace hb;
@@ -35,59 +36,6 @@ static Vec3 random_unit(std::mt19937 &rng) {
 }
 
 static Quat axis_angle(const Vec3 &axis, double angle) { return Quat(Eigen::AngleAxisd(angle, axis.normalized())); }
-
-// CSR node -> incident edges (ascending edge ids), from mesh.edges.
-static void build_adjacency(TetMesh &m, Index n) {
-  m.node_edge_offsets.assign(n + 1, 0);
-  for (const auto &e : m.edges) {
-    ++m.node_edge_offsets[e[0] + 1];
-    ++m.node_edge_offsets[e[1] + 1];
-  }
-  for (Index v = 0; v < n; ++v) m.node_edge_offsets[v + 1] += m.node_edge_offsets[v];
-  m.node_edges.assign(m.node_edge_offsets[n], 0);
-  std::vector<Index> fill(m.node_edge_offsets.begin(), m.node_edge_offsets.end() - 1);
-  for (Index e = 0; e < Index(m.edges.size()); ++e) {
-    m.node_edges[fill[m.edges[e][0]]++] = e;
-    m.node_edges[fill[m.edges[e][1]]++] = e;
-  }
-}
-
-// The edges of an n^3 grid of nodes whose cubes are split into 6 tets around the main diagonal
-// (Freudenthal): the 7 directions with components in {0, 1}. Node kinds from the box: corners,
-// box edges (curves), faces (surface, outward normal), inside.
-static TetMesh grid_mesh(int n) {
-  TetMesh m;
-  const Index nn = Index(n * n * n);
-  auto id = [n](int i, int j, int k) { return Index((k * n + j) * n + i); };
-  m.points.resize(nn);
-  m.node_kind.resize(nn);
-  m.node_normal.assign(nn, Vec3::Zero());
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const Index v = id(i, j, k);
-        m.points[v] = Vec3(i, j, k);
-        const int c[3] = {i, j, k};
-        int on = 0;
-        Vec3 normal = Vec3::Zero();
-        for (int a = 0; a < 3; ++a) {
-          if (c[a] == 0) normal[a] = -1, ++on;
-          if (c[a] == n - 1) normal[a] = 1, ++on;
-        }
-        m.node_kind[v] = on == 0 ? NodeKind::Inner : on == 1 ? NodeKind::Surface : on == 2 ? NodeKind::Curve : NodeKind::Corner;
-        if (on == 1) m.node_normal[v] = normal;
-      }
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        for (int d = 1; d < 8; ++d) {
-          const int di = d & 1, dj = (d >> 1) & 1, dk = (d >> 2) & 1;
-          if (i + di < n && j + dj < n && k + dk < n) m.edges.push_back({id(i, j, k), id(i + di, j + dj, k + dk)});
-        }
-  std::sort(m.edges.begin(), m.edges.end());
-  build_adjacency(m, nn);
-  return m;
-}
 
 // A random field that respects the constraints: an axis on the normal at surface nodes.
 static FrameField random_field(const TetMesh &m, std::mt19937 &rng) {
@@ -227,7 +175,7 @@ static void edge_torque_matches_matrix_chain_rule(void **) {
 // ------------------------------------------------------------------ parametrisations
 
 static void parametrization_reproduces_initial_frames(void **) {
-  const TetMesh m = grid_mesh(4);
+  const TetMesh m = hbtest::grid_tet_mesh(4);
   std::mt19937 rng(5);
   const FrameField f = random_field(m, rng);
   for (SmoothVariables mode : {SmoothVariables::AbsoluteEuler, SmoothVariables::RelativeEuler}) {
@@ -252,7 +200,7 @@ static void parametrization_reproduces_initial_frames(void **) {
 }
 
 static void parametrization_derivatives_match_finite_differences(void **) {
-  TetMesh m = grid_mesh(3);
+  TetMesh m = hbtest::grid_tet_mesh(3);
   std::mt19937 rng(6);
   const FrameField f = random_field(m, rng);
   for (SmoothVariables mode : {SmoothVariables::AbsoluteEuler, SmoothVariables::RelativeEuler}) {
@@ -276,14 +224,14 @@ static void parametrization_derivatives_match_finite_differences(void **) {
 // ------------------------------------------------------------------ objective gradient
 
 static void gradient_inner_only(void **) {
-  TetMesh m = grid_mesh(4);
+  TetMesh m = hbtest::grid_tet_mesh(4);
   std::fill(m.node_kind.begin(), m.node_kind.end(), NodeKind::Inner);
   check_gradient("inner only", m, SmoothVariables::AbsoluteEuler, 10);
   check_gradient("inner only", m, SmoothVariables::RelativeEuler, 11);
 }
 
 static void gradient_surface_only(void **) {
-  TetMesh m = grid_mesh(4);
+  TetMesh m = hbtest::grid_tet_mesh(4);
   std::mt19937 rng(12);
   for (std::size_t v = 0; v < m.node_kind.size(); ++v) {
     m.node_kind[v] = NodeKind::Surface;
@@ -294,13 +242,13 @@ static void gradient_surface_only(void **) {
 }
 
 static void gradient_mixed(void **) {
-  const TetMesh m = grid_mesh(5);
+  const TetMesh m = hbtest::grid_tet_mesh(5);
   check_gradient("mixed", m, SmoothVariables::AbsoluteEuler, 15);
   check_gradient("mixed", m, SmoothVariables::RelativeEuler, 16);
 }
 
 static void objective_energy_matches_field_energy(void **) {
-  const TetMesh m = grid_mesh(5);
+  const TetMesh m = hbtest::grid_tet_mesh(5);
   std::mt19937 rng(17);
   const FrameField f = random_field(m, rng);
   Eigen::VectorXd x;
@@ -313,7 +261,7 @@ static void objective_energy_matches_field_energy(void **) {
 // ------------------------------------------------------------------ driver
 
 static void energy_history_never_rises(void **) {
-  const TetMesh m = grid_mesh(6);
+  const TetMesh m = hbtest::grid_tet_mesh(6);
   std::mt19937 rng(20);
   const FrameField f = random_field(m, rng);
   for (SmoothVariables mode : {SmoothVariables::AbsoluteEuler, SmoothVariables::RelativeEuler}) {
@@ -331,7 +279,7 @@ static void energy_history_never_rises(void **) {
 }
 
 static void box_field_stays_at_zero(void **) {
-  const TetMesh m = grid_mesh(5);
+  const TetMesh m = hbtest::grid_tet_mesh(5);
   const FrameField f(m.node_kind.size(), Quat::Identity());
   for (SmoothVariables mode : {SmoothVariables::AbsoluteEuler, SmoothVariables::RelativeEuler}) {
     const SmoothResult r = smooth_field(m, f, params_for(mode), Progress());
@@ -341,7 +289,7 @@ static void box_field_stays_at_zero(void **) {
 }
 
 static void perturbed_box_field_returns_to_zero(void **) {
-  const TetMesh m = grid_mesh(6);
+  const TetMesh m = hbtest::grid_tet_mesh(6);
   std::mt19937 rng(21);
   std::uniform_real_distribution<double> angle(-0.3, 0.3);
   FrameField f(m.node_kind.size(), Quat::Identity());
@@ -360,7 +308,7 @@ static void perturbed_box_field_returns_to_zero(void **) {
 }
 
 static void constraints_hold(void **) {
-  const TetMesh m = grid_mesh(6);
+  const TetMesh m = hbtest::grid_tet_mesh(6);
   std::mt19937 rng(22);
   const FrameField f = random_field(m, rng);
   for (SmoothVariables mode : {SmoothVariables::AbsoluteEuler, SmoothVariables::RelativeEuler}) {
@@ -386,7 +334,7 @@ static void constraints_hold(void **) {
 }
 
 static void deterministic(void **) {
-  const TetMesh m = grid_mesh(7);
+  const TetMesh m = hbtest::grid_tet_mesh(7);
   std::mt19937 rng(23);
   const FrameField f = random_field(m, rng);
   for (SmoothVariables mode : {SmoothVariables::AbsoluteEuler, SmoothVariables::RelativeEuler}) {
@@ -406,7 +354,7 @@ static void deterministic(void **) {
 }
 
 static void cancellation_and_non_finite_input(void **) {
-  const TetMesh m = grid_mesh(4);
+  const TetMesh m = hbtest::grid_tet_mesh(4);
   std::mt19937 rng(24);
   FrameField f = random_field(m, rng);
   int calls = 0;
@@ -429,7 +377,7 @@ static void cancellation_and_non_finite_input(void **) {
 }
 
 static void zero_iterations_returns_input(void **) {
-  const TetMesh m = grid_mesh(4);
+  const TetMesh m = hbtest::grid_tet_mesh(4);
   std::mt19937 rng(25);
   const FrameField f = random_field(m, rng);
   Params p = params_for(SmoothVariables::RelativeEuler);

@@ -44,6 +44,24 @@ foreach(_fmt poly smesh)
   # TetGen is loaded with RTLD_DEEPBIND, which AddressSanitizer refuses: not in the ASan run.
   set_tests_properties(cli_${_fmt}_cube_hexes PROPERTIES LABELS no_asan)
 endforeach()
+# Inputs found by the reader fuzz targets (tests/fuzz/, docs/reliability.md): each must end in
+# one line and exit status 1, never a crash.
+hb_cli_test(cli_fuzz_poly_index_overflow ARGS "${_cli_data}/fuzz_poly_index_overflow.poly" RC 1
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=first node index must be 0 or 1")
+hb_cli_test(cli_fuzz_ply_vertex_without_xyz ARGS "${_cli_data}/fuzz_ply_vertex_without_xyz.ply" RC 1
+  DEFS "-DSTDERR_LINES=1")
+hb_cli_test(cli_fuzz_msh41_bad_alloc ARGS "${_cli_data}/fuzz_msh41_bad_alloc.msh" RC 1
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=file type 4; only 0 .ASCII. and 1 .binary. exist")
+hb_cli_test(cli_fuzz_msh2_binary_huge_alloc ARGS "${_cli_data}/fuzz_msh2_binary_huge_alloc.msh" RC 1
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=cannot read")
+# TetGen 1.5 segfaults on these (self-intersecting after the mutation); it runs in a child
+# process (cli/isolated.h), so the tool reports it. Not in the ASan run: TetGen cannot be
+# loaded there (RTLD_DEEPBIND).
+foreach(_i 1 2)
+  hb_cli_test(cli_fuzz_tetgen_crash_${_i} ARGS "${_cli_data}/fuzz_tetgen_crash_${_i}.ply" RC 1
+    DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=TetGen could not tetrahedralize the surface .does it intersect itself..: TetGen crashed on it")
+  set_tests_properties(cli_fuzz_tetgen_crash_${_i} PROPERTIES LABELS no_asan)
+endforeach()
 hb_cli_test(cli_geo_box_json ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--json@@--quiet@@--stage@@field" RC "0@@3"
   DEFS "-DEXPECT_FILES=box.json" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py" "-DPY_ARGS=box.json")
 
