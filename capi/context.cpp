@@ -84,6 +84,18 @@ void hb_context::flatten_blocks() {
   for (const auto &h : blocks.hexes)
     for (hb::Index v : h) a.hexes.push_back(int64_t(v));
   a.hex_block = blocks.hex_block;
+
+  // The entity each boundary node lies on, from the tet mesh's classified boundary.
+  std::vector<hb::EntityDim> dims(blocks.node_class.size(), hb::EntityDim::None);
+  for (size_t i = 0; i < dims.size(); ++i)
+    switch (blocks.node_class[i]) {
+      case hb::HexNodeClass::Surface: dims[i] = hb::EntityDim::Surface; break;
+      case hb::HexNodeClass::Curve: dims[i] = hb::EntityDim::Curve; break;
+      case hb::HexNodeClass::Corner: dims[i] = hb::EntityDim::Corner; break;
+      case hb::HexNodeClass::BlockInterior:
+      case hb::HexNodeClass::BlockFace: break;
+    }
+  a.node_entity = hb::nearest_entity_tags(*mesh, input, blocks.nodes, dims, params.num_threads);
 }
 
 hb::Progress hb_context::progress(hb_stage s) const {

@@ -12,6 +12,7 @@
 #include "field/frame_field.h"
 #include "graph/singularity_graph.h"
 #include "hexblocks/hexblocks.h"
+#include "mesh/nearest_entity.h"
 #include "mesh/tet_mesh.h"
 #include "smooth/smooth_field.h"
 
@@ -52,9 +53,10 @@ struct hb_context {
   struct HexArrays {
     std::vector<double> node_xyz;
     std::vector<int32_t> node_class, hex_block;
+    std::vector<int32_t> node_entity;  // CAD tag of the entity of each node's class, or -1
     std::vector<int64_t> hexes;
   } hex_arrays;
-  void flatten_blocks();
+  void flatten_blocks();  // also finds node_entity (needs mesh and input)
 
   // Discards every result of `from` and the stages after it.
   void invalidate_from(hb_stage from);

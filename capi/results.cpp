@@ -65,6 +65,11 @@ Scalar scalar(const hb_context *ctx, hb_result key) {
     case HB_RESULT_HEX_MEAN_SCALED_JACOBIAN:
       return {need(ctx, HB_STAGE_BLOCKS), false, ctx->blocks.mean_scaled_jacobian};
     case HB_RESULT_SECONDS_BLOCKS: return {need(ctx, HB_STAGE_BLOCKS), false, ctx->seconds_blocks};
+    case HB_RESULT_NUM_IGNORED_LINES:
+      return {need(ctx, HB_STAGE_BLOCKS), true, double(ctx->blocks.num_ignored_lines)};
+    case HB_RESULT_NUM_TURNING_POINTS: return {need(ctx, HB_STAGE_GRAPH), true, double(g.num_turning_points)};
+    case HB_RESULT_NUM_IMPROPER_FACES_IN_POINTS:
+      return {need(ctx, HB_STAGE_GRAPH), true, double(g.num_improper_faces_in_points)};
   }
   return {HB_ERR_UNKNOWN_KEY, false, 0};
 }
@@ -107,6 +112,8 @@ ArrayRef array(const hb_context *ctx, hb_array key) {
     case HB_ARRAY_HEX_NODE_CLASS: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int32, ctx->hex_arrays.node_class);
     case HB_ARRAY_HEXES: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int64, ctx->hex_arrays.hexes);
     case HB_ARRAY_HEX_BLOCK: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int32, ctx->hex_arrays.hex_block);
+    case HB_ARRAY_HEX_NODE_ENTITY:
+      return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int32, ctx->hex_arrays.node_entity);
   }
   return {HB_ERR_UNKNOWN_KEY, Type::Double, nullptr, 0};
 }

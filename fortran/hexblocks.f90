@@ -122,6 +122,9 @@ module hexblocks
   integer(c_int), parameter :: HB_RESULT_SECONDS_BLOCKS = 30
   integer(c_int), parameter :: HB_RESULT_SECONDS_MESH = 31
   integer(c_int), parameter :: HB_RESULT_NUM_BOUNDARY_SINGULAR_POINTS = 32
+  integer(c_int), parameter :: HB_RESULT_NUM_IGNORED_LINES = 33
+  integer(c_int), parameter :: HB_RESULT_NUM_TURNING_POINTS = 34
+  integer(c_int), parameter :: HB_RESULT_NUM_IMPROPER_FACES_IN_POINTS = 35
 
   ! ------------------------------------------------------------------ hb_array
   integer(c_int), parameter :: HB_ARRAY_NODE_KIND = 1
@@ -142,6 +145,7 @@ module hexblocks
   integer(c_int), parameter :: HB_ARRAY_HEX_BLOCK = 16
   integer(c_int), parameter :: HB_ARRAY_IMPROPER_FACE_XYZ = 17
   integer(c_int), parameter :: HB_ARRAY_DANGLING_XYZ = 18
+  integer(c_int), parameter :: HB_ARRAY_HEX_NODE_ENTITY = 19
 
   ! ------------------------------------------------------------------ hb_point_kind
   integer(c_int), parameter :: HB_POINT_INNER = 0

@@ -23,7 +23,8 @@ set(HB_PLUGIN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-sign-conversion)
 # ------------------------------------------------------------------ the plugin
 # A client of the public C ABI only: links the `hexblocks` target, never the engine.
 function(hb_add_gmsh_plugin target abi_library output_dir)
-  add_library(${target} MODULE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/HexBlocksPlugin.cpp)
+  add_library(${target} MODULE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/HexBlocksPlugin.cpp
+    ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/CadProjection.cpp)
   target_link_libraries(${target} PRIVATE ${abi_library} hb_gmsh_private)
   target_compile_options(${target} PRIVATE ${HB_PLUGIN_WARNINGS})
   target_link_options(${target} PRIVATE -Wl,--no-undefined)

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <csignal>
 #include <cstdarg>
 #include <cstdint>
 #include <cstdio>
@@ -25,6 +26,7 @@
 #include <utility>
 #include <vector>
 
+#include "CadProjection.h"
 #include "CommandLine.h"  // GetGmshVersion()
 #include "Context.h"
 #include "GEdge.h"
@@ -69,6 +71,7 @@ enum NumberOption {
   OPT_CREATE_VIEWS,
   OPT_KEEP_TETS,
   OPT_VOLUME,
+  OPT_PROJECT_ON_CAD,
   OPT_NUMBER_COUNT
 };
 enum StringOption { OPT_VTK_FILE, OPT_STRING_COUNT };
@@ -95,6 +98,10 @@ StringXNumber HexBlocksOptions_Number[OPT_NUMBER_COUNT] = {
    "1: keep the tetrahedra; 0: delete them once the hexahedral volume has been created"},
   {GMSH_FULLRC, "Volume", nullptr, -1.,
    "Tag of the volume to convert; -1 = every volume meshed with tetrahedra"},
+  {GMSH_FULLRC, "ProjectOnCAD", nullptr, 1.,
+   "1: move the boundary nodes of the hexahedra onto the exact CAD surfaces, curves and points "
+   "(where the entity is not discrete, the move is small and no hexahedron gets worse than the "
+   "worst one before); 0: keep them on the faceted boundary of the tetrahedra"},
 };
 
 StringXString HexBlocksOptions_String[OPT_STRING_COUNT] = {
@@ -323,6 +330,42 @@ struct Results {
   std::vector<double> hexXyz;
   std::vector<int64_t> hexes;
   std::vector<int32_t> hexBlock;
+  std::vector<int32_t> hexClass;       // HB_ARRAY_HEX_NODE_CLASS
+  std::vector<int32_t> hexEntity;      // HB_ARRAY_HEX_NODE_ENTITY; empty from an older library
+  std::vector<CadNode> hexOnCad;       // per hex node, the CAD entity it was projected onto
+};
+
+// Ctrl-C (SIGINT) cancels the engine: Gmsh 4.8.4 has no abort signal of its own that a plugin
+// could see (see README.md, "Cancelling"). The handler only sets this flag; the progress
+// callback, which the engine calls from its own thread, turns it into a cancellation.
+volatile std::sig_atomic_t sigintSeen = 0;
+extern "C" void hexblocksOnSigint(int) { sigintSeen = 1; }
+
+// Installs the handler for the engine run and restores the previous disposition after it.
+// SA_RESETHAND: a second Ctrl-C gets the default action (ends the process) if a stage does not
+// report progress soon enough. A host that ignores SIGINT (a background job) keeps ignoring it.
+class SigintCancel {
+public:
+  SigintCancel()
+  {
+    sigintSeen = 0;
+    if(sigaction(SIGINT, nullptr, &_old) != 0 || _old.sa_handler == SIG_IGN) return;
+    struct sigaction sa = {};
+    sa.sa_handler = hexblocksOnSigint;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    _installed = sigaction(SIGINT, &sa, nullptr) == 0;
+  }
+  ~SigintCancel()
+  {
+    if(_installed) sigaction(SIGINT, &_old, nullptr);
+  }
+  SigintCancel(const SigintCancel &) = delete;
+  SigintCancel &operator=(const SigintCancel &) = delete;
+
+private:
+  struct sigaction _old = {};
+  bool _installed = false;
 };
 
 struct ProgressState {
@@ -332,6 +375,7 @@ struct ProgressState {
 
 extern "C" int hexblocksProgress(void *user, hb_stage stage, double fraction, const char *message)
 {
+  if(sigintSeen) return 1;
   try {
     auto *ps = static_cast<ProgressState *>(user);
     // Msg's progress and status bar are for the main thread only.
@@ -371,6 +415,8 @@ bool runStage(hb_context *ctx, hb_status (*stage)(hb_context *), hb_stage id, co
   Msg::StartProgressMeter(100);
   const hb_status status = stage(ctx);
   Msg::StopProgressMeter();
+  if(status == HB_ERR_CANCELLED && sigintSeen)
+    throw PluginError(format("cancelled by Ctrl-C (SIGINT) during the %s stage", hb_stage_name(id)));
   if(status == HB_ERR_NOT_IMPLEMENTED) {
     const char *detail = hb_last_error(ctx);
     Msg::Warning("Plugin(HexBlocks): the %s stage is not implemented in this version of "
@@ -507,15 +553,39 @@ Results runEngine(const MeshData &d, int stageWanted, int numThreads)
     r.hexXyz = copyArray<double>(ctx.get(), hb_get_array_double, HB_ARRAY_HEX_NODE_XYZ, "hex nodes");
     r.hexes = copyArray<int64_t>(ctx.get(), hb_get_array_int64, HB_ARRAY_HEXES, "hexahedra");
     r.hexBlock = copyArray<int32_t>(ctx.get(), hb_get_array_int32, HB_ARRAY_HEX_BLOCK, "hex blocks");
+    r.hexClass =
+      copyArray<int32_t>(ctx.get(), hb_get_array_int32, HB_ARRAY_HEX_NODE_CLASS, "hex node classes");
+    // A library without the key (an older 0.1.0) gives no entities: no projection then.
+    const int32_t *entity = nullptr;
+    int64_t count = 0;
+    const hb_status es = hb_get_array_int32(ctx.get(), HB_ARRAY_HEX_NODE_ENTITY, &entity, &count);
+    if(es == HB_OK && count > 0 && entity) r.hexEntity.assign(entity, entity + count);
+    else if(es != HB_ERR_UNKNOWN_KEY) check(ctx.get(), es, "hex node entities");
     const int64_t m = (int64_t)(r.hexXyz.size() / 3), h = (int64_t)(r.hexes.size() / 8);
     bool ok = r.hexXyz.size() % 3 == 0 && r.hexes.size() % 8 == 0 &&
-              (int64_t)r.hexBlock.size() == h && h > 0;
+              (int64_t)r.hexBlock.size() == h && h > 0 && (int64_t)r.hexClass.size() == m &&
+              (r.hexEntity.empty() || (int64_t)r.hexEntity.size() == m);
     for(int64_t v : r.hexes) ok = ok && v >= 0 && v < m;
     for(double x : r.hexXyz) ok = ok && std::isfinite(x);
     if(!ok) throw PluginError("the engine returned inconsistent hexahedron arrays");
     r.haveHexes = true;
   }
   return r;
+}
+
+// Moves the hex boundary nodes onto the CAD (reads the model only; commit() uses the result).
+void projectHexNodes(GModel *m, Results &r)
+{
+  if(r.hexEntity.empty()) {
+    Msg::Info("HexBlocks: this libhexblocks gives no hex node entities: no projection onto the CAD");
+    return;
+  }
+  const CadProjectionStats s = projectOnCad(m, r.hexXyz, r.hexes, r.hexClass, r.hexEntity, r.hexOnCad);
+  Msg::Info("HexBlocks: %zu of %zu boundary nodes projected onto the CAD (largest move %g); "
+            "%zu on discrete or missing entities, %zu failed, %zu too far, %zu moved back "
+            "for the quality; min scaled Jacobian %g -> %g",
+            s.projected, s.candidates, s.maxDistance, s.notCad, s.failed, s.tooFar, s.reverted,
+            s.minJacobianBefore, s.minJacobianAfter);
 }
 
 // ------------------------------------------------------------------ results
@@ -658,8 +728,19 @@ void commit(GModel *m, const MeshData &d, const Results &r, bool createViews, bo
     const std::size_t nv = r.hexXyz.size() / 3, h = r.hexes.size() / 8;
     std::vector<MVertex *> v(nv);
     gr->mesh_vertices.reserve(nv);
+    // Nodes projected onto the CAD are classified there (onWhat, and the parameters of an
+    // MFaceVertex / MEdgeVertex) but stay in the hex volume's list: a later re-mesh of the
+    // surfaces deletes their mesh_vertices, which would leave the hexahedra with dangling nodes
+    // (README.md, "Projection onto the CAD").
+    std::size_t onCad = 0;
     for(std::size_t i = 0; i < nv; i++) {
-      v[i] = new MVertex(r.hexXyz[3 * i], r.hexXyz[3 * i + 1], r.hexXyz[3 * i + 2], gr);
+      const double x = r.hexXyz[3 * i], y = r.hexXyz[3 * i + 1], z = r.hexXyz[3 * i + 2];
+      const CadNode c = i < r.hexOnCad.size() ? r.hexOnCad[i] : CadNode();
+      if(c.entity && c.entity->dim() == 2) v[i] = new MFaceVertex(x, y, z, c.entity, c.u, c.v);
+      else if(c.entity && c.entity->dim() == 1) v[i] = new MEdgeVertex(x, y, z, c.entity, c.u);
+      else if(c.entity) v[i] = new MVertex(x, y, z, c.entity);
+      else v[i] = new MVertex(x, y, z, gr);
+      onCad += c.entity != nullptr;
       gr->mesh_vertices.push_back(v[i]);
     }
     gr->hexahedra.reserve(h);
@@ -688,7 +769,8 @@ void commit(GModel *m, const MeshData &d, const Results &r, bool createViews, bo
     if(dropTets)
       for(GRegion *t : d.regions) t->deleteMesh();  // its nodes too; also drops vertex arrays
     gr->deleteVertexArrays();
-    Msg::Info("HexBlocks: volume %d with %zu hexahedra and %zu nodes", gr->tag(), h, nv);
+    Msg::Info("HexBlocks: volume %d with %zu hexahedra and %zu nodes (%zu on CAD entities)",
+              gr->tag(), h, nv, onCad);
 
     if(createViews) {
       std::map<int, std::vector<double> > data;
@@ -751,10 +833,14 @@ std::string GMSH_HexBlocksPlugin::getHelp() const
          "Results: with `CreateViews', three vector views of the frame axes (node data), a "
          "view of the singular lines (value: valence) and, when hexahedra are made, a view of "
          "the block id of each hexahedron. The hexahedra go into a new discrete volume with its "
-         "own nodes; with `KeepTets' = 0 the tetrahedra are then deleted. `VTKFile' also writes "
+         "own nodes; with `KeepTets' = 0 the tetrahedra are then deleted. With `ProjectOnCAD', their "
+         "boundary nodes are moved onto the exact CAD surfaces, curves and points (and classified "
+         "there with their parameters) where the entity is not discrete, the move is below a "
+         "quarter of the local hexahedron size and no hexahedron gets worse than the worst one "
+         "before. `VTKFile' also writes "
          "the results to a legacy VTK file. `NumThreads' = 0 uses General.NumThreads.\n\n"
          "The model is changed only when every stage asked for has succeeded; on an error it "
-         "is left untouched.";
+         "is left untouched. Ctrl-C (SIGINT) while the engine runs cancels it the same way.";
 }
 
 int GMSH_HexBlocksPlugin::getNbOptions() const { return OPT_NUMBER_COUNT; }
@@ -776,6 +862,7 @@ void GMSH_HexBlocksPlugin::run()
     const int stage = (int)integerOption(OPT_STAGE, 1, 4);
     const bool createViews = integerOption(OPT_CREATE_VIEWS, 0, 1) != 0;
     const bool keepTets = integerOption(OPT_KEEP_TETS, 0, 1) != 0;
+    const bool projectCad = integerOption(OPT_PROJECT_ON_CAD, 0, 1) != 0;
     const int volume = (int)integerOption(OPT_VOLUME, -1, 2147483647);
     int threads = (int)integerOption(OPT_NUM_THREADS, 0, 1024);
     if(threads == 0) threads = std::max(1, Msg::GetMaxThreads());
@@ -784,7 +871,12 @@ void GMSH_HexBlocksPlugin::run()
     GModel *m = GModel::current();
     if(!m) throw PluginError("no current model");
     const MeshData d = readModel(m, volume);
-    const Results r = runEngine(d, stage, threads);
+    Results r;
+    {
+      const SigintCancel cancelOnCtrlC;
+      r = runEngine(d, stage, threads);
+    }
+    if(r.haveHexes && projectCad) projectHexNodes(m, r);
     if(!vtkFile.empty()) {
       writeVtk(vtkFile, d, r);
       Msg::Info("HexBlocks: wrote '%s'", vtkFile.c_str());

@@ -15,6 +15,7 @@
 #include <cmocka.h>
 
 #include "c_support/grid_mesh.h"
+#include "c_support/stage_calls.h"
 #include "hexblocks/hexblocks.h"
 
 /* ------------------------------------------------------------ helpers */
@@ -102,7 +103,13 @@ static const key_info kResults[] = {
     {HB_RESULT_SECONDS_BLOCKS, 0, HB_STAGE_BLOCKS},
     {HB_RESULT_SECONDS_MESH, 0, HB_STAGE_MESH},
     {HB_RESULT_NUM_BOUNDARY_SINGULAR_POINTS, 1, HB_STAGE_GRAPH},
+    {HB_RESULT_NUM_IGNORED_LINES, 1, HB_STAGE_BLOCKS},
+    {HB_RESULT_NUM_TURNING_POINTS, 1, HB_STAGE_GRAPH},
+    {HB_RESULT_NUM_IMPROPER_FACES_IN_POINTS, 1, HB_STAGE_GRAPH},
 };
+/* The first keys past the last ones the header defines. */
+#define FIRST_UNUSED_RESULT 36
+#define FIRST_UNUSED_ARRAY 20
 #define NUM_RESULTS ((int)(sizeof kResults / sizeof kResults[0]))
 
 enum { T_DOUBLE, T_INT32, T_INT64 };
@@ -125,6 +132,7 @@ static const key_info kArrays[] = {
     {HB_ARRAY_HEX_BLOCK, T_INT32, HB_STAGE_BLOCKS},
     {HB_ARRAY_IMPROPER_FACE_XYZ, T_DOUBLE, HB_STAGE_GRAPH},
     {HB_ARRAY_DANGLING_XYZ, T_DOUBLE, HB_STAGE_GRAPH},
+    {HB_ARRAY_HEX_NODE_ENTITY, T_INT32, HB_STAGE_BLOCKS},
 };
 #define NUM_ARRAYS ((int)(sizeof kArrays / sizeof kArrays[0]))
 
@@ -232,7 +240,7 @@ static void test_stage_order(void **state) {
 
 static void test_unknown_result_keys(void **state) {
   hb_context *ctx = new_context();
-  const int bad[3] = {0, 33, 100000};
+  const int bad[3] = {0, FIRST_UNUSED_RESULT, 100000};
   int i;
   (void)state;
   for (i = 0; i < 3; ++i) {
@@ -243,9 +251,9 @@ static void test_unknown_result_keys(void **state) {
     const int64_t *ip64;
     assert_int_equal(hb_get_result_int(ctx, (hb_result)bad[i], &iv), HB_ERR_UNKNOWN_KEY);
     assert_int_equal(hb_get_result_double(ctx, (hb_result)bad[i], &dv), HB_ERR_UNKNOWN_KEY);
-    assert_int_equal(hb_get_array_double(ctx, (hb_array)(bad[i] == 33 ? 19 : bad[i]), &dp, &count), HB_ERR_UNKNOWN_KEY);
-    assert_int_equal(hb_get_array_int32(ctx, (hb_array)(bad[i] == 33 ? 19 : bad[i]), &ip32, &count), HB_ERR_UNKNOWN_KEY);
-    assert_int_equal(hb_get_array_int64(ctx, (hb_array)(bad[i] == 33 ? 19 : bad[i]), &ip64, &count), HB_ERR_UNKNOWN_KEY);
+    assert_int_equal(hb_get_array_double(ctx, (hb_array)(bad[i] == FIRST_UNUSED_RESULT ? FIRST_UNUSED_ARRAY : bad[i]), &dp, &count), HB_ERR_UNKNOWN_KEY);
+    assert_int_equal(hb_get_array_int32(ctx, (hb_array)(bad[i] == FIRST_UNUSED_RESULT ? FIRST_UNUSED_ARRAY : bad[i]), &ip32, &count), HB_ERR_UNKNOWN_KEY);
+    assert_int_equal(hb_get_array_int64(ctx, (hb_array)(bad[i] == FIRST_UNUSED_RESULT ? FIRST_UNUSED_ARRAY : bad[i]), &ip64, &count), HB_ERR_UNKNOWN_KEY);
   }
   hb_destroy(ctx);
 }
@@ -881,36 +889,22 @@ static void test_smooth_zero_iterations(void **state) {
 
 /* ------------------------------------------------------------ progress and cancelling */
 
-typedef struct progress_log {
-  int calls;
-  int cancel_at;   /* cancel on this call (1-based), 0: never */
-  int bad_stage;   /* calls whose stage is not the expected one */
-  int bad_fraction;
-  hb_stage expect;
-  double last_fraction;
-} progress_log;
-
-static int on_progress(void *user, hb_stage stage, double fraction, const char *message) {
-  progress_log *p = (progress_log *)user;
-  (void)message;
-  ++p->calls;
-  if (stage != p->expect) ++p->bad_stage;
-  if (!(fraction >= 0 && fraction <= 1)) ++p->bad_fraction;
-  p->last_fraction = fraction;
-  return p->cancel_at > 0 && p->calls >= p->cancel_at;
-}
+/* c_support/stage_calls.h; here cancelling continues on every call after cancel_at, and every
+ * call must report the stage being run. */
+typedef hbt_progress progress_log;
 
 static void watch(hb_context *ctx, progress_log *p, hb_stage expect, int cancel_at) {
-  memset(p, 0, sizeof *p);
+  assert_int_equal(hbt_watch(ctx, p, cancel_at), HB_OK);
+  p->cancel_after = 1;
+  p->check_stage = 1;
   p->expect = expect;
-  p->cancel_at = cancel_at;
-  assert_int_equal(hb_set_progress_callback(ctx, on_progress, p), HB_OK);
 }
 
 static void test_progress_reports(void **state) {
   hbt_grid g;
   hb_context *ctx = new_context();
   progress_log p;
+  int i;
   (void)state;
   assert_int_equal(hbt_grid_make(&g, 3, 3, 3, 0.4), 0);
   watch(ctx, &p, HB_STAGE_MESH, 0);
@@ -919,19 +913,15 @@ static void test_progress_reports(void **state) {
   assert_int_equal(p.bad_stage, 0);
   assert_int_equal(p.bad_fraction, 0);
 
-  watch(ctx, &p, HB_STAGE_FIELD, 0);
-  assert_int_equal(hb_init_field(ctx), HB_OK);
-  print_message("hb_init_field: %d progress calls\n", p.calls);
-  assert_true(p.calls > 0);
-  assert_int_equal(p.bad_stage, 0);
-  assert_int_equal(p.bad_fraction, 0);
-
-  watch(ctx, &p, HB_STAGE_SMOOTH, 0);
-  assert_int_equal(hb_smooth(ctx), HB_OK);
-  print_message("hb_smooth: %d progress calls\n", p.calls);
-  assert_true(p.calls > 0);
-  assert_int_equal(p.bad_stage, 0);
-  assert_int_equal(p.bad_fraction, 0);
+  for (i = 0; i < 2; ++i) {
+    const hbt_stage_call *c = hbt_stage_call_of(i == 0 ? HB_STAGE_FIELD : HB_STAGE_SMOOTH);
+    watch(ctx, &p, c->stage, 0);
+    assert_int_equal(c->run(ctx), HB_OK);
+    print_message("%s: %d progress calls\n", c->name, p.calls);
+    assert_true(p.calls > 0);
+    assert_int_equal(p.bad_stage, 0);
+    assert_int_equal(p.bad_fraction, 0);
+  }
   hbt_grid_free(&g);
   hb_destroy(ctx);
 }
@@ -940,7 +930,7 @@ static void cancel_stage(hb_context *ctx, hb_stage stage, int cancel_at) {
   progress_log p;
   hb_status s;
   watch(ctx, &p, stage, cancel_at);
-  s = stage == HB_STAGE_FIELD ? hb_init_field(ctx) : hb_smooth(ctx);
+  s = hbt_run_stage(ctx, stage);
   print_message("cancel %s at progress call %d: %s (%s)\n", hb_stage_name(stage), cancel_at, hb_status_string(s),
                 hb_last_error(ctx));
   assert_status_msg(s, HB_ERR_CANCELLED, ctx, "cancelled stage");

@@ -71,3 +71,8 @@ hb_gmsh_test(gmsh_fake_hex ENV ${_env_fake}
 # (6) the loader's routes and the plugin's registration checks
 hb_gmsh_test(gmsh_loader ENV ${_env_real}
   COMMAND ${HB_SYSTEM_PYTHON} ${_src}/test_loader.py)
+# (7) the hex boundary nodes projected onto the exact CAD (the cylinder), and Ctrl-C cancelling
+hb_gmsh_test(gmsh_cad_projection ENV ${_env_real}
+  COMMAND ${HB_SYSTEM_PYTHON} ${_src}/test_cad_projection.py)
+hb_gmsh_test(gmsh_sigint_cancel ENV ${_env_real}
+  COMMAND ${HB_SYSTEM_PYTHON} ${_src}/test_sigint.py)

@@ -32,7 +32,7 @@ struct hb_context {
   std::vector<int64_t> tri, seg;
   std::vector<double> frames, lineXyz, hexXyz;
   std::vector<int64_t> lineOffsets, hexes;
-  std::vector<int32_t> lineValence, hexBlock;
+  std::vector<int32_t> lineValence, hexBlock, hexClass;
 };
 
 namespace {
@@ -205,11 +205,15 @@ HB_API hb_status hb_mesh_blocks(hb_context *c)
   if(hs > 0) N = std::max(1, (int)std::lround((hi[0] - lo[0]) / hs));
   const int P = N + 1;
   c->hexXyz.clear();
+  c->hexClass.clear();
   for(int k = 0; k < P; k++)
     for(int j = 0; j < P; j++)
       for(int i = 0; i < P; i++) {
         const double t[3] = {double(i) / N, double(j) / N, double(k) / N};
         for(int d = 0; d < 3; d++) c->hexXyz.push_back(lo[d] + t[d] * (hi[d] - lo[d]));
+        // the number of grid faces the node is on: 0 inside, 1 surface, 2 curve, 3 corner
+        const int onFaces = (i == 0 || i == N) + (j == 0 || j == N) + (k == 0 || k == N);
+        c->hexClass.push_back(onFaces == 0 ? HB_HEX_NODE_BLOCK_INTERIOR : onFaces + 1);
       }
   auto id = [P](int i, int j, int k) { return (int64_t)(i + P * (j + P * k)); };
   const bool reversed = mode() == "reversed";
@@ -259,6 +263,9 @@ HB_API hb_status hb_get_array_int32(const hb_context *c, hb_array k, const int32
   const std::vector<int32_t> *v = nullptr;
   if(k == HB_ARRAY_LINE_VALENCE && c->stage >= HB_STAGE_GRAPH) v = &c->lineValence;
   if(k == HB_ARRAY_HEX_BLOCK && c->stage >= HB_STAGE_BLOCKS) v = &c->hexBlock;
+  if(k == HB_ARRAY_HEX_NODE_CLASS && c->stage >= HB_STAGE_BLOCKS) v = &c->hexClass;
+  // Like a library older than HB_ARRAY_HEX_NODE_ENTITY: the plugin then projects nothing.
+  if(k == HB_ARRAY_HEX_NODE_ENTITY) return HB_ERR_UNKNOWN_KEY;
   if(!v) return HB_ERR_NO_RESULT;
   *d = v->data();
   *n = (int64_t)v->size();

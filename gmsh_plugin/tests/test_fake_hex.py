@@ -38,6 +38,8 @@ check(report["nodes"] == 339 and report["dim"] == [8, 60, 204, 67],
       "classification passed: 8 / 60 / 204 / 67 nodes on points / curves / surfaces / volume")
 check(report["classified"] == 1 and report["surfaces"] == 6 and report["curves"] == 12,
       "boundary triangles of 6 surfaces, segments of 12 curves")
+check("gives no hex node entities: no projection onto the CAD" in log,
+      "a library without HB_ARRAY_HEX_NODE_ENTITY: hexes made, nothing projected")
 check(report["threads"] == 2 and report["smooth_iterations"] == 50, "options passed as parameters")
 after = snapshot()
 vols = [t for d, t in after["entities"] if d == 3]

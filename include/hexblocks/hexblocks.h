@@ -223,6 +223,12 @@ typedef enum hb_result {
   HB_RESULT_SECONDS_BLOCKS = 30,      /* double */
   HB_RESULT_SECONDS_MESH = 31,        /* double */
   HB_RESULT_NUM_BOUNDARY_SINGULAR_POINTS = 32, /* int graph */
+  HB_RESULT_NUM_IGNORED_LINES = 33,   /* int   blocks: inner lines the block structure does not
+                                         follow (valence-3/5 pairs between two side points of a
+                                         sweep, a field the smoothing left short of its minimum) */
+  HB_RESULT_NUM_TURNING_POINTS = 34,  /* int   graph: inner points where a line changes valence */
+  HB_RESULT_NUM_IMPROPER_FACES_IN_POINTS = 35, /* int graph: improper faces inside singular
+                                         points (counted apart from HB_RESULT_NUM_IMPROPER_FACES) */
   HB_RESULT_ENUM_MIN_ = INT32_MIN,    /* not keys: see HB_STATUS_ENUM_MIN_ */
   HB_RESULT_ENUM_MAX_ = INT32_MAX
 } hb_result;
@@ -254,6 +260,14 @@ typedef enum hb_array {
   HB_ARRAY_HEX_BLOCK = 16,        /* int32 [h]: block id of each hex (blocks) */
   HB_ARRAY_IMPROPER_FACE_XYZ = 17,/* double [3k]: centroid of each improper singular face (graph) */
   HB_ARRAY_DANGLING_XYZ = 18,     /* double [3k]: where lines end inside the volume (graph) */
+  HB_ARRAY_HEX_NODE_ENTITY = 19,  /* int32 [m]: per hex node, the CAD tag of the entity its
+                                     HB_ARRAY_HEX_NODE_CLASS puts it on: the surface tag of the nearest
+                                     boundary triangle (HB_HEX_NODE_SURFACE), the curve tag of the
+                                     nearest feature segment (CURVE), the point tag of the nearest
+                                     corner node (CORNER); -1 for block interior/face nodes and where
+                                     the entity has no tag given by the classification calls (all -1
+                                     without any; without hb_set_node_classification, curves and
+                                     corners are -1) (blocks) */
   HB_ARRAY_ENUM_MIN_ = INT32_MIN, /* not keys: see HB_STATUS_ENUM_MIN_ */
   HB_ARRAY_ENUM_MAX_ = INT32_MAX
 } hb_array;
