@@ -174,6 +174,19 @@ static void quarter_bend_is_four_blocks(void **) {
 // them leaves through the side: then the sweep refuses, NotImplemented): one size here.
 static void bend_rod_is_five_block_o_grid(void **) { check_prism("bend_rod", 0.07, 5); }
 
+// A plate with two holes: the separatrices of its eight valence-5 lines cross one another (a
+// crossing is a block corner where four blocks meet) and some are lost in tracing (restored
+// between the two points that miss them). No count is known in advance: the structure must be
+// valid and the same at two sizes.
+static void plate_with_two_holes_keeps_its_structure(void **) {
+  const Run coarse = run_pipeline(hbtest::mesh_shape("plate_holes", 0.1));
+  if (coarse.status != Status::Ok) std::printf("  plate_holes: %s\n", coarse.message.c_str());
+  assert_int_equal(int(coarse.status), int(Status::Ok));
+  assert_true(coarse.blocks.num_blocks > 8);  // at least the 8 around the two holes
+  check_prism("plate_holes", 0.1, coarse.blocks.num_blocks);
+  check_prism("plate_holes", 0.08, coarse.blocks.num_blocks);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(cylinder_is_five_block_o_grid),
@@ -184,6 +197,7 @@ int main(void) {
       cmocka_unit_test(pipe_is_four_blocks),
       cmocka_unit_test(quarter_bend_is_four_blocks),
       cmocka_unit_test(bend_rod_is_five_block_o_grid),
+      cmocka_unit_test(plate_with_two_holes_keeps_its_structure),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -72,26 +72,36 @@ std::string check_inner_lines(const SingularityGraph &graph, const OnCap &on_cap
   return "";  // no line at all: a singularity-free section (a ring), cut into blocks on the cap
 }
 
-// The base cap's block structure: either cap can be the base; both when both give one (then
-// they must agree), else the one that does (a separatrix lost in tracing spoils only one cap).
-// caps[c] is cap c seen as the bottom of a sweep (its plane frame, outline[0] its loops).
-// Returns the base (0 or 1); throws NotImplemented when neither cap works.
+// The base cap's block structure and quad mesh: either cap can be the base; when both give
+// one they must agree, and the one whose quads are better is taken (a separatrix lost or traced
+// badly spoils only one cap). caps[c] is cap c seen as the bottom of a sweep (its plane frame,
+// outline[0] its loops). Returns the base (0 or 1); throws NotImplemented when neither works.
 int choose_base_cap(const TetMesh &mesh, const SingularityGraph &graph, const Extrusion caps[2], double reconnect,
-                    double hex_size, int num_inner, const std::vector<char> &skip_points, CapGraph &base) {
+                    double hex_size, int num_inner, const std::vector<char> &skip_points, CapGraph &base,
+                    CapQuadMesh &base_quads) {
   CapGraph cap[2];
+  CapQuadMesh quads[2];
   std::string why[2];
   for (int c = 0; c < 2; ++c) why[c] = build_cap_graph(mesh, graph, caps[c], 0, reconnect, hex_size, skip_points, cap[c]);
-  if (!why[0].empty() && !why[1].empty()) not_implemented(graph, why[0] + "; " + why[1]);
   if (why[0].empty() && why[1].empty() &&
       (cap[0].vertices.size() != cap[1].vertices.size() || cap[0].edges.size() != cap[1].edges.size() ||
        cap[0].faces.size() != cap[1].faces.size() || cap[0].num_singular != cap[1].num_singular))
     not_implemented(graph, "the block structures of the two caps differ (" + std::to_string(cap[0].faces.size()) +
                                " and " + std::to_string(cap[1].faces.size()) + " 2D blocks)");
-  const int b = why[0].empty() ? 0 : 1;
-  if (cap[b].num_singular != num_inner)
-    not_implemented(graph, std::to_string(num_inner) + " inner singular lines but " +
-                               std::to_string(cap[b].num_singular) + " singular points on the cap");
+  for (int c = 0; c < 2; ++c) {
+    if (!why[c].empty()) continue;
+    if (cap[c].num_singular != num_inner)
+      why[c] = std::to_string(num_inner) + " inner singular lines but " + std::to_string(cap[c].num_singular) +
+               " singular points on the cap";
+    else
+      why[c] = build_cap_quads(cap[c], hex_size, quads[c]);
+    if (why[c].empty() && !(quads[c].min_quality > 0))
+      why[c] = "the quad mesh of cap " + std::to_string(c) + " folds (quality " + std::to_string(quads[c].min_quality) + ")";
+  }
+  if (!why[0].empty() && !why[1].empty()) not_implemented(graph, why[0] + "; " + why[1]);
+  const int b = !why[0].empty() ? 1 : !why[1].empty() ? 0 : quads[1].min_quality > quads[0].min_quality ? 1 : 0;
   base = std::move(cap[b]);
+  base_quads = std::move(quads[b]);
   return b;
 }
 
@@ -229,7 +239,7 @@ BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &g
     curved = true;
   }
 
-  progress.report(0.1, "cap block structure");
+  progress.report(0.1, "cap block structure and quad mesh");
   CapGraph cap;
   Extrusion caps[2];
   if (curved) {
@@ -240,21 +250,18 @@ BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &g
     why = extrusion_along(mesh, -ex.d, caps[1]);  // the top cap as the bottom of the reverse sweep
     if (!why.empty()) fail(Status::Internal, "mesh_blocks: the flipped extrusion fails: " + why);
   }
-  const int base = choose_base_cap(mesh, graph, caps, reconnect, out.hex_size, num_inner, ignored_points, cap);
+  CapQuadMesh quads;
+  const int base = choose_base_cap(mesh, graph, caps, reconnect, out.hex_size, num_inner, ignored_points, cap, quads);
   if (base == 1) {
     if (curved) flip_curved_sweep(sw);
     else ex = caps[1];
   }
 
-  progress.report(0.3, "cap quad mesh");
-  CapQuadMesh quads;
-  why = build_cap_quads(cap, out.hex_size, quads);
-  if (!why.empty()) not_implemented(graph, why);
-
   progress.report(0.6, "sweep");
   int layers = 0;
   std::vector<Vec3> layer;
   if (curved) {
+    why.clear();
     layer = curved_layers(mesh, sw, quads, out.hex_size, progress, layers, why);
     if (!why.empty()) not_implemented(graph, why);
   } else {

@@ -196,8 +196,15 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
 
   // A separatrix lost in tracing (two graph lines sharing one path on the cap): when a singular
   // point has exactly one direction fewer than its valence and the widest gap between its
-  // directions is about two sectors, the missing one is restored as a straight segment along
-  // the gap's bisector to the outline (the crossing check below still applies).
+  // directions is about two sectors, the missing one is restored as a straight segment: to
+  // another singular point missing one whose gap faces back (the separatrix joining two points,
+  // traced from neither), else along the gap's bisector to the outline.
+  struct Gap {
+    size_t vertex;
+    double start = 0, width = 0;  // the gap runs counter-clockwise from start over width
+    bool done = false;
+  };
+  std::vector<Gap> gaps;
   for (size_t vi = 0; vi < out.vertices.size(); ++vi) {
     const CapVertex &sv = out.vertices[vi];
     if (!sv.singular || sv.valence < 3) continue;
@@ -222,33 +229,65 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
       }
     if (int(dirs.size()) != sv.valence - 1) continue;
     std::sort(dirs.begin(), dirs.end());
-    double gap = 0, start = 0;
+    Gap g{vi};
     for (size_t i = 0; i < dirs.size(); ++i) {
-      const double g = i + 1 < dirs.size() ? dirs[i + 1] - dirs[i] : dirs[0] + 2 * kPi - dirs[i];
-      if (g > gap) {
-        gap = g;
-        start = dirs[i];
+      const double w = i + 1 < dirs.size() ? dirs[i + 1] - dirs[i] : dirs[0] + 2 * kPi - dirs[i];
+      if (w > g.width) {
+        g.width = w;
+        g.start = dirs[i];
       }
     }
     const double sector = 2 * kPi / sv.valence;
-    if (std::abs(gap - 2 * sector) > 0.5 * sector) continue;
-    const Vec2 dir(std::cos(start + 0.5 * gap), std::sin(start + 0.5 * gap));
+    if (std::abs(g.width - 2 * sector) <= 0.5 * sector) gaps.push_back(g);
+  }
+  // Whether direction a points into gap g, at least a quarter sector from its sides.
+  auto points_into = [&](const Gap &g, double a) {
+    const double margin = 0.25 * (2 * kPi / out.vertices[g.vertex].valence);
+    const double off = std::fmod(a - g.start + 4 * kPi, 2 * kPi);
+    return off > margin && off < g.width - margin;
+  };
+  auto restored = [&](Run r) {
+    if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "cap %d: restored a separatrix at vertex %d\n", cap, r.vertex[0]);
+    runs.push_back(std::move(r));
+  };
+  for (Gap &g : gaps) {
+    if (g.done) continue;
+    const Vec2 p = out.vertices[g.vertex].p;
+    Gap *best = nullptr;
+    for (Gap &h : gaps) {
+      if (&h == &g || h.done) continue;
+      const Vec2 q = out.vertices[h.vertex].p;
+      if (!points_into(g, std::atan2(q.y() - p.y(), q.x() - p.x())) || !points_into(h, std::atan2(p.y() - q.y(), p.x() - q.x())))
+        continue;
+      if (!best || (q - p).norm() < (out.vertices[best->vertex].p - p).norm()) best = &h;
+    }
+    if (!best) continue;
+    Run r;
+    const Vec2 q = out.vertices[best->vertex].p;
+    for (int k = 0; k <= 8; ++k) r.poly.push_back(p + (k / 8.0) * (q - p));
+    r.vertex = {{int(g.vertex), int(best->vertex)}};
+    g.done = best->done = true;
+    restored(std::move(r));
+  }
+  for (Gap &g : gaps) {
+    if (g.done) continue;
+    const Vec2 p = out.vertices[g.vertex].p;
+    const Vec2 dir(std::cos(g.start + 0.5 * g.width), std::sin(g.start + 0.5 * g.width));
     double tmin = 1e300;
     for (const auto &loop : outline.loops)
       for (size_t i = 0; i < loop.size(); ++i) {
         const Vec2 a = loop[i], ab = loop[(i + 1) % loop.size()] - a;
         const double den = cross2(dir, ab);
         if (std::abs(den) < 1e-15) continue;
-        const double t = cross2(a - sv.p, ab) / den, u = cross2(a - sv.p, dir) / den;
+        const double t = cross2(a - p, ab) / den, u = cross2(a - p, dir) / den;
         if (t > 0 && u >= 0 && u <= 1) tmin = std::min(tmin, t);
       }
     if (tmin > 1e299) continue;
     Run r;
-    for (int k = 0; k <= 8; ++k) r.poly.push_back(sv.p + (tmin * k / 8.0) * dir);
-    r.vertex[0] = int(vi);
+    for (int k = 0; k <= 8; ++k) r.poly.push_back(p + (tmin * k / 8.0) * dir);
+    r.vertex[0] = int(g.vertex);
     outline.nearest(r.poly.back(), r.spot[1]);
-    if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "cap %d: restored a separatrix at vertex %zu\n", cap, vi);
-    runs.push_back(std::move(r));
+    restored(std::move(r));
   }
 
   // Holes that no separatrix links to the outer outline (a ring-shaped face otherwise) are cut
@@ -279,6 +318,35 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
       Run r;
       r.poly = std::move(c.poly);
       outline.nearest(r.poly.front(), r.spot[0]);
+      outline.nearest(r.poly.back(), r.spot[1]);
+      runs.push_back(std::move(r));
+    }
+  }
+
+  // Concave corners of the outline (a re-entrant edge of the prism): three blocks meet there,
+  // so the two outline edges continue into the cap (the boundary surfaces continue into the
+  // volume, Section 4.3), straight, through the separatrices they cross (split below), to the
+  // outline.
+  for (const OutlineSpot &c : sharp_spots) {
+    const auto &loop = outline.loops[size_t(c.loop)];
+    const size_t n = loop.size(), i = size_t(c.s);
+    const Vec2 in = (loop[i] - loop[(i + n - 1) % n]).normalized(), out_dir = (loop[(i + 1) % n] - loop[i]).normalized();
+    if (cross2(in, out_dir) > -std::sin(45.0 * kPi / 180.0)) continue;  // not a right turn: convex
+    for (const Vec2 &dir : {in, Vec2(-out_dir)}) {
+      double tmin = 1e300;
+      const double eps = 1e-9 * mesh.bbox_diagonal;
+      for (const auto &l : outline.loops)
+        for (size_t j = 0; j < l.size(); ++j) {
+          const Vec2 a = l[j], ab = l[(j + 1) % l.size()] - a;
+          const double den = cross2(dir, ab);
+          if (std::abs(den) < 1e-15) continue;
+          const double t = cross2(a - loop[i], ab) / den, u = cross2(a - loop[i], dir) / den;
+          if (t > eps && u >= 0 && u <= 1) tmin = std::min(tmin, t);
+        }
+      if (tmin > 1e299) continue;
+      Run r;
+      for (int k = 0; k <= 16; ++k) r.poly.push_back(loop[i] + (tmin * k / 16.0) * dir);
+      r.spot[0] = c;
       outline.nearest(r.poly.back(), r.spot[1]);
       runs.push_back(std::move(r));
     }
@@ -365,16 +433,75 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
     e.poly = r.poly;
     out.edges.push_back(std::move(e));
   }
+  // Separatrices of the two families cross at right angles (a u-line of one singular point and
+  // a v-line of another, as in a motorcycle graph): each crossing is a vertex of the block
+  // structure where four blocks meet, and both separatrices are split there. Two that cross at
+  // a shallow angle are one separatrix traced twice, badly: no block structure.
   const size_t num_separatrices = out.edges.size();
+  struct Crossing {
+    double pos;  // segment index + fraction along the separatrix's polyline
+    int vertex;
+  };
+  std::vector<std::vector<Crossing>> crossings(num_separatrices);
   for (size_t i = 0; i < num_separatrices; ++i)
     for (size_t j = i + 1; j < num_separatrices; ++j) {
       const auto &p = out.edges[i].poly, &q = out.edges[j].poly;
       for (size_t a = 0; a + 1 < p.size(); ++a)
-        for (size_t b = 0; b + 1 < q.size(); ++b)
-          if (segments_cross(p[a], p[a + 1], q[b], q[b + 1]))
-            return "crossing separatrices on cap " + std::to_string(cap) + " near (" + std::to_string(p[a].x()) + ", " +
-                   std::to_string(p[a].y()) + ")";
+        for (size_t b = 0; b + 1 < q.size(); ++b) {
+          if (!segments_cross(p[a], p[a + 1], q[b], q[b + 1])) continue;
+          const Vec2 r = p[a + 1] - p[a], d = q[b + 1] - q[b];
+          // Two separatrices of one point crossing close to it: tracing noise where they start,
+          // invisible to the block structure, which orders them by direction half a hex out.
+          bool near_common_end = false;
+          for (int ei = 0; ei < 2; ++ei)
+            for (int ej = 0; ej < 2; ++ej) {
+              const int v = out.edges[i].v[size_t(ei)];
+              near_common_end = near_common_end || (v == out.edges[j].v[size_t(ej)] &&
+                                                    (out.vertices[size_t(v)].p - p[a]).norm() < 0.5 * hex_size);
+            }
+          if (near_common_end) continue;
+          const double sine = std::abs(cross2(r.normalized(), d.normalized()));
+          if (sine < std::sin(45.0 * kPi / 180.0))
+            return "separatrices cross at a shallow angle on cap " + std::to_string(cap) + " near (" +
+                   std::to_string(p[a].x()) + ", " + std::to_string(p[a].y()) + ")";
+          const double s_ab = cross2(q[b] - p[a], d) / cross2(r, d), t_cd = cross2(q[b] - p[a], r) / cross2(r, d);
+          CapVertex v;
+          v.p = p[a] + s_ab * r;
+          crossings[i].push_back({double(a) + s_ab, int(out.vertices.size())});
+          crossings[j].push_back({double(b) + t_cd, int(out.vertices.size())});
+          out.vertices.push_back(v);
+        }
     }
+  {
+    std::vector<CapEdge> split;
+    for (size_t e = 0; e < num_separatrices; ++e) {
+      auto &c = crossings[e];
+      const CapEdge &whole = out.edges[e];
+      if (c.empty()) {
+        split.push_back(whole);
+        continue;
+      }
+      std::sort(c.begin(), c.end(), [](const Crossing &x, const Crossing &y) { return x.pos < y.pos; });
+      const auto &p = whole.poly;
+      int from = whole.v[0];
+      double from_pos = 0.0;
+      std::vector<Vec2> piece{p.front()};
+      auto close_piece = [&](double to_pos, int to, const Vec2 &at) {
+        for (size_t k = size_t(std::floor(from_pos)) + 1; k < p.size() && double(k) < to_pos; ++k) piece.push_back(p[k]);
+        piece.push_back(at);
+        CapEdge ed;
+        ed.v = {{from, to}};
+        ed.poly = std::move(piece);
+        split.push_back(std::move(ed));
+        piece = {at};
+        from = to;
+        from_pos = to_pos;
+      };
+      for (const Crossing &x : c) close_piece(x.pos, x.vertex, out.vertices[size_t(x.vertex)].p);
+      close_piece(double(p.size() - 1), whole.v[1], p.back());
+    }
+    out.edges = std::move(split);
+  }
 
   // Outline edges between consecutive outline vertices, along the outline's mesh edges.
   for (size_t l = 0; l < splits.size(); ++l) {

@@ -114,6 +114,15 @@ void build_shape(const std::string &name) {
     occ::rotate({{2, disk}}, 1, 0, 0, 1, 0, 0, pi / 2);
     gmsh::vectorpair out;
     occ::revolve({{2, disk}}, 0, 0, 0, 0, 0, 1, pi / 2, out);
+  } else if (name == "plate_holes") {
+    // A 2 x 1 x 0.4 plate with two through-holes of radius 0.2: an extrusion whose cap's
+    // separatrices cross one another and reach both holes.
+    const int plate = occ::addBox(0, 0, 0, 2, 1, 0.4);
+    const int h1 = occ::addCylinder(0.5, 0.5, -0.1, 0, 0, 0.6, 0.2);
+    const int h2 = occ::addCylinder(1.5, 0.5, -0.1, 0, 0, 0.6, 0.2);
+    gmsh::vectorpair out;
+    std::vector<gmsh::vectorpair> map;
+    occ::cut({{3, plate}}, {{3, h1}, {3, h2}}, out, map);
   } else if (name == "torus") {
     occ::addTorus(0, 0, 0, 0.5, 0.2);
   } else if (name == "notch") {
@@ -178,7 +187,7 @@ const std::vector<std::string> &shape_names() {
   static const std::vector<std::string> names = {"box",      "rotated_box", "l_prism",  "t_prism",
                                                  "tri_prism", "pent_prism", "cylinder", "sphere",
                                                  "pipe",     "box_hole",    "quarter_bend", "bend_rod",
-                                                 "torus",    "notch"};
+                                                 "plate_holes", "torus",    "notch"};
   return names;
 }
 
@@ -191,6 +200,39 @@ hb::MeshInput mesh_shape(const std::string &name, double h, bool with_classifica
     throw std::runtime_error("hbtest::mesh_shape(" + name + "): gmsh: " + e);
   }
   return extract_mesh(with_classification);
+}
+
+void subdivision_hexes(const std::string &name, double h, std::vector<double> &xyz,
+                       std::vector<std::array<int32_t, 8>> &hexes, double &tet_volume) {
+  const hb::MeshInput tets = mesh_shape(name, h, false);  // the same tets as the HexBlocks run
+  tet_volume = 0;
+  auto p = [&](int64_t v, int c) { return tets.xyz[size_t(3 * v + c)]; };
+  for (size_t t = 0; t + 3 < tets.tets.size(); t += 4) {
+    double e[3][3];
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c) e[k][c] = p(tets.tets[t + size_t(k) + 1], c) - p(tets.tets[t], c);
+    tet_volume += std::abs(e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+                           e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                           e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0])) / 6.0;
+  }
+  start_model(h);
+  try {
+    build_shape(name);
+    gmsh::option::setNumber("Mesh.SubdivisionAlgorithm", 2);
+    gmsh::model::mesh::generate(3);
+  } catch (const std::string &e) {
+    throw std::runtime_error("hbtest::subdivision_hexes(" + name + "): gmsh: " + e);
+  }
+  std::vector<std::size_t> tags, elements, element_nodes;
+  std::vector<double> param;
+  gmsh::model::mesh::getNodes(tags, xyz, param, -1, -1, false, false);
+  std::unordered_map<std::size_t, int32_t> index;
+  for (size_t i = 0; i < tags.size(); ++i) index.emplace(tags[i], int32_t(i));
+  gmsh::model::mesh::getElementsByType(5, elements, element_nodes);  // 8-node hexahedra
+  hexes.assign(elements.size(), {});
+  for (size_t e = 0; e < elements.size(); ++e)
+    for (int c = 0; c < 8; ++c) hexes[e][size_t(c)] = index.at(element_nodes[8 * e + size_t(c)]);
+  gmsh::option::setNumber("Mesh.SubdivisionAlgorithm", 0);
 }
 
 hb::MeshInput mesh_geo_file(const std::string &path, double h, bool with_classification) {

@@ -1,6 +1,8 @@
 // Test meshes: CAD shapes meshed by Gmsh (OpenCASCADE kernel) with their CAD classification,
 // HexMe .geo files, and a structured box that needs no Gmsh at all.
 #pragma once
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,10 +25,18 @@ namespace hbtest {
 //   pipe         annulus 0.25 < r < 0.5, height 1, axis z
 //   box_hole     unit cube with a cylindrical through-hole (r = 0.25, axis z through the centre)
 //   quarter_bend quarter of a torus pipe (centre-line radius 1, tube radii 0.15 < r < 0.3)
+//   bend_rod     quarter of a solid torus (centre-line radius 1, tube radius 0.3)
+//   plate_holes  2 x 1 x 0.4 plate with two through-holes (r = 0.2 at x = 0.5 and 1.5, y = 0.5)
 //   torus        major radius 0.5, minor radius 0.2
 //   notch        HexMe s07: box [-0.5,0.5]x[-0.5,0.5]x[0,1] minus a cylinder r=0.5 along x
 // Throws std::runtime_error for an unknown name.
 hb::MeshInput mesh_shape(const std::string &name, double h, bool with_classification = true);
+
+// Gmsh 4.8.4's own all-hex mesh of a named shape: tets at size h split into 4 hexes each
+// (Mesh.SubdivisionAlgorithm = 2), the baseline HexBlocks is compared with. Nodes (x, y, z
+// per node) and 8-node hexes (Gmsh order, 0-based); the tet mesh volume in tet_volume.
+void subdivision_hexes(const std::string &name, double h, std::vector<double> &xyz,
+                       std::vector<std::array<int32_t, 8>> &hexes, double &tet_volume);
 
 // All shape names above, in that order.
 const std::vector<std::string> &shape_names();
