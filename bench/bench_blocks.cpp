@@ -1,7 +1,10 @@
-// Stage 4 cost and coverage: the full pipeline on every test shape (or the ones named), with
-// the seconds of hb::mesh_blocks, its outcome (blocks, hexes, scaled Jacobian) or the
-// NotImplemented message for shapes beyond the singularity-free slice.
+// Stage 4 cost and coverage: the full pipeline on every test shape (or the ones named): the
+// seconds of hb::mesh_blocks and of the whole pipeline, its outcome (blocks, hexes, scaled
+// Jacobian and volume error computed by tests/support/hex_checks, not by the mesher) or the
+// NotImplemented message, side by side with Gmsh 4.8.4's subdivision of the same tets
+// (Mesh.SubdivisionAlgorithm = 2).
 //   bench_blocks [h] [shape ...]   tet size h (default 0.1), shapes default to all
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -12,6 +15,7 @@
 #include "core/timer.h"
 #include "field/frame_field.h"
 #include "graph/singularity_graph.h"
+#include "hex_checks.h"
 #include "smooth/smooth_field.h"
 #include "test_shapes.h"
 
@@ -22,23 +26,55 @@ int main(int argc, char **argv) {
   std::vector<std::string> shapes(argv + (argc > 2 ? 2 : argc), argv + argc);
   if (shapes.empty()) shapes = hbtest::shape_names();
   const Params params;
-  std::printf("%-12s %8s %8s %6s %8s %8s %8s %9s  %s\n", "shape", "tets", "sing.f", "blocks", "hexes", "SJ min",
-              "SJ mean", "seconds", "status");
+  std::printf("%-12s %7s %6s %6s %7s %7s %7s %8s %7s %7s | %7s %7s %7s  %s\n", "shape", "tets", "sing.f", "blocks",
+              "hexes", "SJ min", "SJ mean", "vol.err", "s.block", "s.all", "gmsh hx", "SJ min", "SJ mean", "status");
   for (const std::string &shape : shapes) {
+    Timer all;
     const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape(shape, h), params, Progress());
     const FrameField init = init_field(mesh, params, Progress());
     const SmoothResult sm = smooth_field(mesh, init, params, Progress());
     const SingularityGraph graph = extract_graph(mesh, sm.frames, params, Progress());
     Timer timer;
+    std::string status = "ok";
+    BlockMeshResult r;
     try {
-      const BlockMeshResult r = mesh_blocks(mesh, sm.frames, graph, params, Progress());
-      std::printf("%-12s %8d %8lld %6d %8zu %8.4f %8.4f %9.3f  ok\n", shape.c_str(), mesh.num_tets(),
-                  (long long)graph.num_singular_faces, r.num_blocks, r.hexes.size(), r.min_scaled_jacobian,
-                  r.mean_scaled_jacobian, timer.seconds());
+      r = mesh_blocks(mesh, sm.frames, graph, params, Progress());
+      if (r.num_ignored_lines > 0) status = "ok, " + std::to_string(r.num_ignored_lines) + " lines ignored";
     } catch (const Error &e) {
-      std::printf("%-12s %8d %8lld %6s %8s %8s %8s %9.3f  status %d: %s\n", shape.c_str(), mesh.num_tets(),
-                  (long long)graph.num_singular_faces, "-", "-", "-", "-", timer.seconds(), int(e.status()), e.what());
+      status = "status " + std::to_string(int(e.status())) + ": " + e.what();
     }
+    const double block_seconds = timer.seconds(), all_seconds = all.seconds();
+    // Gmsh's subdivision of the same shape and size.
+    std::vector<double> gx;
+    std::vector<std::array<int32_t, 8>> gh;
+    double tet_volume = 0;
+    hbtest::subdivision_hexes(shape, h, gx, gh, tet_volume);
+    std::vector<Vec3> gp(gx.size() / 3);
+    for (size_t i = 0; i < gp.size(); ++i) gp[i] = Vec3(gx[3 * i], gx[3 * i + 1], gx[3 * i + 2]);
+    double gmin = 1e300, gmean = 0;
+    for (const auto &hx : gh) {
+      std::array<Index, 8> q;
+      for (int c = 0; c < 8; ++c) q[size_t(c)] = hx[size_t(c)];
+      const double sj = hbtest::scaled_jacobian(gp, q);
+      gmin = std::min(gmin, sj);
+      gmean += sj / double(gh.size());
+    }
+    if (r.hexes.empty()) {
+      std::printf("%-12s %7d %6lld %6s %7s %7s %7s %8s %7.3f %7.2f | %7zu %7.3f %7.3f  %s\n", shape.c_str(),
+                  mesh.num_tets(), (long long)graph.num_singular_faces, "-", "-", "-", "-", "-", block_seconds,
+                  all_seconds, gh.size(), gmin, gmean, status.c_str());
+      continue;
+    }
+    double min_sj = 1e300, mean_sj = 0;
+    for (const auto &hx : r.hexes) {
+      const double sj = hbtest::scaled_jacobian(r.nodes, hx);
+      min_sj = std::min(min_sj, sj);
+      mean_sj += sj / double(r.hexes.size());
+    }
+    std::printf("%-12s %7d %6lld %6d %7zu %7.3f %7.3f %8.1e %7.3f %7.2f | %7zu %7.3f %7.3f  %s\n", shape.c_str(),
+                mesh.num_tets(), (long long)graph.num_singular_faces, r.num_blocks, r.hexes.size(), min_sj, mean_sj,
+                hbtest::relative_volume_error(r.nodes, r.hexes, mesh), block_seconds, all_seconds, gh.size(), gmin,
+                gmean, status.c_str());
   }
   return 0;
 }
