@@ -118,7 +118,10 @@ RunLog run_pipeline(Engine &e, TetInput &m, const Options &o, ProgressBar &bar) 
     const std::string after = stage_label(log.last_done);
     if (s == HB_ERR_NOT_IMPLEMENTED) {
       log.stop = StopReason::NotImplemented;
-      log.message = std::string("stage ") + stage_label(stage) + " is not implemented yet; stopping after " + after;
+      // The engine says why (which kind of domain or field it cannot handle yet, and where).
+      const char *why = hb_last_error(e.get());
+      log.message = std::string("stage ") + stage_label(stage) + " is not implemented yet; stopping after " + after +
+                    (why && *why ? std::string(" (") + why + ")" : std::string());
     } else if (s == HB_ERR_CANCELLED || ProgressBar::interrupted()) {
       log.stop = StopReason::Cancelled;
       log.message = std::string("stage ") + stage_label(stage) + " cancelled; stopping after " + after;
