@@ -84,6 +84,8 @@ void hb_context::flatten_blocks() {
   for (const auto &h : blocks.hexes)
     for (hb::Index v : h) a.hexes.push_back(int64_t(v));
   a.hex_block = blocks.hex_block;
+  for (const auto &b : blocks.block_corners)
+    for (hb::Index v : b) a.block_corners.push_back(int64_t(v));
 
   // The entity each boundary node lies on, from the tet mesh's classified boundary.
   std::vector<hb::EntityDim> dims(blocks.node_class.size(), hb::EntityDim::None);

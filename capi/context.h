@@ -55,6 +55,7 @@ struct hb_context {
     std::vector<int32_t> node_class, hex_block;
     std::vector<int32_t> node_entity;  // CAD tag of the entity of each node's class, or -1
     std::vector<int64_t> hexes;
+    std::vector<int64_t> block_corners;  // 8 hex node indices per block
   } hex_arrays;
   void flatten_blocks();  // also finds node_entity (needs mesh and input)
 

@@ -114,6 +114,8 @@ ArrayRef array(const hb_context *ctx, hb_array key) {
     case HB_ARRAY_HEX_BLOCK: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int32, ctx->hex_arrays.hex_block);
     case HB_ARRAY_HEX_NODE_ENTITY:
       return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int32, ctx->hex_arrays.node_entity);
+    case HB_ARRAY_BLOCK_CORNERS:
+      return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int64, ctx->hex_arrays.block_corners);
   }
   return {HB_ERR_UNKNOWN_KEY, Type::Double, nullptr, 0};
 }

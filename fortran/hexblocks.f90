@@ -146,6 +146,7 @@ module hexblocks
   integer(c_int), parameter :: HB_ARRAY_IMPROPER_FACE_XYZ = 17
   integer(c_int), parameter :: HB_ARRAY_DANGLING_XYZ = 18
   integer(c_int), parameter :: HB_ARRAY_HEX_NODE_ENTITY = 19
+  integer(c_int), parameter :: HB_ARRAY_BLOCK_CORNERS = 20
 
   ! ------------------------------------------------------------------ hb_point_kind
   integer(c_int), parameter :: HB_POINT_INNER = 0

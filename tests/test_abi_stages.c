@@ -109,7 +109,7 @@ static const key_info kResults[] = {
 };
 /* The first keys past the last ones the header defines. */
 #define FIRST_UNUSED_RESULT 36
-#define FIRST_UNUSED_ARRAY 20
+#define FIRST_UNUSED_ARRAY 21
 #define NUM_RESULTS ((int)(sizeof kResults / sizeof kResults[0]))
 
 enum { T_DOUBLE, T_INT32, T_INT64 };
@@ -133,6 +133,7 @@ static const key_info kArrays[] = {
     {HB_ARRAY_IMPROPER_FACE_XYZ, T_DOUBLE, HB_STAGE_GRAPH},
     {HB_ARRAY_DANGLING_XYZ, T_DOUBLE, HB_STAGE_GRAPH},
     {HB_ARRAY_HEX_NODE_ENTITY, T_INT32, HB_STAGE_BLOCKS},
+    {HB_ARRAY_BLOCK_CORNERS, T_INT64, HB_STAGE_BLOCKS},
 };
 #define NUM_ARRAYS ((int)(sizeof kArrays / sizeof kArrays[0]))
 
@@ -1091,6 +1092,23 @@ static void check_blocks(const hb_context *ctx) {
   }
   for (i = 0; i < m; ++i) assert_in_range(cls[i], HB_HEX_NODE_BLOCK_INTERIOR, HB_HEX_NODE_CORNER);
   for (i = 0; i < h; ++i) assert_in_range(block[i], 0, result_int(ctx, HB_RESULT_NUM_BLOCKS) - 1);
+  {
+    /* Block corners: 8 hex nodes per block, each a node of one of that block's hexes. */
+    const int64_t *corners;
+    int64_t ncorners, k;
+    assert_int_equal(hb_get_array_int64(ctx, HB_ARRAY_BLOCK_CORNERS, &corners, &ncorners), HB_OK);
+    assert_int_equal(ncorners, 8 * result_int(ctx, HB_RESULT_NUM_BLOCKS));
+    for (k = 0; k < ncorners; ++k) {
+      int found = 0;
+      assert_in_range(corners[k], 0, m - 1);
+      for (i = 0; i < h && !found; ++i) {
+        int c;
+        if (block[i] != k / 8) continue;
+        for (c = 0; c < 8; ++c) found = found || hexes[8 * i + c] == corners[k];
+      }
+      assert_true(found);
+    }
+  }
   jmin = result_double(ctx, HB_RESULT_HEX_MIN_SCALED_JACOBIAN);
   jmean = result_double(ctx, HB_RESULT_HEX_MEAN_SCALED_JACOBIAN);
   assert_true(jmin > 0 && jmin <= jmean + 1e-12 && jmean <= 1 + 1e-12);

@@ -122,6 +122,11 @@ static void check_prism(const char *shape, double h, int expected_blocks) {
     ++per_block[size_t(blk)];
   }
   for (int n : per_block) assert_true(n > 0);
+  // The block structure through its corners (independent check: see hex_checks.h).
+  assert_int_equal(r.blocks.block_corners.size(), size_t(r.blocks.num_blocks));
+  const std::string corners = check_block_corners(r.blocks.hexes, r.blocks.hex_block, r.blocks.block_corners);
+  if (!corners.empty()) std::printf("  block corners: %s\n", corners.c_str());
+  assert_true(corners.empty());
 }
 
 static void cylinder_is_five_block_o_grid(void **) {

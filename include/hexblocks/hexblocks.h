@@ -268,6 +268,9 @@ typedef enum hb_array {
                                      the entity has no tag given by the classification calls (all -1
                                      without any; without hb_set_node_classification, curves and
                                      corners are -1) (blocks) */
+  HB_ARRAY_BLOCK_CORNERS = 20,    /* int64 [8b]: per block (HB_RESULT_NUM_BLOCKS of them, ids as in
+                                     HB_ARRAY_HEX_BLOCK), its 8 corners as hex node indices in the
+                                     Gmsh order of a hex, oriented like the block's hexes (blocks) */
   HB_ARRAY_ENUM_MIN_ = INT32_MIN, /* not keys: see HB_STATUS_ENUM_MIN_ */
   HB_ARRAY_ENUM_MAX_ = INT32_MAX
 } hb_array;

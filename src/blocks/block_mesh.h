@@ -26,6 +26,9 @@ struct BlockMeshResult {
   std::vector<HexNodeClass> node_class;      // per node
   std::vector<std::array<Index, 8>> hexes;   // Gmsh order: 0-1-2-3 bottom, 4-7 above, volume > 0
   std::vector<int32_t> hex_block;            // block id per hex
+  // Per block, its 8 corners as hex node ids, in the Gmsh order of a hex (the corner hexes of
+  // the block's structured grid, in the orientation of its hexes).
+  std::vector<std::array<Index, 8>> block_corners;
   int num_blocks = 0;
   int num_inner_block_faces = 0, num_boundary_block_faces = 0;
   std::array<int, 3> num_planes{{0, 0, 0}};  // block planes per parameter axis

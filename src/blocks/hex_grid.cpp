@@ -93,6 +93,8 @@ void build_hex_grid(const BlockGrid &grid, double hex_size, BlockMeshResult &out
   out.hexes.clear();
   out.hex_block.clear();
   auto id = [&](int i, int j, int l) { return node_id[size_t((l * m1 + j) * m0 + i)]; };
+  // Each block is a box of fine cells: its corners are the grid nodes at the box's corners.
+  std::vector<std::array<int, 6>> box(size_t(grid.num_blocks), {{n[0], n[1], n[2], -1, -1, -1}});
   for (int l = 0; l < n[2]; ++l)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) {
@@ -101,7 +103,15 @@ void build_hex_grid(const BlockGrid &grid, double hex_size, BlockMeshResult &out
         out.hexes.push_back({{id(i, j, l), id(i + 1, j, l), id(i + 1, j + 1, l), id(i, j + 1, l), id(i, j, l + 1),
                               id(i + 1, j, l + 1), id(i + 1, j + 1, l + 1), id(i, j + 1, l + 1)}});
         out.hex_block.push_back(b);
+        auto &bx = box[size_t(b)];
+        bx = {{std::min(bx[0], i), std::min(bx[1], j), std::min(bx[2], l), std::max(bx[3], i + 1),
+               std::max(bx[4], j + 1), std::max(bx[5], l + 1)}};
       }
+  out.block_corners.clear();
+  for (const auto &bx : box)
+    out.block_corners.push_back({{id(bx[0], bx[1], bx[2]), id(bx[3], bx[1], bx[2]), id(bx[3], bx[4], bx[2]),
+                                  id(bx[0], bx[4], bx[2]), id(bx[0], bx[1], bx[5]), id(bx[3], bx[1], bx[5]),
+                                  id(bx[3], bx[4], bx[5]), id(bx[0], bx[4], bx[5])}});
 }
 
 }  // namespace hb

@@ -143,6 +143,25 @@ void assemble_sweep(const CapQuadMesh &quads, int layers, std::vector<Vec3> laye
       out.hex_block.push_back(quads.quad_face[f]);
     }
   }
+  // Block corners: the 2D block's corners on the first and the last layer, in the orientation
+  // its hexes got.
+  out.block_corners.assign(quads.face_corners.size(), {});
+  std::vector<char> flipped(quads.face_corners.size(), 0);
+  for (size_t f = 0; f < quads.quads.size(); ++f) {
+    // Layer 0 node ids are the quad's own; a flipped hex swapped its corners 1 and 3.
+    flipped[size_t(quads.quad_face[f])] = out.hexes[f * size_t(layers)][1] == Index(quads.quads[f][1]) ? 0 : 1;
+  }
+  for (size_t b = 0; b < quads.face_corners.size(); ++b) {
+    auto &c = out.block_corners[b];
+    for (int k = 0; k < 4; ++k) {
+      c[size_t(k)] = Index(quads.face_corners[b][size_t(k)]);
+      c[size_t(k + 4)] = Index(size_t(layers) * nq + size_t(quads.face_corners[b][size_t(k)]));
+    }
+    if (flipped[b]) {
+      std::swap(c[1], c[3]);
+      std::swap(c[5], c[7]);
+    }
+  }
   out.num_inner_block_faces = quads.num_inner_sides;
   out.num_planes = {{0, 0, 0}};
 }

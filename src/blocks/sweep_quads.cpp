@@ -187,6 +187,7 @@ std::string build_cap_quads(const CapGraph &g, double hex_size, CapQuadMesh &out
                        ((1 - u) * (1 - v) * P(0, 0) + u * (1 - v) * P(n, 0) + (1 - u) * v * P(0, m) + u * v * P(n, m));
         at(i, j) = add_node(p, false, false, false);
       }
+    out.face_corners.push_back({{at(0, 0), at(n, 0), at(n, m), at(0, m)}});
     for (int j = 0; j < m; ++j)
       for (int i = 0; i < n; ++i) {
         out.quads.push_back({{at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)}});
@@ -255,6 +256,8 @@ std::string build_cap_quads(const CapGraph &g, double hex_size, CapQuadMesh &out
   out.sharp.resize(size_t(used));
   out.on_side.resize(size_t(used));
   for (auto &q : out.quads)
+    for (int &v : q) v = renum[size_t(v)];
+  for (auto &q : out.face_corners)
     for (int &v : q) v = renum[size_t(v)];
   return "";
 }

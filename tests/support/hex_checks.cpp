@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
 
 namespace hbtest {
 
@@ -93,6 +95,32 @@ double max_boundary_distance(const std::vector<Vec3> &x, const std::vector<char>
     worst = std::max(worst, d / mesh.bbox_diagonal);
   }
   return worst;
+}
+
+std::string check_block_corners(const std::vector<std::array<Index, 8>> &hexes, const std::vector<int32_t> &hex_block,
+                                const std::vector<std::array<Index, 8>> &block_corners) {
+  const size_t nb = block_corners.size();
+  std::vector<std::map<Index, int>> uses(nb);
+  std::vector<std::array<bool, 8>> at_position(nb, std::array<bool, 8>{});
+  for (size_t h = 0; h < hexes.size(); ++h) {
+    const int32_t b = hex_block[h];
+    if (b < 0 || size_t(b) >= nb) return "hex " + std::to_string(h) + " has block id " + std::to_string(b);
+    for (int p = 0; p < 8; ++p) {
+      ++uses[size_t(b)][hexes[h][size_t(p)]];
+      if (hexes[h][size_t(p)] == block_corners[size_t(b)][size_t(p)]) at_position[size_t(b)][size_t(p)] = true;
+    }
+  }
+  for (size_t b = 0; b < nb; ++b) {
+    std::vector<Index> once, corners(block_corners[b].begin(), block_corners[b].end());
+    for (const auto &kv : uses[b])
+      if (kv.second == 1) once.push_back(kv.first);
+    std::sort(corners.begin(), corners.end());
+    if (once != corners) return "block " + std::to_string(b) + ": its corners are not the nodes of one hex only";
+    for (int p = 0; p < 8; ++p)
+      if (!at_position[b][size_t(p)])
+        return "block " + std::to_string(b) + ": corner " + std::to_string(p) + " is at that position in none of its hexes";
+  }
+  return "";
 }
 
 }  // namespace hbtest

@@ -3,6 +3,8 @@
 // shared with the engine, so that the tests do not grade the mesher with its own code.
 #pragma once
 #include <array>
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include "mesh/tet_mesh.h"
@@ -30,5 +32,12 @@ double relative_volume_error(const std::vector<Vec3> &x, const std::vector<std::
 // Largest distance of the flagged hex nodes to the tet mesh's boundary, over its bbox diagonal.
 double max_boundary_distance(const std::vector<Vec3> &x, const std::vector<char> &on_boundary,
                              const hb::TetMesh &mesh);
+
+// Whether block_corners describes the blocks of a structured hex mesh: for each block, the
+// nodes that lie in exactly one of its hexes are exactly its 8 corners (true of any n x m x l
+// grid of hexes), and corner p sits at position p of one of the block's hexes (the Gmsh order,
+// in the hexes' own orientation). Empty string when it does, else what is wrong.
+std::string check_block_corners(const std::vector<std::array<Index, 8>> &hexes, const std::vector<int32_t> &hex_block,
+                                const std::vector<std::array<Index, 8>> &block_corners);
 
 }  // namespace hbtest
