@@ -8,91 +8,11 @@
 #include <numeric>
 
 #include "blocks/sweep_cap_cuts.h"
+#include "blocks/sweep_cap_internal.h"
 
 namespace hb {
 
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-double cross2(const Vec2 &a, const Vec2 &b) { return a.x() * b.y() - a.y() * b.x(); }
-
-double poly_length(const std::vector<Vec2> &p) {
-  double l = 0;
-  for (size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
-  return l;
-}
-
-// n points evenly spaced by arc length (ends included).
-std::vector<Vec2> resample2(const std::vector<Vec2> &p, int n) {
-  std::vector<double> s(p.size(), 0.0);
-  for (size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
-  std::vector<Vec2> out;
-  size_t j = 0;
-  for (int k = 0; k < n; ++k) {
-    const double target = s.back() * k / (n - 1);
-    while (j + 2 < p.size() && s[j + 1] < target) ++j;
-    const double seg = s[j + 1] - s[j];
-    const double a = seg > 0 ? std::clamp((target - s[j]) / seg, 0.0, 1.0) : 0.0;
-    out.push_back((1 - a) * p[j] + a * p[j + 1]);
-  }
-  return out;
-}
-
-// Where a point sits on the outline: loop, and s = segment index + fraction along it.
-struct OutlineSpot {
-  int loop = -1;
-  double s = 0;
-};
-
-struct Outline {
-  std::vector<std::vector<Vec2>> loops;
-  std::vector<std::vector<double>> arc;  // cumulative arc length at each node, size n+1
-  Vec2 at(const OutlineSpot &o) const {
-    const auto &l = loops[size_t(o.loop)];
-    const size_t i = size_t(std::floor(o.s)) % l.size();
-    const double t = o.s - std::floor(o.s);
-    return (1 - t) * l[i] + t * l[(i + 1) % l.size()];
-  }
-  double arclength(const OutlineSpot &o) const {
-    const auto &a = arc[size_t(o.loop)];
-    const size_t i = size_t(std::floor(o.s));
-    return a[i] + (o.s - double(i)) * (a[i + 1] - a[i]);
-  }
-  double nearest(const Vec2 &q, OutlineSpot &o) const {
-    double best = 1e300;
-    for (size_t l = 0; l < loops.size(); ++l)
-      for (size_t i = 0; i < loops[l].size(); ++i) {
-        const Vec2 &a = loops[l][i], &b = loops[l][(i + 1) % loops[l].size()];
-        const Vec2 ab = b - a;
-        const double t = ab.squaredNorm() > 0 ? std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-        const double d = (a + t * ab - q).norm();
-        if (d < best) {
-          best = d;
-          o.loop = int(l);
-          o.s = std::min(double(i) + t, double(loops[l].size()) - 1e-12);
-        }
-      }
-    return best;
-  }
-};
-
-// A separatrix piece on the cap; an end is a vertex, or (vertex -1) a spot on the outline.
-struct Run {
-  std::vector<Vec2> poly;
-  std::array<int, 2> vertex{{-1, -1}};
-  std::array<OutlineSpot, 2> spot;
-};
-
-// Proper crossing of segments ab and cd (touching does not count).
-bool segments_cross(const Vec2 &a, const Vec2 &b, const Vec2 &c, const Vec2 &d) {
-  const double eps = 1e-12 * ((b - a).squaredNorm() + (d - c).squaredNorm());
-  const double o1 = cross2(b - a, c - a), o2 = cross2(b - a, d - a);
-  const double o3 = cross2(d - c, a - c), o4 = cross2(d - c, b - c);
-  return ((o1 > eps && o2 < -eps) || (o1 < -eps && o2 > eps)) && ((o3 > eps && o4 < -eps) || (o3 < -eps && o4 > eps));
-}
-
-}  // namespace
+using namespace cap_detail;
 
 int half_tail(const CapGraph &g, int h) { return g.edges[size_t(h / 2)].v[size_t(h % 2)]; }
 int half_head(const CapGraph &g, int h) { return g.edges[size_t(h / 2)].v[size_t(1 - h % 2)]; }
@@ -194,101 +114,7 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
     }
   }
 
-  // A separatrix lost in tracing (two graph lines sharing one path on the cap): when a singular
-  // point has exactly one direction fewer than its valence and the widest gap between its
-  // directions is about two sectors, the missing one is restored as a straight segment: to
-  // another singular point missing one whose gap faces back (the separatrix joining two points,
-  // traced from neither), else along the gap's bisector to the outline.
-  struct Gap {
-    size_t vertex;
-    double start = 0, width = 0;  // the gap runs counter-clockwise from start over width
-    bool done = false;
-  };
-  std::vector<Gap> gaps;
-  for (size_t vi = 0; vi < out.vertices.size(); ++vi) {
-    const CapVertex &sv = out.vertices[vi];
-    if (!sv.singular || sv.valence < 3) continue;
-    // Its separatrices, each once: a separatrix found twice (traced from both of its ends, or
-    // from both caps' points) starts in nearly the same direction or ends at the same place.
-    std::vector<double> dirs;
-    std::vector<Vec2> far_ends;
-    for (const Run &r : runs)
-      for (int e = 0; e < 2; ++e) {
-        if (r.vertex[size_t(e)] != int(vi)) continue;
-        const Vec2 q = r.poly[e ? (r.poly.size() > 3 ? r.poly.size() - 4 : 0) : std::min<size_t>(3, r.poly.size() - 1)];
-        const Vec2 far = e ? r.poly.front() : r.poly.back();
-        const double a = std::atan2(q.y() - sv.p.y(), q.x() - sv.p.x());
-        bool dup = false;
-        for (size_t k = 0; k < dirs.size(); ++k)
-          dup = dup || std::abs(std::remainder(a - dirs[k], 2 * kPi)) < 10.0 * kPi / 180.0 ||
-                (far - far_ends[k]).norm() < reconnect;
-        if (!dup) {
-          dirs.push_back(a);
-          far_ends.push_back(far);
-        }
-      }
-    if (int(dirs.size()) != sv.valence - 1) continue;
-    std::sort(dirs.begin(), dirs.end());
-    Gap g{vi};
-    for (size_t i = 0; i < dirs.size(); ++i) {
-      const double w = i + 1 < dirs.size() ? dirs[i + 1] - dirs[i] : dirs[0] + 2 * kPi - dirs[i];
-      if (w > g.width) {
-        g.width = w;
-        g.start = dirs[i];
-      }
-    }
-    const double sector = 2 * kPi / sv.valence;
-    if (std::abs(g.width - 2 * sector) <= 0.5 * sector) gaps.push_back(g);
-  }
-  // Whether direction a points into gap g, at least a quarter sector from its sides.
-  auto points_into = [&](const Gap &g, double a) {
-    const double margin = 0.25 * (2 * kPi / out.vertices[g.vertex].valence);
-    const double off = std::fmod(a - g.start + 4 * kPi, 2 * kPi);
-    return off > margin && off < g.width - margin;
-  };
-  auto restored = [&](Run r) {
-    if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "cap %d: restored a separatrix at vertex %d\n", cap, r.vertex[0]);
-    runs.push_back(std::move(r));
-  };
-  for (Gap &g : gaps) {
-    if (g.done) continue;
-    const Vec2 p = out.vertices[g.vertex].p;
-    Gap *best = nullptr;
-    for (Gap &h : gaps) {
-      if (&h == &g || h.done) continue;
-      const Vec2 q = out.vertices[h.vertex].p;
-      if (!points_into(g, std::atan2(q.y() - p.y(), q.x() - p.x())) || !points_into(h, std::atan2(p.y() - q.y(), p.x() - q.x())))
-        continue;
-      if (!best || (q - p).norm() < (out.vertices[best->vertex].p - p).norm()) best = &h;
-    }
-    if (!best) continue;
-    Run r;
-    const Vec2 q = out.vertices[best->vertex].p;
-    for (int k = 0; k <= 8; ++k) r.poly.push_back(p + (k / 8.0) * (q - p));
-    r.vertex = {{int(g.vertex), int(best->vertex)}};
-    g.done = best->done = true;
-    restored(std::move(r));
-  }
-  for (Gap &g : gaps) {
-    if (g.done) continue;
-    const Vec2 p = out.vertices[g.vertex].p;
-    const Vec2 dir(std::cos(g.start + 0.5 * g.width), std::sin(g.start + 0.5 * g.width));
-    double tmin = 1e300;
-    for (const auto &loop : outline.loops)
-      for (size_t i = 0; i < loop.size(); ++i) {
-        const Vec2 a = loop[i], ab = loop[(i + 1) % loop.size()] - a;
-        const double den = cross2(dir, ab);
-        if (std::abs(den) < 1e-15) continue;
-        const double t = cross2(a - p, ab) / den, u = cross2(a - p, dir) / den;
-        if (t > 0 && u >= 0 && u <= 1) tmin = std::min(tmin, t);
-      }
-    if (tmin > 1e299) continue;
-    Run r;
-    for (int k = 0; k <= 8; ++k) r.poly.push_back(p + (tmin * k / 8.0) * dir);
-    r.vertex[0] = int(g.vertex);
-    outline.nearest(r.poly.back(), r.spot[1]);
-    restored(std::move(r));
-  }
+  restore_lost_separatrices(out.vertices, outline, reconnect, cap, runs);
 
   // Holes that no separatrix links to the outer outline (a ring-shaped face otherwise) are cut
   // to it along their normals (sweep_cap_cuts.h).
@@ -323,34 +149,7 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
     }
   }
 
-  // Concave corners of the outline (a re-entrant edge of the prism): three blocks meet there,
-  // so the two outline edges continue into the cap (the boundary surfaces continue into the
-  // volume, Section 4.3), straight, through the separatrices they cross (split below), to the
-  // outline.
-  for (const OutlineSpot &c : sharp_spots) {
-    const auto &loop = outline.loops[size_t(c.loop)];
-    const size_t n = loop.size(), i = size_t(c.s);
-    const Vec2 in = (loop[i] - loop[(i + n - 1) % n]).normalized(), out_dir = (loop[(i + 1) % n] - loop[i]).normalized();
-    if (cross2(in, out_dir) > -std::sin(45.0 * kPi / 180.0)) continue;  // not a right turn: convex
-    for (const Vec2 &dir : {in, Vec2(-out_dir)}) {
-      double tmin = 1e300;
-      const double eps = 1e-9 * mesh.bbox_diagonal;
-      for (const auto &l : outline.loops)
-        for (size_t j = 0; j < l.size(); ++j) {
-          const Vec2 a = l[j], ab = l[(j + 1) % l.size()] - a;
-          const double den = cross2(dir, ab);
-          if (std::abs(den) < 1e-15) continue;
-          const double t = cross2(a - loop[i], ab) / den, u = cross2(a - loop[i], dir) / den;
-          if (t > eps && u >= 0 && u <= 1) tmin = std::min(tmin, t);
-        }
-      if (tmin > 1e299) continue;
-      Run r;
-      for (int k = 0; k <= 16; ++k) r.poly.push_back(loop[i] + (tmin * k / 16.0) * dir);
-      r.spot[0] = c;
-      outline.nearest(r.poly.back(), r.spot[1]);
-      runs.push_back(std::move(r));
-    }
-  }
+  continue_concave_corners(outline, sharp_spots, mesh.bbox_diagonal, runs);
 
   // Outline vertices: the sharp corners and the separatrix ends, merged when closer along the
   // outline than a quarter hex (a separatrix reaching a corner ends there).
@@ -433,75 +232,8 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
     e.poly = r.poly;
     out.edges.push_back(std::move(e));
   }
-  // Separatrices of the two families cross at right angles (a u-line of one singular point and
-  // a v-line of another, as in a motorcycle graph): each crossing is a vertex of the block
-  // structure where four blocks meet, and both separatrices are split there. Two that cross at
-  // a shallow angle are one separatrix traced twice, badly: no block structure.
-  const size_t num_separatrices = out.edges.size();
-  struct Crossing {
-    double pos;  // segment index + fraction along the separatrix's polyline
-    int vertex;
-  };
-  std::vector<std::vector<Crossing>> crossings(num_separatrices);
-  for (size_t i = 0; i < num_separatrices; ++i)
-    for (size_t j = i + 1; j < num_separatrices; ++j) {
-      const auto &p = out.edges[i].poly, &q = out.edges[j].poly;
-      for (size_t a = 0; a + 1 < p.size(); ++a)
-        for (size_t b = 0; b + 1 < q.size(); ++b) {
-          if (!segments_cross(p[a], p[a + 1], q[b], q[b + 1])) continue;
-          const Vec2 r = p[a + 1] - p[a], d = q[b + 1] - q[b];
-          // Two separatrices of one point crossing close to it: tracing noise where they start,
-          // invisible to the block structure, which orders them by direction half a hex out.
-          bool near_common_end = false;
-          for (int ei = 0; ei < 2; ++ei)
-            for (int ej = 0; ej < 2; ++ej) {
-              const int v = out.edges[i].v[size_t(ei)];
-              near_common_end = near_common_end || (v == out.edges[j].v[size_t(ej)] &&
-                                                    (out.vertices[size_t(v)].p - p[a]).norm() < 0.5 * hex_size);
-            }
-          if (near_common_end) continue;
-          const double sine = std::abs(cross2(r.normalized(), d.normalized()));
-          if (sine < std::sin(45.0 * kPi / 180.0))
-            return "separatrices cross at a shallow angle on cap " + std::to_string(cap) + " near (" +
-                   std::to_string(p[a].x()) + ", " + std::to_string(p[a].y()) + ")";
-          const double s_ab = cross2(q[b] - p[a], d) / cross2(r, d), t_cd = cross2(q[b] - p[a], r) / cross2(r, d);
-          CapVertex v;
-          v.p = p[a] + s_ab * r;
-          crossings[i].push_back({double(a) + s_ab, int(out.vertices.size())});
-          crossings[j].push_back({double(b) + t_cd, int(out.vertices.size())});
-          out.vertices.push_back(v);
-        }
-    }
-  {
-    std::vector<CapEdge> split;
-    for (size_t e = 0; e < num_separatrices; ++e) {
-      auto &c = crossings[e];
-      const CapEdge &whole = out.edges[e];
-      if (c.empty()) {
-        split.push_back(whole);
-        continue;
-      }
-      std::sort(c.begin(), c.end(), [](const Crossing &x, const Crossing &y) { return x.pos < y.pos; });
-      const auto &p = whole.poly;
-      int from = whole.v[0];
-      double from_pos = 0.0;
-      std::vector<Vec2> piece{p.front()};
-      auto close_piece = [&](double to_pos, int to, const Vec2 &at) {
-        for (size_t k = size_t(std::floor(from_pos)) + 1; k < p.size() && double(k) < to_pos; ++k) piece.push_back(p[k]);
-        piece.push_back(at);
-        CapEdge ed;
-        ed.v = {{from, to}};
-        ed.poly = std::move(piece);
-        split.push_back(std::move(ed));
-        piece = {at};
-        from = to;
-        from_pos = to_pos;
-      };
-      for (const Crossing &x : c) close_piece(x.pos, x.vertex, out.vertices[size_t(x.vertex)].p);
-      close_piece(double(p.size() - 1), whole.v[1], p.back());
-    }
-    out.edges = std::move(split);
-  }
+  const std::string crossing_why = split_crossings(out, hex_size, cap);
+  if (!crossing_why.empty()) return crossing_why;
 
   // Outline edges between consecutive outline vertices, along the outline's mesh edges.
   for (size_t l = 0; l < splits.size(); ++l) {

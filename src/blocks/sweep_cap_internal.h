@@ -1,0 +1,119 @@
+// Internals of the cap's 2D block structure (sweep_cap_graph.cpp), shared with the steps that
+// complete what the traced separatrices miss (sweep_cap_completion.cpp): where a point sits on
+// the outline, the outline itself, a separatrix piece, and small 2D helpers.
+#pragma once
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "blocks/sweep_cap_graph.h"
+
+namespace hb {
+namespace cap_detail {
+
+inline constexpr double kPi = 3.14159265358979323846;
+
+inline double cross2(const Vec2 &a, const Vec2 &b) { return a.x() * b.y() - a.y() * b.x(); }
+
+inline double poly_length(const std::vector<Vec2> &p) {
+  double l = 0;
+  for (size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
+  return l;
+}
+
+// n points evenly spaced by arc length (ends included).
+inline std::vector<Vec2> resample2(const std::vector<Vec2> &p, int n) {
+  std::vector<double> s(p.size(), 0.0);
+  for (size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
+  std::vector<Vec2> out;
+  size_t j = 0;
+  for (int k = 0; k < n; ++k) {
+    const double target = s.back() * k / (n - 1);
+    while (j + 2 < p.size() && s[j + 1] < target) ++j;
+    const double seg = s[j + 1] - s[j];
+    const double a = seg > 0 ? std::clamp((target - s[j]) / seg, 0.0, 1.0) : 0.0;
+    out.push_back((1 - a) * p[j] + a * p[j + 1]);
+  }
+  return out;
+}
+
+// Where a point sits on the outline: loop, and s = segment index + fraction along it.
+struct OutlineSpot {
+  int loop = -1;
+  double s = 0;
+};
+
+struct Outline {
+  std::vector<std::vector<Vec2>> loops;
+  std::vector<std::vector<double>> arc;  // cumulative arc length at each node, size n+1
+  Vec2 at(const OutlineSpot &o) const {
+    const auto &l = loops[size_t(o.loop)];
+    const size_t i = size_t(std::floor(o.s)) % l.size();
+    const double t = o.s - std::floor(o.s);
+    return (1 - t) * l[i] + t * l[(i + 1) % l.size()];
+  }
+  double arclength(const OutlineSpot &o) const {
+    const auto &a = arc[size_t(o.loop)];
+    const size_t i = size_t(std::floor(o.s));
+    return a[i] + (o.s - double(i)) * (a[i + 1] - a[i]);
+  }
+  double nearest(const Vec2 &q, OutlineSpot &o) const {
+    double best = 1e300;
+    for (size_t l = 0; l < loops.size(); ++l)
+      for (size_t i = 0; i < loops[l].size(); ++i) {
+        const Vec2 &a = loops[l][i], &b = loops[l][(i + 1) % loops[l].size()];
+        const Vec2 ab = b - a;
+        const double t = ab.squaredNorm() > 0 ? std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+        const double d = (a + t * ab - q).norm();
+        if (d < best) {
+          best = d;
+          o.loop = int(l);
+          o.s = std::min(double(i) + t, double(loops[l].size()) - 1e-12);
+        }
+      }
+    return best;
+  }
+};
+
+// A separatrix piece on the cap; an end is a vertex, or (vertex -1) a spot on the outline.
+struct Run {
+  std::vector<Vec2> poly;
+  std::array<int, 2> vertex{{-1, -1}};
+  std::array<OutlineSpot, 2> spot;
+};
+
+// Proper crossing of segments ab and cd (touching does not count).
+inline bool segments_cross(const Vec2 &a, const Vec2 &b, const Vec2 &c, const Vec2 &d) {
+  const double eps = 1e-12 * ((b - a).squaredNorm() + (d - c).squaredNorm());
+  const double o1 = cross2(b - a, c - a), o2 = cross2(b - a, d - a);
+  const double o3 = cross2(d - c, a - c), o4 = cross2(d - c, b - c);
+  return ((o1 > eps && o2 < -eps) || (o1 < -eps && o2 > eps)) && ((o3 > eps && o4 < -eps) || (o3 < -eps && o4 > eps));
+}
+
+
+// Steps that complete the traced separatrices (sweep_cap_completion.cpp).
+
+// A separatrix lost in tracing (two graph lines sharing one path on the cap): when a singular
+// point has exactly one direction fewer than its valence and the widest gap between its
+// directions is about two sectors, the missing one is restored as a straight segment: to
+// another singular point missing one whose gap faces back (the separatrix joining two points,
+// traced from neither), else along the gap's bisector to the outline.
+void restore_lost_separatrices(const std::vector<CapVertex> &vertices, const Outline &outline, double reconnect,
+                               int cap, std::vector<Run> &runs);
+
+// Concave corners of the outline (a re-entrant edge of the prism): three blocks meet there, so
+// the two outline edges continue into the cap (the boundary surfaces continue into the volume,
+// Section 4.3), straight, through the separatrices they cross, to the outline.
+void continue_concave_corners(const Outline &outline, const std::vector<OutlineSpot> &sharp_spots, double length_scale,
+                              std::vector<Run> &runs);
+
+// Separatrices of the two families cross at right angles (a u-line of one singular point and
+// a v-line of another, as in a motorcycle graph): each crossing of out.edges (all separatrices
+// so far) becomes a vertex where four blocks meet, and both separatrices are split there.
+// Empty string, or why not (two that cross at a shallow angle are one separatrix traced twice).
+std::string split_crossings(CapGraph &out, double hex_size, int cap);
+
+}  // namespace cap_detail
+}  // namespace hb
