@@ -30,7 +30,6 @@ class Front {
  public:
   Front(const TetMesh &mesh, const Params &params, FrameField &field, std::vector<char> &assigned)
       : mesh_(mesh),
-        params_(params),
         field_(field),
         assigned_(assigned),
         grid_(mesh.points, mesh.mean_edge_length),
@@ -117,7 +116,6 @@ class Front {
   }
 
   const TetMesh &mesh_;
-  const Params &params_;
   FrameField &field_;
   std::vector<char> &assigned_;
   SpatialGrid grid_;

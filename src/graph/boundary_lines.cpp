@@ -53,9 +53,9 @@ struct TraceEnd {
 
 class Tracer {
  public:
-  Tracer(const TetMesh &mesh, const SurfaceCrossField &cf, const SingularityGraph &graph,
-         const std::vector<int64_t> &targets, double step, double reconnect, double max_length)
-      : mesh_(mesh), cf_(cf), graph_(graph), targets_(targets), step_(step), reconnect_(reconnect),
+  Tracer(const SurfaceCrossField &cf, const SingularityGraph &graph, const std::vector<int64_t> &targets,
+         double step, double reconnect, double max_length)
+      : cf_(cf), graph_(graph), targets_(targets), step_(step), reconnect_(reconnect),
         max_length_(max_length) {}
 
   // Follows the cross field from p (in triangle t) along d. Returns the polyline and its end.
@@ -136,7 +136,6 @@ class Tracer {
     return -1;
   }
 
-  const TetMesh &mesh_;
   const SurfaceCrossField &cf_;
   const SingularityGraph &graph_;
   const std::vector<int64_t> &targets_;
@@ -177,7 +176,7 @@ void build_boundary_lines(const TetMesh &mesh, const FrameField &field, const Fa
     }
   const double hex = effective_hex_size(mesh, params);
   const double reconnect = params.reconnect_distance * hex;
-  const Tracer tracer(mesh, cf, graph, targets, 0.25 * mesh.mean_edge_length, reconnect, 3.0 * mesh.bbox_diagonal);
+  const Tracer tracer(cf, graph, targets, 0.25 * mesh.mean_edge_length, reconnect, 3.0 * mesh.bbox_diagonal);
 
   std::vector<GraphLine> traced;
   const size_t n_points = graph.points.size();
