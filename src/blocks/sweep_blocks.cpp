@@ -247,13 +247,14 @@ BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &g
     if (!why.empty()) not_implemented(graph, why);
   } else {
     std::string curved_why;
-    for (const auto &caps : sweep_cap_candidates(mesh)) {
+    const auto candidates = sweep_cap_candidates(mesh);
+    for (const auto &caps : candidates) {
       curved_why = build_curved_sweep(mesh, caps, sw);
       auto on_cap = [&](int c, const Vec3 &p) { return std::abs(sw.cap[c].level(p)) < tol; };
       if (curved_why.empty()) curved_why = check_inner_lines(graph, on_cap, nullptr, num_inner, num_ignored, ignored_points);
       if (curved_why.empty()) break;
     }
-    if (sweep_cap_candidates(mesh).empty()) curved_why = "no two planar surfaces that all others join";
+    if (candidates.empty()) curved_why = "no two planar surfaces that all others join";
     if (!curved_why.empty()) not_implemented(graph, why + "; not a curved sweep: " + curved_why);
     curved = true;
   }

@@ -2,28 +2,9 @@
 
 #include <algorithm>
 
-namespace hb {
+#include "mesh/closest_point.h"
 
-double point_triangle_closest(const Vec3 &p, const Vec3 &a, const Vec3 &b, const Vec3 &c, Vec3 &q) {
-  const Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return (p - (q = a)).norm();
-  const Vec3 bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return (p - (q = b)).norm();
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (q = a + ab * (d1 / (d1 - d3)))).norm();
-  const Vec3 cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return (p - (q = c)).norm();
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (q = a + ac * (d2 / (d2 - d6)))).norm();
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
-    return (p - (q = b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))))).norm();
-  const double den = 1.0 / (va + vb + vc);
-  return (p - (q = a + ab * (vb * den) + ac * (vc * den))).norm();
-}
+namespace hb {
 
 SideProjector::SideProjector(const TetMesh &mesh, const std::vector<Index> &side_tris)
     : mesh_(mesh), is_side_(mesh.boundary_tris.size(), 0) {
@@ -52,9 +33,9 @@ Vec3 SideProjector::onto_surface(const Vec3 &p) const {
   double best = 1e300;
   Vec3 out = p;
   for_each_side_tri(p, [&](const std::array<Index, 3> &f) {
-    Vec3 q;
-    const double d = point_triangle_closest(p, mesh_.points[size_t(f[0])], mesh_.points[size_t(f[1])],
-                                            mesh_.points[size_t(f[2])], q);
+    const Vec3 q = closest_point_on_triangle(p, mesh_.points[size_t(f[0])], mesh_.points[size_t(f[1])],
+                                             mesh_.points[size_t(f[2])]);
+    const double d = (q - p).norm();
     if (d < best) {
       best = d;
       out = q;
@@ -74,9 +55,7 @@ Vec3 SideProjector::onto_curve(const Vec3 &p) const {
       // A curve between two side triangles: the one a swept corner follows, not a cap outline.
       const auto &bt = mesh_.edge_boundary_tris[size_t(e)];
       if (bt[0] < 0 || bt[1] < 0 || !is_side_[size_t(bt[0])] || !is_side_[size_t(bt[1])]) continue;
-      const Vec3 &pa = mesh_.points[size_t(a)], ab = mesh_.points[size_t(b)] - pa;
-      const double s = std::clamp((p - pa).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-      const Vec3 q = pa + s * ab;
+      const Vec3 q = closest_point_on_segment(p, mesh_.points[size_t(a)], mesh_.points[size_t(b)]);
       const double d = (p - q).norm();
       if (d < best) {
         best = d;

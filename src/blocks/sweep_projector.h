@@ -10,10 +10,6 @@
 
 namespace hb {
 
-// Closest point q of triangle abc to p; returns |p - q| (Ericson, Real-Time Collision
-// Detection, 5.1.5).
-double point_triangle_closest(const Vec3 &p, const Vec3 &a, const Vec3 &b, const Vec3 &c, Vec3 &q);
-
 class SideProjector {
  public:
   // side_tris: boundary triangles (indices into mesh.boundary_tris) of the side surfaces.

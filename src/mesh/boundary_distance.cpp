@@ -13,19 +13,13 @@
 #include <limits>
 #include <numeric>
 
+#include "mesh/closest_point.h"
 #include "mesh/mesh_internal.h"
 
 namespace hb {
 namespace detail {
 
 namespace {
-
-double point_segment_distance2(const Vec3 &p, const Vec3 &a, const Vec3 &b) {
-  const Vec3 ab = b - a;
-  const double l2 = ab.squaredNorm();
-  const double t = l2 > 0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).squaredNorm();
-}
 
 struct TriangleTree {
   struct Node {
@@ -119,29 +113,7 @@ struct TriangleTree {
 }  // namespace
 
 double point_triangle_distance2(const Vec3 &p, const Vec3 &a, const Vec3 &b, const Vec3 &c) {
-  // Regions of the plane around the triangle, tested vertex, edge, then face, with the
-  // barycentric numerators (no division until the region is known).
-  const Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return ap.squaredNorm();
-  const Vec3 bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return bp.squaredNorm();
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return point_segment_distance2(p, a, b);
-  const Vec3 cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return cp.squaredNorm();
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return point_segment_distance2(p, a, c);
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return point_segment_distance2(p, b, c);
-  const double sum = va + vb + vc;
-  if (!(sum > 0))  // degenerate (collinear) triangle: its edges are all there is
-    return std::min({point_segment_distance2(p, a, b), point_segment_distance2(p, b, c),
-                     point_segment_distance2(p, a, c)});
-  const double v = vb / sum, w = vc / sum;
-  return (a + v * ab + w * ac - p).squaredNorm();
+  return (closest_point_on_triangle(p, a, b, c) - p).squaredNorm();
 }
 
 void compute_boundary_distance(TetMesh &m, int threads) {

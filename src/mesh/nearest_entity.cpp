@@ -14,19 +14,13 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "mesh/closest_point.h"
 #include "mesh/mesh_internal.h"
 #include "mesh/spatial_grid.h"
 
 namespace hb {
 
 namespace {
-
-double point_segment_distance2(const Vec3 &p, const Vec3 &a, const Vec3 &b) {
-  const Vec3 ab = b - a;
-  const double l2 = ab.squaredNorm();
-  const double t = l2 > 0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).squaredNorm();
-}
 
 // Elements given by their centre and reach; distance2(i, q) is the exact squared distance.
 class NearestElement {
@@ -137,7 +131,7 @@ std::vector<int32_t> nearest_entity_tags(const TetMesh &m, const MeshInput &in,
   };
   auto seg_d2 = [&](Index i, const Vec3 &q) {
     const auto &e = m.edges[size_t(feature[size_t(i)])];
-    return point_segment_distance2(q, m.points[size_t(e[0])], m.points[size_t(e[1])]);
+    return (closest_point_on_segment(q, m.points[size_t(e[0])], m.points[size_t(e[1])]) - q).squaredNorm();
   };
   auto node_d2 = [&](Index i, const Vec3 &q) { return (m.points[size_t(m.corner_nodes[size_t(i)])] - q).squaredNorm(); };
 
