@@ -138,18 +138,11 @@ static void check_shape(const char *shape, double h, int expected_blocks, int ex
   assert_true(std::abs(c.min_sj - r.blocks.min_scaled_jacobian) < 1e-9);
   assert_true(c.volume_error < 0.01);
   assert_true(c.max_boundary_distance < 1e-6);
-  // Every block has hexes, and hex block ids are in range.
-  std::vector<int> per_block(size_t(r.blocks.num_blocks), 0);
-  for (int32_t blk : r.blocks.hex_block) {
-    assert_true(blk >= 0 && blk < r.blocks.num_blocks);
-    ++per_block[size_t(blk)];
-  }
-  for (int n : per_block) assert_true(n > 0);
-  // The block structure through its corners (independent check: see hex_checks.h).
-  assert_int_equal(r.blocks.block_corners.size(), size_t(r.blocks.num_blocks));
-  const std::string corners = check_block_corners(r.blocks.hexes, r.blocks.hex_block, r.blocks.block_corners);
-  if (!corners.empty()) std::printf("  block corners: %s\n", corners.c_str());
-  assert_true(corners.empty());
+  // Block ids, every block non-empty, and its corners (independent checks: hex_checks.h).
+  const std::string blocks =
+      check_blocks(r.blocks.hexes, r.blocks.hex_block, r.blocks.num_blocks, r.blocks.block_corners);
+  if (!blocks.empty()) std::printf("  blocks: %s\n", blocks.c_str());
+  assert_true(blocks.empty());
 }
 
 // ------------------------------------------------------------------ tests

@@ -123,4 +123,18 @@ std::string check_block_corners(const std::vector<std::array<Index, 8>> &hexes, 
   return "";
 }
 
+std::string check_blocks(const std::vector<std::array<Index, 8>> &hexes, const std::vector<int32_t> &hex_block,
+                         int num_blocks, const std::vector<std::array<Index, 8>> &block_corners) {
+  if (hex_block.size() != hexes.size()) return "one block id per hex expected";
+  std::vector<int> per_block(size_t(std::max(num_blocks, 0)), 0);
+  for (int32_t b : hex_block) {
+    if (b < 0 || b >= num_blocks) return "block id " + std::to_string(b) + " out of range";
+    ++per_block[size_t(b)];
+  }
+  for (size_t b = 0; b < per_block.size(); ++b)
+    if (per_block[b] == 0) return "block " + std::to_string(b) + " has no hex";
+  if (block_corners.size() != size_t(num_blocks)) return "not one corner set per block";
+  return check_block_corners(hexes, hex_block, block_corners);
+}
+
 }  // namespace hbtest

@@ -40,4 +40,9 @@ double max_boundary_distance(const std::vector<Vec3> &x, const std::vector<char>
 std::string check_block_corners(const std::vector<std::array<Index, 8>> &hexes, const std::vector<int32_t> &hex_block,
                                 const std::vector<std::array<Index, 8>> &block_corners);
 
+// check_block_corners, after checking that every block id of the hexes is in range and that
+// every block has hexes.
+std::string check_blocks(const std::vector<std::array<Index, 8>> &hexes, const std::vector<int32_t> &hex_block,
+                         int num_blocks, const std::vector<std::array<Index, 8>> &block_corners);
+
 }  // namespace hbtest
