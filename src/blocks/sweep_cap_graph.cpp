@@ -214,13 +214,13 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
       std::fprintf(stderr, "cap %d run %d -> %d  (%.3f %.3f) -> (%.3f %.3f) n %zu\n", cap, r.vertex[0], r.vertex[1],
                    r.poly.front().x(), r.poly.front().y(), r.poly.back().x(), r.poly.back().y(), r.poly.size());
     if (r.vertex[0] == r.vertex[1] && poly_length(r.poly) < 2 * reconnect) continue;  // a stub
-    const std::vector<Vec2> a = resample2(r.poly, 16);
+    const std::vector<Vec2> a = by_arc_length(r.poly, 15);
     bool dup = false;
     for (const CapEdge &e : out.edges) {
       const bool same = e.v[0] == r.vertex[0] && e.v[1] == r.vertex[1];
       const bool rev = e.v[0] == r.vertex[1] && e.v[1] == r.vertex[0];
       if (!same && !rev) continue;
-      std::vector<Vec2> b = resample2(e.poly, 16);
+      std::vector<Vec2> b = by_arc_length(e.poly, 15);
       if (rev) std::reverse(b.begin(), b.end());
       double gap = 0;
       for (size_t k = 0; k < 16; ++k) gap += (a[k] - b[k]).norm() / 16.0;

@@ -7,36 +7,11 @@
 #include <map>
 #include <numeric>
 
+#include "blocks/sweep_cap_internal.h"
+
 namespace hb {
 
-namespace {
-
-double length(const std::vector<Vec2> &p) {
-  double l = 0;
-  for (size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
-  return l;
-}
-
-// count+1 points along p, evenly spaced by arc length, ends exact.
-std::vector<Vec2> by_arc_length(const std::vector<Vec2> &p, int count) {
-  std::vector<double> s(p.size(), 0.0);
-  for (size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
-  std::vector<Vec2> out{p.front()};
-  size_t j = 0;
-  for (int k = 1; k < count; ++k) {
-    const double target = s.back() * k / count;
-    while (j + 2 < p.size() && s[j + 1] < target) ++j;
-    const double seg = s[j + 1] - s[j];
-    const double a = seg > 0 ? std::clamp((target - s[j]) / seg, 0.0, 1.0) : 0.0;
-    out.push_back((1 - a) * p[j] + a * p[j + 1]);
-  }
-  out.push_back(p.back());
-  return out;
-}
-
-double cross2(const Vec2 &a, const Vec2 &b) { return a.x() * b.y() - a.y() * b.x(); }
-
-}  // namespace
+using namespace cap_detail;  // poly_length, by_arc_length, cross2
 
 double quad_quality(const std::array<Vec2, 4> &x) {
   double worst = 1.0;
@@ -104,7 +79,7 @@ std::string build_cap_quads(const CapGraph &g, double hex_size, CapQuadMesh &out
       // A curved outline side is divided at least as finely as the tet mesh divides it: the
       // hexes' chords then lose no more volume than the tets' chords do.
       const std::vector<Vec2> p = side_poly(s);
-      const double len = length(p);
+      const double len = poly_length(p);
       double need = len;
       const bool outline = g.edges[size_t(s.half_edges.front() / 2)].outline;
       if (outline && p.size() > 2 && (p.back() - p.front()).norm() < 0.999 * len)
@@ -162,8 +137,8 @@ std::string build_cap_quads(const CapGraph &g, double hex_size, CapQuadMesh &out
     const auto &fs = sides[f];
     const int n = count_of(fs[0]), m = count_of(fs[1]);
     if (std::getenv("HB_DEBUG"))
-      std::fprintf(stderr, "face %zu: %d x %d, sides %.3f %.3f %.3f %.3f\n", f, n, m, length(side_poly(fs[0])),
-                   length(side_poly(fs[1])), length(side_poly(fs[2])), length(side_poly(fs[3])));
+      std::fprintf(stderr, "face %zu: %d x %d, sides %.3f %.3f %.3f %.3f\n", f, n, m, poly_length(side_poly(fs[0])),
+                   poly_length(side_poly(fs[1])), poly_length(side_poly(fs[2])), poly_length(side_poly(fs[3])));
     if (count_of(fs[2]) != n || count_of(fs[3]) != m) return "interval counts of 2D block " + std::to_string(f) + " do not match";
     const std::vector<int> b = side_nodes(fs[0], n), r = side_nodes(fs[1], m), t = side_nodes(fs[2], n),
                            l = side_nodes(fs[3], m);
