@@ -37,6 +37,11 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Default tet count of inputs that set no size (surfaces; CAD files whose own sizes give fewer
+// than kMinTets tets, too few to carry a frame field).
+constexpr double kDefaultTets = 5000;
+constexpr double kMinTets = 1000;
+
 struct MeshingOptions {
   double size = 0;        // > 0: target edge length
   long long tets = 0;     // > 0: target tet count

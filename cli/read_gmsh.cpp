@@ -129,6 +129,7 @@ struct Block {
 // What the child sends back: the whole mesh and its entities, unchecked.
 struct GmshDump {
   double mesh_size = 0;
+  int64_t coarse_tets = 0;  // > 0: the file's own sizes gave this few tets, remeshed finer
   std::vector<std::size_t> node_tags;
   std::vector<double> coord;
   std::vector<Block> blocks;                       // volumes, then surfaces, then curves
@@ -139,6 +140,7 @@ struct GmshDump {
 void pack(std::string &out, const GmshDump &d) {
   Packer p(out);
   p.put(d.mesh_size);
+  p.put(d.coarse_tets);
   p.put(d.node_tags);
   p.put(d.coord);
   p.put(uint64_t(d.blocks.size()));
@@ -157,6 +159,7 @@ GmshDump unpack(std::string in) {
   GmshDump d;
   Unpacker u(std::move(in));
   u.get(d.mesh_size);
+  u.get(d.coarse_tets);
   u.get(d.node_tags);
   u.get(d.coord);
   uint64_t nb = 0;
@@ -202,9 +205,23 @@ GmshDump read_in_gmsh(const std::string &path, bool is_cad, const MeshingOptions
         gmsh::model::mesh::clear();
         gmsh::model::mesh::generate(3);
       }
-      if (mo.tets > 0) {  // one correction at most
+      // Too few tets cannot carry a frame field (HexMe's files ask for size 1 on unit shapes:
+      // 10 tets for a prism): the file's own sizes give way to about kDefaultTets tets, once.
+      double target = double(mo.tets);
+      if (mo.size <= 0 && mo.tets <= 0 && double(count_tets()) < kMinTets) {
+        const double v = model_volume();
+        if (v > 0) {
+          d.coarse_tets = count_tets();
+          target = kDefaultTets;
+          d.mesh_size = std::cbrt(6.0 * std::sqrt(2.0) * v / target);
+          set_size(d.mesh_size);
+          gmsh::model::mesh::clear();
+          gmsh::model::mesh::generate(3);
+        }
+      }
+      if (target > 0) {  // one correction at most
         const double got = double(count_tets());
-        const double ratio = got / double(mo.tets);
+        const double ratio = got / target;
         if (got > 0 && (ratio > 1.3 || ratio < 1 / 1.3)) {
           d.mesh_size *= std::cbrt(ratio);
           set_size(d.mesh_size);
@@ -252,6 +269,10 @@ TetInput read_with_gmsh(const std::string &path, bool is_cad, const MeshingOptio
   const GmshDump d = unpack(run_isolated("cannot read '" + path + "'", "Gmsh", !mo.verbose,
                                          [&](std::string &out) { pack(out, read_in_gmsh(path, is_cad, mo)); }));
   m.mesh_size = d.mesh_size;
+  if (d.coarse_tets > 0)
+    m.warnings.push_back("the file's own mesh sizes give " + std::to_string(d.coarse_tets) +
+                         " tets, too few for a frame field; meshed at size " + std::to_string(d.mesh_size) +
+                         " instead (choose with --size or --tets)");
 
   if (d.coord.size() != 3 * d.node_tags.size())
     throw InputError("'" + path + "': Gmsh gave " + std::to_string(d.coord.size()) + " coordinates for " +

@@ -144,7 +144,6 @@ TetInput read_surface_and_tetrahedralize(const std::string &path, const MeshingO
   const double volume = enclosed_volume(s);
   if (!(volume > 0)) throw InputError("'" + path + "' encloses no volume");
   // Default: the surface's mean edge length, but no coarser than ~kDefaultTets tets.
-  const double kDefaultTets = 5000;
   double h = mo.size > 0 ? mo.size
                          : std::min(mean_edge_length(s), std::cbrt(6.0 * std::sqrt(2.0) * volume / kDefaultTets));
   if (mo.tets > 0) h = std::cbrt(6.0 * std::sqrt(2.0) * volume / double(mo.tets));

@@ -1,6 +1,8 @@
 """Checks a report of the hexblocks tool: it parses, and names tets (num_tets > 0).
-Usage: check_json.py REPORT.json [field|hexes]   ('field': the field stage ran, or was
-reported as not implemented; 'hexes': the whole pipeline ran and wrote a valid hex mesh)."""
+Usage: check_json.py REPORT.json [field|hexes|remeshed ...]   ('field': the field stage ran, or
+was reported as not implemented; 'hexes': the whole pipeline ran and wrote a valid hex mesh;
+'remeshed': a CAD file too coarse for a frame field was meshed at about 5000 tets, with a
+warning)."""
 import json
 import sys
 
@@ -9,13 +11,18 @@ with open(sys.argv[1], encoding="utf-8") as f:
 assert report["num_tets"] > 0, "num_tets is not positive"
 assert report["input"]["num_tets"] == report["num_tets"]
 assert isinstance(report["stages"], list)
-if len(sys.argv) > 2 and sys.argv[2] == "field":
+modes = sys.argv[2:]
+if "field" in modes:
     names = {s["name"]: s["status"] for s in report["stages"]}
     if report["stop_reason"] == "not_implemented":
         assert "not implemented yet" in report["stop_message"], report["stop_message"]
     else:
         assert names.get("field") == "ok", names
-if len(sys.argv) > 2 and sys.argv[2] == "hexes":
+if "remeshed" in modes:
+    assert 5000 / 1.3 <= report["num_tets"] <= 5000 * 1.3, report["num_tets"]
+    assert any("too few for a frame field" in w for w in report["warnings"]), report["warnings"]
+    assert report["input"]["mesh_size"] > 0, report["input"]
+if "hexes" in modes:
     blocks = report["blocks"]
     assert report["stopped_after"] == "blocks", report["stopped_after"]
     assert blocks["num_hexes"] > 0 and blocks["num_blocks"] > 0, blocks
