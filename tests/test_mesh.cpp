@@ -387,6 +387,31 @@ static void box_features_derived_and_classified(void **) {
   assert_true(t.surface_cad_tag == c.surface_cad_tag);
 }
 
+// Corner sharpness: every corner of a box is sharp, classified or not (unclassified corners
+// come from feature curves meeting at an angle); the rounded box's CAD vertices (the fillets'
+// tangent ends, 8 per cap) are none.
+static void sharp_corners_are_geometric_corners(void **) {
+  auto count_sharp = [](const TetMesh &m) {
+    int n = 0;
+    for (Index v : m.corner_nodes) n += m.node_sharp_corner[size_t(v)] ? 1 : 0;
+    return n;
+  };
+  const TetMesh box = build(mesh_shape("box", 0.25));
+  assert_int_equal(box.num_corners, 8);
+  assert_int_equal(count_sharp(box), 8);
+  MeshInput plain = mesh_shape("box", 0.25);
+  plain.node_dim.clear();
+  plain.node_tag.clear();
+  assert_int_equal(count_sharp(build(plain)), 8);
+  const TetMesh rounded = build(mesh_shape("rounded_box", 0.1));
+  assert_int_equal(rounded.num_corners, 16);
+  assert_int_equal(count_sharp(rounded), 0);
+  // The L-prism's re-entrant edge ends are corners too (three curves, at right angles).
+  const TetMesh l = build(mesh_shape("l_prism", 0.2));
+  assert_int_equal(count_sharp(l), l.num_corners);
+  assert_int_equal(l.num_corners, 12);
+}
+
 static void cylinder_normals_and_curves(void **) {
   const MeshInput in = mesh_shape("cylinder", 0.08);
   for (int classified = 0; classified < 2; ++classified) {
@@ -639,6 +664,7 @@ int main(void) {
       cmocka_unit_test(bad_classifications_are_rejected),
       cmocka_unit_test(box_features_derived_and_classified),
       cmocka_unit_test(cylinder_normals_and_curves),
+      cmocka_unit_test(sharp_corners_are_geometric_corners),
       cmocka_unit_test(shape_feature_counts),
       cmocka_unit_test(new_feature_angle_only_redoes_features),
       cmocka_unit_test(gmsh_output_is_deterministic_and_geo_files_mesh),

@@ -173,6 +173,14 @@ static void quarter_bend_is_four_blocks(void **) {
 // them leaves through the side: then the sweep refuses, NotImplemented): one size here.
 static void bend_rod_is_five_block_o_grid(void **) { check_prism("bend_rod", 0.07, 5); }
 
+// A box with filleted vertical edges: the cap's outline is smooth, the fillets' ends are CAD
+// vertices at which the outline goes straight on. The field puts a valence-3 line by each
+// fillet, and their separatrices run along the fillets to the straight sides: the O-grid.
+static void rounded_box_is_five_block_o_grid(void **) {
+  check_prism("rounded_box", 0.1, 5);
+  check_prism("rounded_box", 0.07, 5);
+}
+
 // A plate with two holes: the separatrices of its eight valence-5 lines cross one another (a
 // crossing is a block corner where four blocks meet) and some are lost in tracing (restored
 // between the two points that miss them). No count is known in advance: the structure must be
@@ -197,6 +205,7 @@ int main(void) {
       cmocka_unit_test(quarter_bend_is_four_blocks),
       cmocka_unit_test(bend_rod_is_five_block_o_grid),
       cmocka_unit_test(plate_with_two_holes_keeps_its_structure),
+      cmocka_unit_test(rounded_box_is_five_block_o_grid),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

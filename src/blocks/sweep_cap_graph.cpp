@@ -32,8 +32,8 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
   const double point_tol = 1e-3 * mesh.bbox_diagonal, line_tol = 0.25 * hex_size;
   auto on_plane = [&](const Vec3 &p) { return std::abs(ex.level(p) - level) < line_tol; };
 
-  // The outline, and its geometric corners: mesh corners (CAD corners, or where feature curves
-  // meet), or kinks of a curve sharper than 60 degrees (a polygon through a smooth curve turns
+  // The outline, and its geometric corners: sharp mesh corners (CAD corners, or where feature
+  // curves meet, at an angle: a fillet's tangent end is none), or kinks of a curve sharper than 60 degrees (a polygon through a smooth curve turns
   // by less unless it has fewer than 6 segments around; 30 made every node of a small hole's
   // polygon a corner).
   Outline outline;
@@ -48,7 +48,7 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
     for (size_t i = 0; i < n; ++i) {
       const Vec2 a = (p[i] - p[(i + n - 1) % n]).normalized(), b = (p[(i + 1) % n] - p[i]).normalized();
       const bool turn = a.dot(b) < std::cos(60.0 * kPi / 180.0);
-      if (turn || mesh.node_kind[size_t(loop[i])] == NodeKind::Corner)
+      if (turn || mesh.node_sharp_corner[size_t(loop[i])])
         sharp_spots.push_back({int(outline.loops.size() - 1), double(i)});
     }
   }

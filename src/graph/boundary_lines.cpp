@@ -165,12 +165,14 @@ void build_boundary_lines(const TetMesh &mesh, const FrameField &field, const Fa
   // Boundary triangle of each mesh boundary face.
   std::map<Index, Index> tri_of_face;
   for (Index t = 0; t < Index(mesh.boundary_faces.size()); ++t) tri_of_face[mesh.boundary_faces[t]] = t;
-  // CAD corners join the graph as points; lines reaching them stop there.
+  // Geometric corners join the graph as points; lines reaching them stop there. A CAD vertex
+  // on a smooth outline (a fillet's end) is no target: a separatrix running along the fillet
+  // would stop there instead of going on (a rounded box's cap lost its O-grid that way).
   std::vector<int64_t> targets;
   for (int64_t p = 0; p < int64_t(graph.points.size()); ++p)
     if (graph.points[p].kind == PointKind::Boundary) targets.push_back(p);
   for (Index v = 0; v < mesh.num_nodes(); ++v)
-    if (mesh.node_kind[v] == NodeKind::Corner) {
+    if (mesh.node_kind[v] == NodeKind::Corner && mesh.node_sharp_corner[v]) {
       targets.push_back(int64_t(graph.points.size()));
       graph.points.push_back({mesh.points[v], PointKind::Corner, -1, 0});
     }

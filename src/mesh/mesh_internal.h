@@ -58,7 +58,7 @@ bool cad_surfaces(TetMesh &mesh, const MeshInput &input, double feature_angle_de
 // other way, 0 for non-curve edges (consistent along each chain).
 std::vector<int8_t> build_curves_and_kinds(TetMesh &mesh, const MeshInput &input);
 
-// surface_normals.cpp: node_normal, node_tangent, node_side_normals.
+// surface_normals.cpp: node_normal, node_tangent, node_side_normals, node_sharp_corner.
 void compute_normals_and_tangents(TetMesh &mesh, const std::vector<int8_t> &edge_dir);
 
 // boundary_distance.cpp: boundary_distance.

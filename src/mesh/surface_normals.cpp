@@ -3,6 +3,8 @@
 // tilting the result. A node only averages the triangles of its own surface (a Surface node),
 // or of each side separately (a Curve node): averaging across a sharp edge would give a
 // direction that belongs to neither surface.
+#include <cmath>
+
 #include "mesh/mesh_internal.h"
 
 namespace hb {
@@ -70,6 +72,30 @@ void compute_normals_and_tangents(TetMesh &m, const std::vector<int8_t> &dir) {
     // On a seam both sides are the same surface: both normals are its normal at v.
     m.node_side_normals[v] = {surface_normal(v, m.boundary_tri_surface[size_t(left)]),
                               surface_normal(v, m.boundary_tri_surface[size_t(right)])};
+  }
+
+  // Corner sharpness. A CAD vertex is often no geometric corner: where a fillet arc meets a
+  // straight edge tangentially, or where only smooth seams meet. Such a vertex constrains no
+  // frame and must not catch separatrices passing by. Sharp: at least one incident curve edge
+  // whose two surfaces meet at more than 30 degrees, unless there are exactly two such edges and
+  // they continue each other within 30 degrees.
+  const double cos_sharp = std::cos(30.0 * 3.14159265358979323846 / 180.0);
+  m.node_sharp_corner.assign(nn, 0);
+  for (Index v : m.corner_nodes) {
+    std::vector<Vec3> sharp_dirs;
+    for (Index k = m.node_edge_offsets[size_t(v)]; k < m.node_edge_offsets[size_t(v) + 1]; ++k) {
+      const Index e = m.node_edges[size_t(k)];
+      if (m.edge_curve[size_t(e)] < 0) continue;
+      const auto &two = m.edge_boundary_tris[size_t(e)];
+      if (two[0] < 0 || two[1] < 0) continue;
+      const Index s0 = m.boundary_tri_surface[size_t(two[0])], s1 = m.boundary_tri_surface[size_t(two[1])];
+      if (s0 != s1 && surface_normal(size_t(v), s0).dot(surface_normal(size_t(v), s1)) < cos_sharp) {
+        const auto &q = m.edges[size_t(e)];
+        sharp_dirs.push_back(unit_or_zero(m.points[size_t(q[0] == v ? q[1] : q[0])] - m.points[size_t(v)]));
+      }
+    }
+    const bool straight_through = sharp_dirs.size() == 2 && sharp_dirs[0].dot(sharp_dirs[1]) < -cos_sharp;
+    m.node_sharp_corner[size_t(v)] = !sharp_dirs.empty() && !straight_through;
   }
 }
 

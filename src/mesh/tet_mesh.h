@@ -55,6 +55,9 @@ struct TetMesh {
   std::vector<int32_t> curve_cad_tag;             // CAD tag per curve id
   std::vector<Index> node_curve;                  // (added) curve id of Curve nodes, -1 otherwise
   std::vector<Index> corner_nodes;                // (added) the Corner nodes, ascending
+  // (added) per node, 1 at a Corner node that is a geometric corner (curves meeting at an angle,
+  // not a tangent fillet end or a meeting of smooth seams); 0 elsewhere.
+  std::vector<char> node_sharp_corner;
   int num_surfaces = 0, num_curves = 0, num_corners = 0;
   std::vector<Vec3> node_normal;    // Surface nodes: unit, area-weighted over triangles of its own
                                     // surface; other nodes: zero

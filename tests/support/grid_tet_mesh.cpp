@@ -31,6 +31,7 @@ TetMesh grid_tet_mesh(int n) {
   auto id = [n](int i, int j, int k) { return Index((k * n + j) * n + i); };
   m.points.resize(nn);
   m.node_kind.resize(nn);
+  m.node_sharp_corner.assign(nn, 0);
   m.node_normal.assign(nn, Vec3::Zero());
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
@@ -46,6 +47,7 @@ TetMesh grid_tet_mesh(int n) {
         }
         m.node_kind[v] = on == 0 ? NodeKind::Inner : on == 1 ? NodeKind::Surface : on == 2 ? NodeKind::Curve : NodeKind::Corner;
         if (on == 1) m.node_normal[v] = normal;
+        m.node_sharp_corner[v] = on == 3;
       }
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)

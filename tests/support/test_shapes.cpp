@@ -123,6 +123,13 @@ void build_shape(const std::string &name) {
     gmsh::vectorpair out;
     std::vector<gmsh::vectorpair> map;
     occ::cut({{3, plate}}, {{3, h1}, {3, h2}}, out, map);
+  } else if (name == "rounded_box") {
+    // A 1.5 x 1 x 0.5 box whose vertical edges are filleted (radius 0.25): a smooth cap
+    // outline, so its field needs the cylinder's four valence-3 lines; the fillets' tangent
+    // ends are CAD vertices but no corners.
+    const int rect = occ::addRectangle(0, 0, 0, 1.5, 1, -1, 0.25);
+    gmsh::vectorpair out;
+    occ::extrude({{2, rect}}, 0, 0, 0.5, out);
   } else if (name == "torus") {
     occ::addTorus(0, 0, 0, 0.5, 0.2);
   } else if (name == "notch") {
@@ -187,7 +194,7 @@ const std::vector<std::string> &shape_names() {
   static const std::vector<std::string> names = {"box",      "rotated_box", "l_prism",  "t_prism",
                                                  "tri_prism", "pent_prism", "cylinder", "sphere",
                                                  "pipe",     "box_hole",    "quarter_bend", "bend_rod",
-                                                 "plate_holes", "torus",    "notch"};
+                                                 "plate_holes", "rounded_box", "torus",    "notch"};
   return names;
 }
 
