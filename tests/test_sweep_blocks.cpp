@@ -181,6 +181,18 @@ static void rounded_box_is_five_block_o_grid(void **) {
   check_prism("rounded_box", 0.07, 5);
 }
 
+// A cylinder with an off-centre hole: the smoothed field's lines (valence-3/valence-5 pairs,
+// some meeting inside) fit no sweep; the ring section admits the structure with no line, the
+// four blocks of the pipe, which is taken, the lines counted as ignored.
+static void off_centre_hole_is_the_ring_o_grid(void **) {
+  for (double h : {0.1, 0.07}) {
+    const Run r = run_pipeline(hbtest::mesh_shape("off_hole", h));
+    assert_int_equal(int(r.status), int(Status::Ok));
+    assert_true(r.blocks.num_ignored_lines > 0);
+    check_prism("off_hole", h, 4);
+  }
+}
+
 // A plate with two holes: the separatrices of its eight valence-5 lines cross one another (a
 // crossing is a block corner where four blocks meet) and some are lost in tracing (restored
 // between the two points that miss them). No count is known in advance: the structure must be
@@ -206,6 +218,7 @@ int main(void) {
       cmocka_unit_test(bend_rod_is_five_block_o_grid),
       cmocka_unit_test(plate_with_two_holes_keeps_its_structure),
       cmocka_unit_test(rounded_box_is_five_block_o_grid),
+      cmocka_unit_test(off_centre_hole_is_the_ring_o_grid),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

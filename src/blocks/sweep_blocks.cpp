@@ -28,12 +28,18 @@ namespace {
 // valence-5 one (a dipole: the smoothing stopped short of the swept field's minimum, seen on
 // bends whose wall is two or three tets thick). Those touch no cap, and together they have no
 // index: the sweep does not follow them, they are counted in `ignored`. Anything else, or an
-// unbalanced set of such lines, is not a sweep.
+// unbalanced set of such lines, is not a sweep. With `ignore_all`, the sweep follows no line:
+// every inner line is ignored, and every boundary point with it.
 template <class OnCap>
 std::string check_inner_lines(const SingularityGraph &graph, const OnCap &on_cap, const Extrusion *straight,
-                              int &count, int &ignored, std::vector<char> &ignored_points) {
+                              bool ignore_all, int &count, int &ignored, std::vector<char> &ignored_points) {
   count = ignored = 0;
   ignored_points.assign(graph.points.size(), 0);
+  if (ignore_all) {
+    for (const GraphLine &l : graph.lines) ignored += l.kind == LineKind::Inner ? 1 : 0;
+    for (size_t p = 0; p < graph.points.size(); ++p) ignored_points[p] = graph.points[p].kind == PointKind::Boundary;
+    return "";
+  }
   int balance = 0;  // valence-3 minus valence-5 lines among the ignored ones
   for (size_t i = 0; i < graph.lines.size(); ++i) {
     const GraphLine &l = graph.lines[i];
@@ -220,10 +226,9 @@ std::vector<Vec3> curved_layers(const TetMesh &mesh, const CurvedSweep &sw, cons
   return layer;
 }
 
-}  // namespace
-
-BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
-                                  const Progress &progress) {
+// The sweep, following the field's inner lines or (ignore_lines) none of them.
+BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
+                             const Progress &progress, bool ignore_lines) {
   if (mesh.num_components != 1)
     not_implemented(graph, "the mesh has " + std::to_string(mesh.num_components) + " connected components");
   BlockMeshResult out;
@@ -243,7 +248,7 @@ BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &g
   std::string why = detect_extrusion(mesh, ex);
   if (why.empty()) {
     auto on_cap = [&](int c, const Vec3 &p) { return std::abs(ex.level(p) - (c ? ex.height : 0.0)) < tol; };
-    why = check_inner_lines(graph, on_cap, &ex, num_inner, num_ignored, ignored_points);
+    why = check_inner_lines(graph, on_cap, &ex, ignore_lines, num_inner, num_ignored, ignored_points);
     if (!why.empty()) not_implemented(graph, why);
   } else {
     std::string curved_why;
@@ -251,7 +256,8 @@ BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &g
     for (const auto &caps : candidates) {
       curved_why = build_curved_sweep(mesh, caps, sw);
       auto on_cap = [&](int c, const Vec3 &p) { return std::abs(sw.cap[c].level(p)) < tol; };
-      if (curved_why.empty()) curved_why = check_inner_lines(graph, on_cap, nullptr, num_inner, num_ignored, ignored_points);
+      if (curved_why.empty())
+        curved_why = check_inner_lines(graph, on_cap, nullptr, ignore_lines, num_inner, num_ignored, ignored_points);
       if (curved_why.empty()) break;
     }
     if (candidates.empty()) curved_why = "no two planar surfaces that all others join";
@@ -301,6 +307,31 @@ BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &g
                              std::to_string(out.min_scaled_jacobian) + ")");
   progress.report(1.0, "hex mesh");
   return out;
+}
+
+}  // namespace
+
+// A smoothed field may stop in a local minimum whose lines fit no sweep (a cylinder with an
+// off-centre hole holds six valence-3/valence-5 pairs meeting inside) while the caps admit a
+// structure with no singular line at all (the ring's O-grid, a 4-cornered cap's single block).
+// That structure is tried when the lines fail; it is checked like any other (4-cornered 2D
+// blocks, no folded quad, no inverted hex), and the lines left out are counted. When it fails
+// too, the first reason is the one reported.
+BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
+                                  const Progress &progress) {
+  try {
+    return sweep_blocks(mesh, graph, params, progress, false);
+  } catch (const Error &e) {
+    bool has_lines = false;
+    for (const GraphLine &l : graph.lines) has_lines = has_lines || l.kind == LineKind::Inner;
+    if (e.status() != Status::NotImplemented || !has_lines) throw;
+    try {
+      return sweep_blocks(mesh, graph, params, progress, true);
+    } catch (const Error &f) {
+      if (f.status() != Status::NotImplemented) throw;
+      throw e;
+    }
+  }
 }
 
 }  // namespace hb

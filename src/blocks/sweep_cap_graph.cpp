@@ -58,7 +58,7 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
   for (const GraphLine &l : graph.lines) {
     if (l.kind == LineKind::Feature) continue;
     for (int64_t p : l.end) {
-      if (p < 0 || singular_vertex.count(p)) continue;
+      if (p < 0 || singular_vertex.count(p) || skipped(p)) continue;
       const GraphPoint &gp = graph.points[size_t(p)];
       if (gp.kind != PointKind::Boundary || gp.face < 0 || std::abs(ex.level(gp.position) - level) > point_tol) continue;
       singular_vertex[p] = int(out.vertices.size());

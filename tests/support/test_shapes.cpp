@@ -130,6 +130,12 @@ void build_shape(const std::string &name) {
     const int rect = occ::addRectangle(0, 0, 0, 1.5, 1, -1, 0.25);
     gmsh::vectorpair out;
     occ::extrude({{2, rect}}, 0, 0, 0.5, out);
+  } else if (name == "off_hole") {
+    // A cylinder with an off-centre through-hole: a ring section, whose smoothed field holds
+    // valence-3/valence-5 line pairs that fit no sweep.
+    const int outer = occ::addCylinder(0, 0, 0, 0, 0, 1, 0.5);
+    const int hole = occ::addCylinder(0.15, 0, -0.1, 0, 0, 1.2, 0.15);
+    cut(3, outer, hole);
   } else if (name == "torus") {
     occ::addTorus(0, 0, 0, 0.5, 0.2);
   } else if (name == "notch") {
@@ -194,7 +200,7 @@ const std::vector<std::string> &shape_names() {
   static const std::vector<std::string> names = {"box",      "rotated_box", "l_prism",  "t_prism",
                                                  "tri_prism", "pent_prism", "cylinder", "sphere",
                                                  "pipe",     "box_hole",    "quarter_bend", "bend_rod",
-                                                 "plate_holes", "rounded_box", "torus",    "notch"};
+                                                 "plate_holes", "rounded_box", "off_hole", "torus",    "notch"};
   return names;
 }
 
