@@ -21,10 +21,11 @@ target_compile_options(hb_gmsh_private INTERFACE -Wno-deprecated-declarations)
 set(HB_PLUGIN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-sign-conversion)
 
 # ------------------------------------------------------------------ the plugin
-# A client of the public C ABI only: links the `hexblocks` target, never the engine.
+# A client of the public C ABI only: links the `hexblocks` target, never the engine. Its sources
+# are every .cpp of this folder (not loader/ nor tests/); re-run cmake after adding one.
+file(GLOB HB_GMSH_PLUGIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 function(hb_add_gmsh_plugin target abi_library output_dir)
-  add_library(${target} MODULE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/HexBlocksPlugin.cpp
-    ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/CadProjection.cpp)
+  add_library(${target} MODULE ${HB_GMSH_PLUGIN_SOURCES})
   target_link_libraries(${target} PRIVATE ${abi_library} hb_gmsh_private)
   target_compile_options(${target} PRIVATE ${HB_PLUGIN_WARNINGS})
   target_link_options(${target} PRIVATE -Wl,--no-undefined)

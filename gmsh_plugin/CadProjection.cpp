@@ -10,14 +10,11 @@
 #include "GModel.h"
 #include "GPoint.h"
 #include "GVertex.h"
+#include "HexBlocksAbi.h"
 #include "SPoint3.h"
 #include "discreteEdge.h"
 #include "discreteFace.h"
 #include "discreteVertex.h"
-
-struct hb_context;
-typedef struct hb_context hb_context;
-#include "hexblocks/hexblocks.h"
 
 namespace {
 

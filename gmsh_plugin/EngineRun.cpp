@@ -1,0 +1,96 @@
+// See EngineRun.h.
+#include "EngineRun.h"
+
+#include <memory>
+
+#include "GmshMessage.h"
+#include "PluginError.h"
+#include "PluginOptions.h"
+#include "ProgressAndCancel.h"
+
+namespace hbgmsh {
+
+namespace {
+
+struct ContextDeleter {
+  void operator()(hb_context *ctx) const { hb_destroy(ctx); }
+};
+using ContextPtr = std::unique_ptr<hb_context, ContextDeleter>;
+
+// Runs one stage; false when it is not implemented (the pipeline stops there).
+bool runStage(hb_context *ctx, hb_status (*stage)(hb_context *), hb_stage id, const char *call,
+              ProgressState &ps)
+{
+  Msg::Info("HexBlocks: %s stage...", hb_stage_name(id));
+  ps.lastPercent = -1;
+  Msg::StartProgressMeter(100);
+  const hb_status status = stage(ctx);
+  Msg::StopProgressMeter();
+  if(status == HB_ERR_CANCELLED && sigintSeen())
+    throw PluginError(format("cancelled by Ctrl-C (SIGINT) during the %s stage", hb_stage_name(id)));
+  if(status == HB_ERR_NOT_IMPLEMENTED) {
+    const char *detail = hb_last_error(ctx);
+    Msg::Warning("Plugin(HexBlocks): the %s stage is not implemented in this version of "
+                 "HexBlocks (%s): the pipeline stops there; the results of the stages that ran "
+                 "are shown, no hexahedra are created",
+                 hb_stage_name(id), (detail && *detail) ? detail : "no details");
+    return false;
+  }
+  check(ctx, status, call);
+  return true;
+}
+
+}  // namespace
+
+Results runEngine(const MeshData &d, int stageWanted, int numThreads)
+{
+  Results r;
+  hb_context *raw = nullptr;
+  check(nullptr, hb_create(&raw), "hb_create");
+  ContextPtr ctx(raw);
+  ProgressState ps;
+  setProgressCallback(ctx.get(), ps);
+  setEngineParameters(ctx.get(), numThreads);
+
+  const int64_t n = (int64_t)d.nodes.size(), nt = (int64_t)(d.tets.size() / 4);
+  check(ctx.get(), hb_set_mesh(ctx.get(), n, d.xyz.data(), nt, d.tets.data()), "hb_set_mesh");
+  if(d.classified) {
+    check(ctx.get(), hb_set_node_classification(ctx.get(), d.dim.data(), d.tag.data()),
+          "hb_set_node_classification");
+    check(ctx.get(),
+          hb_set_boundary_triangles(ctx.get(), (int64_t)d.triTag.size(), d.tri.data(),
+                                    d.triTag.data()),
+          "hb_set_boundary_triangles");
+    if(!d.segTag.empty())
+      check(ctx.get(),
+            hb_set_feature_segments(ctx.get(), (int64_t)d.segTag.size(), d.seg.data(),
+                                    d.segTag.data()),
+            "hb_set_feature_segments");
+  }
+  Msg::Info("HexBlocks: %lld nodes, %lld tetrahedra, %zu boundary triangles%s", (long long)n,
+            (long long)nt, d.numBoundaryFaces, d.classified ? " (CAD-classified)" : "");
+
+  struct StageCall {
+    hb_status (*fn)(hb_context *);
+    hb_stage id;
+    const char *call;
+  };
+  const StageCall stages[4] = {{hb_init_field, HB_STAGE_FIELD, "hb_init_field"},
+                               {hb_smooth, HB_STAGE_SMOOTH, "hb_smooth"},
+                               {hb_extract_graph, HB_STAGE_GRAPH, "hb_extract_graph"},
+                               {hb_mesh_blocks, HB_STAGE_BLOCKS, "hb_mesh_blocks"}};
+  for(int s = 0; s < stageWanted; s++) {
+    if(!runStage(ctx.get(), stages[s].fn, stages[s].id, stages[s].call, ps)) {
+      r.notImplemented = hb_stage_name(stages[s].id);
+      break;
+    }
+    r.stagesDone = s + 1;
+  }
+
+  // Read before the context goes: its arrays die with it.
+  logResults(ctx.get(), r.stagesDone);
+  copyResults(ctx.get(), n, r);
+  return r;
+}
+
+}  // namespace hbgmsh

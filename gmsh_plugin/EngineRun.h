@@ -1,0 +1,18 @@
+// Running the engine through the C ABI: a context with the options as parameters, the mesh
+// input, then the stages one by one up to the one asked for, with their progress on Gmsh's
+// meters; every result is copied out before the context goes.
+#pragma once
+
+#include "GmshConfig.h"
+
+#include "EngineResults.h"
+#include "ModelInput.h"
+
+namespace hbgmsh {
+
+// stageWanted: 1 field ... 4 blocks. A stage returning HB_ERR_NOT_IMPLEMENTED stops the pipeline
+// with a warning (r.notImplemented); any other failure, or Ctrl-C while a SigintCancel is alive,
+// is a PluginError.
+Results runEngine(const MeshData &d, int stageWanted, int numThreads);
+
+}  // namespace hbgmsh

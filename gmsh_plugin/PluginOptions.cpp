@@ -1,0 +1,77 @@
+// See PluginOptions.h.
+#include "PluginOptions.h"
+
+#include <cmath>
+
+#include "PluginError.h"
+
+namespace hbgmsh {
+
+StringXNumber HexBlocksOptions_Number[OPT_NUMBER_COUNT] = {
+  {GMSH_FULLRC, "Stage", nullptr, 4.,
+   "Last stage to run: 1 frame field, 2 smoothing, 3 singularity graph, 4 blocks and hexahedra"},
+  {GMSH_FULLRC, "InitMethod", nullptr, 0.,
+   "Frame field initialisation: 0 advancing front, 1 nearest boundary frame, "
+   "2 advancing front with quadratic selection (reference, slow)"},
+  {GMSH_FULLRC, "FeatureAngle", nullptr, 30.,
+   "Dihedral angle in degrees (0-180) that makes a mesh edge a feature, used only when the "
+   "surface mesh does not carry a CAD classification"},
+  {GMSH_FULLRC, "SmoothIterations", nullptr, 200.,
+   "Maximum number of L-BFGS iterations of the smoothing stage"},
+  {GMSH_FULLRC, "HexSize", nullptr, 0.,
+   "Target hexahedron edge length; 0 = derived from the tetrahedron sizes"},
+  {GMSH_FULLRC, "NumThreads", nullptr, 0.,
+   "Threads used by HexBlocks; 0 = Gmsh's own thread count (General.NumThreads)"},
+  {GMSH_FULLRC, "CreateViews", nullptr, 1.,
+   "1: show the results as views (frame axes, singular lines, block ids); 0: no views"},
+  {GMSH_FULLRC, "KeepTets", nullptr, 1.,
+   "1: keep the tetrahedra; 0: delete them once the hexahedral volume has been created"},
+  {GMSH_FULLRC, "Volume", nullptr, -1.,
+   "Tag of the volume to convert; -1 = every volume meshed with tetrahedra"},
+  {GMSH_FULLRC, "ProjectOnCAD", nullptr, 1.,
+   "1: move the boundary nodes of the hexahedra onto the exact CAD surfaces, curves and points "
+   "(where the entity is not discrete, the move is small and no hexahedron gets worse than the "
+   "worst one before); 0: keep them on the faceted boundary of the tetrahedra"},
+};
+
+StringXString HexBlocksOptions_String[OPT_STRING_COUNT] = {
+  {GMSH_FULLRC, "VTKFile", nullptr, "",
+   "If not empty, also write the results (frames or hexahedra) to this legacy VTK file"},
+};
+
+int64_t integerOption(NumberOption opt, int64_t lo, int64_t hi)
+{
+  const StringXNumber &o = HexBlocksOptions_Number[opt];
+  const double v = o.def;
+  if(!std::isfinite(v) || std::floor(v) != v || v < double(lo) || v > double(hi))
+    throw PluginError(format("option %s = %g: expected an integer from %lld to %lld", o.str, v,
+                             (long long)lo, (long long)hi));
+  return (int64_t)v;
+}
+
+namespace {
+
+// Engine options: only checked to be integers here; the engine checks its own ranges.
+int64_t engineIntegerOption(NumberOption opt)
+{
+  return integerOption(opt, -(int64_t(1) << 52), int64_t(1) << 52);
+}
+
+}  // namespace
+
+void setEngineParameters(hb_context *ctx, int numThreads)
+{
+  const StringXNumber *o = HexBlocksOptions_Number;
+  check(ctx, hb_set_param_int(ctx, HB_PARAM_NUM_THREADS, numThreads), "NumThreads");
+  check(ctx, hb_set_param_int(ctx, HB_PARAM_INIT_METHOD, engineIntegerOption(OPT_INIT_METHOD)),
+        "InitMethod");
+  check(ctx, hb_set_param_double(ctx, HB_PARAM_FEATURE_ANGLE, o[OPT_FEATURE_ANGLE].def),
+        "FeatureAngle");
+  check(ctx,
+        hb_set_param_int(ctx, HB_PARAM_SMOOTH_MAX_ITERATIONS,
+                         engineIntegerOption(OPT_SMOOTH_ITERATIONS)),
+        "SmoothIterations");
+  check(ctx, hb_set_param_double(ctx, HB_PARAM_HEX_SIZE, o[OPT_HEX_SIZE].def), "HexSize");
+}
+
+}  // namespace hbgmsh
