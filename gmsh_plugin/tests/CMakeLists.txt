@@ -62,6 +62,9 @@ hb_gmsh_test(gmsh_cpp_api ENV ${_env_real} COMMAND $<TARGET_FILE:gmsh_cpp_api_cl
 # (3) failures leave the model untouched
 hb_gmsh_test(gmsh_failure ENV ${_env_real}
   COMMAND ${HB_SYSTEM_PYTHON} ${_src}/test_failure.py)
+# (3b) the same in a .geo run by the stock gmsh, also after the hexahedra were made and projected
+hb_gmsh_test(gmsh_revert ENV ${_env_real}
+  COMMAND ${HB_SYSTEM_PYTHON} ${_src}/test_revert.py)
 # (4) the GUI under Xvfb, with a screenshot kept as an artefact (skipped without xvfb-run)
 hb_gmsh_test(gmsh_gui_screenshot ENV ${_env_real} "HB_XVFB_RUN=${HB_XVFB_RUN}"
   COMMAND ${HB_SYSTEM_PYTHON} ${_src}/test_gui.py)
