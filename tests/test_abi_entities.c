@@ -252,71 +252,59 @@ static void check_tags(const box *b, const hexes *h, int curves_tagged, int corn
   assert_true(worst_corner < 1e-9);
 }
 
-/* ------------------------------------------------------------ tests */
-
-static void test_full_classification(void **state) {
-  box b;
-  hexes h;
-  int64_t count[5];
-  hb_context *ctx;
-  (void)state;
-  box_make(&b);
-  ctx = run_box(&b, WITH_NODES | WITH_TRIANGLES | WITH_SEGMENTS, &h);
-  check_tags(&b, &h, 1, 1, count);
-  assert_true(count[HB_HEX_NODE_SURFACE] > 0);
-  assert_true(count[HB_HEX_NODE_CURVE] > 0);
-  assert_int_equal(count[HB_HEX_NODE_CORNER], 8);
-  hb_destroy(ctx);
-  box_free(&b);
-}
-
-/* Node tags alone: the surfaces follow from the tags of their nodes, the curves from theirs. */
-static void test_node_tags_only(void **state) {
-  box b;
-  hexes h;
-  int64_t count[5];
-  hb_context *ctx;
-  (void)state;
-  box_make(&b);
-  ctx = run_box(&b, WITH_NODES, &h);
-  check_tags(&b, &h, 1, 1, count);
-  assert_true(count[HB_HEX_NODE_SURFACE] > 0 && count[HB_HEX_NODE_CURVE] > 0);
-  hb_destroy(ctx);
-  box_free(&b);
-}
-
-/* Tagged triangles alone: surface tags, but the curves and corners the engine derived have none. */
-static void test_triangle_tags_only(void **state) {
-  box b;
-  hexes h;
-  int64_t count[5];
-  hb_context *ctx;
-  (void)state;
-  box_make(&b);
-  ctx = run_box(&b, WITH_TRIANGLES, &h);
-  check_tags(&b, &h, 0, 0, count);
-  assert_true(count[HB_HEX_NODE_SURFACE] > 0 && count[HB_HEX_NODE_CURVE] > 0);
-  hb_destroy(ctx);
-  box_free(&b);
-}
-
-/* No classification: the engine's own surfaces have no CAD tag, every value is -1. */
-static void test_unclassified(void **state) {
-  box b;
-  hexes h;
+/* Every hex node without a CAD tag (-1), and some of them on the boundary. */
+static void check_untagged(const hexes *h) {
   int64_t i, boundary = 0;
-  hb_context *ctx;
-  (void)state;
-  box_make(&b);
-  ctx = run_box(&b, 0, &h);
-  for (i = 0; i < h.m; ++i) {
-    assert_int_equal(h.ent[i], -1);
-    boundary += h.cls[i] >= HB_HEX_NODE_SURFACE;
+  for (i = 0; i < h->m; ++i) {
+    assert_int_equal(h->ent[i], -1);
+    boundary += h->cls[i] >= HB_HEX_NODE_SURFACE;
   }
   assert_true(boundary > 0);
+}
+
+/* ------------------------------------------------------------ tests */
+
+/* One classification given to the engine and the tags its hex nodes must then carry. */
+typedef struct tag_case {
+  const char *name;
+  int parts;                         /* WITH_*: the classification calls made */
+  int surfaces_tagged;               /* 0: no tag anywhere (check_untagged) */
+  int curves_tagged, corners_tagged; /* check_tags: curve / corner nodes carry their CAD tag */
+  int64_t corners;                   /* corner nodes expected; -1: not checked */
+} tag_case;
+
+static tag_case kTagCases[] = {
+    {"test_full_classification", WITH_NODES | WITH_TRIANGLES | WITH_SEGMENTS, 1, 1, 1, 8},
+    /* Node tags alone: the surfaces follow from the tags of their nodes, the curves from theirs. */
+    {"test_node_tags_only", WITH_NODES, 1, 1, 1, -1},
+    /* Tagged triangles alone: surface tags, but the curves and corners the engine derived have none. */
+    {"test_triangle_tags_only", WITH_TRIANGLES, 1, 0, 0, -1},
+    /* No classification: the engine's own surfaces have no CAD tag, every value is -1. */
+    {"test_unclassified", 0, 0, 0, 0, -1},
+};
+
+static void test_tag_case(void **state) {
+  const tag_case *c = *state;
+  box b;
+  hexes h;
+  int64_t count[5];
+  hb_context *ctx;
+  box_make(&b);
+  ctx = run_box(&b, c->parts, &h);
+  if (c->surfaces_tagged) {
+    check_tags(&b, &h, c->curves_tagged, c->corners_tagged, count);
+    assert_true(count[HB_HEX_NODE_SURFACE] > 0);
+    assert_true(count[HB_HEX_NODE_CURVE] > 0);
+    if (c->corners >= 0) assert_int_equal(count[HB_HEX_NODE_CORNER], c->corners);
+  } else {
+    check_untagged(&h);
+  }
   hb_destroy(ctx);
   box_free(&b);
 }
+
+/* One per row of kTagCases, under the row's name. */
+#define TAG_CASE(i) {kTagCases[i].name, test_tag_case, NULL, NULL, &kTagCases[i]}
 
 /* The array's type and lifetime: int32, a blocks result, discarded with a new classification. */
 static void test_availability(void **state) {
@@ -348,9 +336,7 @@ static void test_availability(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_full_classification), cmocka_unit_test(test_node_tags_only),
-      cmocka_unit_test(test_triangle_tags_only), cmocka_unit_test(test_unclassified),
-      cmocka_unit_test(test_availability),
+      TAG_CASE(0), TAG_CASE(1), TAG_CASE(2), TAG_CASE(3), cmocka_unit_test(test_availability),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
