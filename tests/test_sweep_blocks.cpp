@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "blocks/block_mesh.h"
+#include "blocks/sweep_extrusion.h"
 #include "core/error.h"
 #include "field/frame_field.h"
 #include "graph/singularity_graph.h"
@@ -193,6 +194,27 @@ static void off_centre_hole_is_the_ring_o_grid(void **) {
   }
 }
 
+// Straight extrusions are recognised from the mesh alone: along the axis, with the height,
+// through the tilt of a small hole's chords; a domain whose side is not parallel to any
+// candidate axis is none.
+static void extrusions_are_detected(void **) {
+  for (const char *shape : {"three_holes", "box_hole", "pent_prism"}) {
+    const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape(shape, 0.08), Params(), Progress());
+    Extrusion ex;
+    const std::string why = detect_extrusion(mesh, ex);
+    std::printf("  %-11s extrusion: %s  axis (%.3f %.3f %.3f) height %.4f\n", shape, why.empty() ? "yes" : why.c_str(),
+                ex.d.x(), ex.d.y(), ex.d.z(), ex.height);
+    assert_true(why.empty());
+    const double height = std::string(shape) == "three_holes" ? 0.5 : 1.0;
+    assert_true(std::abs(ex.height - height) < 1e-9);
+  }
+  for (const char *shape : {"notch", "sphere", "quarter_bend"}) {
+    const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape(shape, 0.1), Params(), Progress());
+    Extrusion ex;
+    assert_false(detect_extrusion(mesh, ex).empty());
+  }
+}
+
 // A plate with two holes: the separatrices of its eight valence-5 lines cross one another (a
 // crossing is a block corner where four blocks meet) and some are lost in tracing (restored
 // between the two points that miss them). No count is known in advance: the structure must be
@@ -219,6 +241,7 @@ int main(void) {
       cmocka_unit_test(plate_with_two_holes_keeps_its_structure),
       cmocka_unit_test(rounded_box_is_five_block_o_grid),
       cmocka_unit_test(off_centre_hole_is_the_ring_o_grid),
+      cmocka_unit_test(extrusions_are_detected),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

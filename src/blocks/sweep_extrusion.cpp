@@ -93,14 +93,19 @@ std::string try_axis(const TetMesh &mesh, const Vec3 &d, const std::vector<Vec3>
       ex.origin = p - (p.dot(d) - lev[0]) * d;
       break;
     }
-  // Lateral surfaces parallel to d: at every surface node of a lateral triangle, the normal
-  // (smooth surfaces: the node normal; every triangle: a looser bound, chords of a curved
-  // surface tilt) is orthogonal to d.
+  // Lateral surfaces parallel to d: at every surface node of a lateral triangle, the node
+  // normal is orthogonal to d. A triangle with no surface node (all on curves) has only its
+  // own normal, a looser bound: the chords of a curved surface tilt (a skewed triangle on a
+  // hole of radius 0.1 meshed at 0.08 tilts by 0.22, which its nodes' normals do not).
   for (Index t : ex.lateral_tris) {
-    if (std::abs(unit_n[size_t(t)].dot(d)) > 0.2) return "a side triangle is not parallel to the axis";
-    for (Index v : mesh.boundary_tris[size_t(t)])
-      if (mesh.node_kind[size_t(v)] == NodeKind::Surface && std::abs(mesh.node_normal[size_t(v)].dot(d)) > 0.05)
+    bool surface_node = false;
+    for (Index v : mesh.boundary_tris[size_t(t)]) {
+      if (mesh.node_kind[size_t(v)] != NodeKind::Surface) continue;
+      surface_node = true;
+      if (std::abs(mesh.node_normal[size_t(v)].dot(d)) > 0.05)
         return "a side surface is not parallel to the axis (node " + std::to_string(v) + ")";
+    }
+    if (!surface_node && std::abs(unit_n[size_t(t)].dot(d)) > 0.2) return "a side triangle is not parallel to the axis";
   }
   for (int s = 0; s < 2; ++s) {
     ex.outline[s].clear();

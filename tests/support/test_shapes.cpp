@@ -136,6 +136,17 @@ void build_shape(const std::string &name) {
     const int outer = occ::addCylinder(0, 0, 0, 0, 0, 1, 0.5);
     const int hole = occ::addCylinder(0.15, 0, -0.1, 0, 0, 1.2, 0.15);
     cut(3, outer, hole);
+  } else if (name == "three_holes") {
+    // A disc 0.5 thick with three small through-holes (radius 0.1): at h = 0.08 a hole is an
+    // 8-gon, whose skewed wall triangles tilt out of the axis' plane.
+    const int outer = occ::addCylinder(0, 0, 0, 0, 0, 0.5, 0.6);
+    std::vector<std::pair<int, int>> holes;
+    for (int k = 0; k < 3; ++k)
+      holes.push_back({3, occ::addCylinder(0.3 * std::cos(2 * pi * k / 3), 0.3 * std::sin(2 * pi * k / 3), -0.1, 0, 0,
+                                           0.7, 0.1)});
+    gmsh::vectorpair out;
+    std::vector<gmsh::vectorpair> map;
+    occ::cut({{3, outer}}, holes, out, map);
   } else if (name == "torus") {
     occ::addTorus(0, 0, 0, 0.5, 0.2);
   } else if (name == "notch") {
@@ -200,7 +211,7 @@ const std::vector<std::string> &shape_names() {
   static const std::vector<std::string> names = {"box",      "rotated_box", "l_prism",  "t_prism",
                                                  "tri_prism", "pent_prism", "cylinder", "sphere",
                                                  "pipe",     "box_hole",    "quarter_bend", "bend_rod",
-                                                 "plate_holes", "rounded_box", "off_hole", "torus",    "notch"};
+                                                 "plate_holes", "rounded_box", "off_hole", "three_holes", "torus",    "notch"};
   return names;
 }
 
