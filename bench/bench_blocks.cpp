@@ -1,5 +1,6 @@
 // Stage 4 cost and coverage: the full pipeline on every test shape (or the ones named): the
-// seconds of hb::mesh_blocks and of the whole pipeline, its outcome (blocks, hexes, scaled
+// seconds of hb::mesh_blocks and of the whole pipeline, its outcome (blocks, their distinct
+// corners, hexes, scaled
 // Jacobian and volume error computed by tests/support/hex_checks, not by the mesher) or the
 // NotImplemented message, side by side with Gmsh 4.8.4's subdivision of the same tets
 // (Mesh.SubdivisionAlgorithm = 2).
@@ -26,8 +27,9 @@ int main(int argc, char **argv) {
   std::vector<std::string> shapes(argv + (argc > 2 ? 2 : argc), argv + argc);
   if (shapes.empty()) shapes = hbtest::shape_names();
   const Params params;
-  std::printf("%-12s %7s %6s %6s %7s %7s %7s %8s %7s %7s | %7s %7s %7s  %s\n", "shape", "tets", "sing.f", "blocks",
-              "hexes", "SJ min", "SJ mean", "vol.err", "s.block", "s.all", "gmsh hx", "SJ min", "SJ mean", "status");
+  std::printf("%-12s %7s %6s %6s %7s %7s %7s %7s %8s %7s %7s | %7s %7s %7s  %s\n", "shape", "tets", "sing.f",
+              "blocks", "corners", "hexes", "SJ min", "SJ mean", "vol.err", "s.block", "s.all", "gmsh hx", "SJ min",
+              "SJ mean", "status");
   for (const std::string &shape : shapes) {
     Timer all;
     const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape(shape, h), params, Progress());
@@ -60,8 +62,8 @@ int main(int argc, char **argv) {
       gmean += sj / double(gh.size());
     }
     if (r.hexes.empty()) {
-      std::printf("%-12s %7d %6lld %6s %7s %7s %7s %8s %7.3f %7.2f | %7zu %7.3f %7.3f  %s\n", shape.c_str(),
-                  mesh.num_tets(), (long long)graph.num_singular_faces, "-", "-", "-", "-", "-", block_seconds,
+      std::printf("%-12s %7d %6lld %6s %7s %7s %7s %7s %8s %7.3f %7.2f | %7zu %7.3f %7.3f  %s\n", shape.c_str(),
+                  mesh.num_tets(), (long long)graph.num_singular_faces, "-", "-", "-", "-", "-", "-", block_seconds,
                   all_seconds, gh.size(), gmin, gmean, status.c_str());
       continue;
     }
@@ -71,8 +73,14 @@ int main(int argc, char **argv) {
       min_sj = std::min(min_sj, sj);
       mean_sj += sj / double(r.hexes.size());
     }
-    std::printf("%-12s %7d %6lld %6d %7zu %7.3f %7.3f %8.1e %7.3f %7.2f | %7zu %7.3f %7.3f  %s\n", shape.c_str(),
-                mesh.num_tets(), (long long)graph.num_singular_faces, r.num_blocks, r.hexes.size(), min_sj, mean_sj,
+    // Block corners shared by several blocks count once: the vertices of the block structure.
+    std::vector<Index> corners;
+    for (const auto &bc : r.block_corners) corners.insert(corners.end(), bc.begin(), bc.end());
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    std::printf("%-12s %7d %6lld %6d %7zu %7zu %7.3f %7.3f %8.1e %7.3f %7.2f | %7zu %7.3f %7.3f  %s\n", shape.c_str(),
+                mesh.num_tets(), (long long)graph.num_singular_faces, r.num_blocks, corners.size(), r.hexes.size(),
+                min_sj, mean_sj,
                 hbtest::relative_volume_error(r.nodes, r.hexes, mesh), block_seconds, all_seconds, gh.size(), gmin,
                 gmean, status.c_str());
   }
