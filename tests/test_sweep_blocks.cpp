@@ -218,7 +218,7 @@ static void extrusions_are_detected(void **) {
 // A plate with two holes: the separatrices of its eight valence-5 lines cross one another (a
 // crossing is a block corner where four blocks meet) and some are lost in tracing (restored
 // between the two points that miss them). No count is known in advance: the structure must be
-// valid and the same at two sizes.
+// valid and the same at three sizes.
 static void plate_with_two_holes_keeps_its_structure(void **) {
   const Run coarse = run_pipeline(hbtest::mesh_shape("plate_holes", 0.1));
   if (coarse.status != Status::Ok) std::printf("  plate_holes: %s\n", coarse.message.c_str());
@@ -226,6 +226,9 @@ static void plate_with_two_holes_keeps_its_structure(void **) {
   assert_true(coarse.blocks.num_blocks > 8);  // at least the 8 around the two holes
   check_prism("plate_holes", 0.1, coarse.blocks.num_blocks);
   check_prism("plate_holes", 0.08, coarse.blocks.num_blocks);
+  // At 0.06 a separatrix runs within 1e-3 of a hole: the side nodes of that sliver stay where
+  // the sweep put them rather than fold their hexes onto the facets.
+  check_prism("plate_holes", 0.06, coarse.blocks.num_blocks);
 }
 
 int main(void) {

@@ -131,17 +131,29 @@ void assemble_sweep(const CapQuadMesh &quads, int layers, std::vector<Vec3> laye
       out.node_class.push_back(cls);
     }
   }
-  for (size_t f = 0; f < quads.quads.size(); ++f) {
-    const auto &qd = quads.quads[f];
+  // The cap's quads all turn one way (their quality is signed), so one orientation fits every
+  // hex: the one that makes the mesh's total volume positive. Deciding hex by hex would let a
+  // sliver quad's round-off mirror some of its hexes (seen on a plate whose separatrix runs
+  // within 1e-3 of a hole).
+  auto hex_of = [&](size_t f, int k) {
+    std::array<Index, 8> h;
+    for (int c = 0; c < 4; ++c) {
+      h[size_t(c)] = Index(size_t(k) * nq + size_t(quads.quads[f][size_t(c)]));
+      h[size_t(c + 4)] = Index(size_t(k + 1) * nq + size_t(quads.quads[f][size_t(c)]));
+    }
+    return h;
+  };
+  double volume = 0;
+  for (size_t f = 0; f < quads.quads.size(); ++f)
     for (int k = 0; k < layers; ++k) {
-      std::array<Index, 8> h;
-      for (int c = 0; c < 4; ++c) {
-        h[size_t(c)] = Index(size_t(k) * nq + size_t(qd[size_t(c)]));
-        h[size_t(c + 4)] = Index(size_t(k + 1) * nq + size_t(qd[size_t(c)]));
-      }
-      // Counter-clockwise about the sweep below, the next layer above: positive. Checked anyway.
+      const std::array<Index, 8> h = hex_of(f, k);
       const Vec3 &o = out.nodes[size_t(h[0])];
-      if ((out.nodes[size_t(h[1])] - o).cross(out.nodes[size_t(h[3])] - o).dot(out.nodes[size_t(h[4])] - o) < 0) {
+      volume += (out.nodes[size_t(h[1])] - o).cross(out.nodes[size_t(h[3])] - o).dot(out.nodes[size_t(h[4])] - o);
+    }
+  for (size_t f = 0; f < quads.quads.size(); ++f) {
+    for (int k = 0; k < layers; ++k) {
+      std::array<Index, 8> h = hex_of(f, k);
+      if (volume < 0) {
         std::swap(h[1], h[3]);
         std::swap(h[5], h[7]);
       }
@@ -152,18 +164,13 @@ void assemble_sweep(const CapQuadMesh &quads, int layers, std::vector<Vec3> laye
   // Block corners: the 2D block's corners on the first and the last layer, in the orientation
   // its hexes got.
   out.block_corners.assign(quads.face_corners.size(), {});
-  std::vector<char> flipped(quads.face_corners.size(), 0);
-  for (size_t f = 0; f < quads.quads.size(); ++f) {
-    // Layer 0 node ids are the quad's own; a flipped hex swapped its corners 1 and 3.
-    flipped[size_t(quads.quad_face[f])] = out.hexes[f * size_t(layers)][1] == Index(quads.quads[f][1]) ? 0 : 1;
-  }
   for (size_t b = 0; b < quads.face_corners.size(); ++b) {
     auto &c = out.block_corners[b];
     for (int k = 0; k < 4; ++k) {
       c[size_t(k)] = Index(quads.face_corners[b][size_t(k)]);
       c[size_t(k + 4)] = Index(size_t(layers) * nq + size_t(quads.face_corners[b][size_t(k)]));
     }
-    if (flipped[b]) {
+    if (volume < 0) {
       std::swap(c[1], c[3]);
       std::swap(c[5], c[7]);
     }
@@ -174,14 +181,17 @@ void assemble_sweep(const CapQuadMesh &quads, int layers, std::vector<Vec3> laye
 
 // Straight extrusion: the cap's quad nodes translated along the axis, side nodes pulled onto
 // the side triangles.
-std::vector<Vec3> straight_layers(const TetMesh &mesh, const Extrusion &ex, const CapQuadMesh &quads, int layers) {
+std::vector<Vec3> straight_layers(const TetMesh &mesh, const Extrusion &ex, const CapQuadMesh &quads, int layers,
+                                  std::vector<Vec3> &unprojected) {
   const SideProjector side(mesh, ex.lateral_tris);
   std::vector<Vec3> layer;
+  unprojected.clear();
   for (int k = 0; k <= layers; ++k) {
     const bool on_cap = k == 0 || k == layers;
     const double w = k == layers ? ex.height : ex.height * k / layers;
     for (size_t q = 0; q < quads.nodes.size(); ++q) {
       Vec3 p = ex.to3d(quads.nodes[q], w);
+      unprojected.push_back(p);
       // Cap outline nodes lie on the mesh's outline edges already.
       if (quads.on_outline[q] && !on_cap) p = side.onto_surface(p);
       layer.push_back(p);
@@ -190,10 +200,35 @@ std::vector<Vec3> straight_layers(const TetMesh &mesh, const Extrusion &ex, cons
   return layer;
 }
 
+// Pulling side nodes onto the faceted side moves them by up to a chord's sagitta; a quad whose
+// width is below that (a separatrix running within 1e-3 of a hole) then folds its hexes. Such
+// hexes get their nodes back where the sweep put them, off the facets by less than a sagitta.
+// Returns the number of nodes restored.
+int restore_folding_projections(const std::vector<Vec3> &unprojected, BlockMeshResult &out) {
+  int restored = 0;
+  for (int round = 0; round < 3; ++round) {
+    int changed = 0;
+    for (const auto &h : out.hexes) {
+      std::array<Vec3, 8> x;
+      for (int c = 0; c < 8; ++c) x[size_t(c)] = out.nodes[size_t(h[size_t(c)])];
+      if (hex_scaled_jacobian(x) > 0) continue;
+      for (Index v : h)
+        if (out.nodes[size_t(v)] != unprojected[size_t(v)]) {
+          out.nodes[size_t(v)] = unprojected[size_t(v)];
+          ++changed;
+        }
+    }
+    restored += changed;
+    if (changed == 0) break;
+  }
+  return restored;
+}
+
 // Curved sweep: each quad node carried along its streamline of grad t; as many layers as the
 // mean streamline length holds hexes.
 std::vector<Vec3> curved_layers(const TetMesh &mesh, const CurvedSweep &sw, const CapQuadMesh &quads, double hex_size,
-                                const Progress &progress, int &layers, std::string &why) {
+                                const Progress &progress, int &layers, std::vector<Vec3> &unprojected,
+                                std::string &why) {
   const StreamTracer tracer(mesh, sw);
   const int fine = std::max(64, int(std::ceil(8 * mesh.bbox_diagonal / hex_size)));
   const size_t nq = quads.nodes.size();
@@ -212,12 +247,14 @@ std::vector<Vec3> curved_layers(const TetMesh &mesh, const CurvedSweep &sw, cons
   }
   layers = std::max(1, int(std::lround(length / double(nq) / hex_size)));
   std::vector<Vec3> layer(size_t(layers + 1) * nq);
+  unprojected.assign(layer.size(), Vec3::Zero());
   for (int k = 0; k <= layers; ++k) {
     const double s = double(fine) * k / layers;
     const int i = std::min(fine - 1, int(std::floor(s)));
     const double a = s - i;
     for (size_t q = 0; q < nq; ++q) {
       Vec3 p = (1 - a) * lines[q][size_t(i)] + a * lines[q][size_t(i + 1)];
+      unprojected[size_t(k) * nq + q] = p;
       if (quads.on_outline[q] && k > 0 && k < layers)
         p = quads.sharp[q] ? tracer.projector().onto_curve(p) : tracer.projector().onto_surface(p);
       layer[size_t(k) * nq + q] = p;
@@ -285,16 +322,17 @@ BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph,
 
   progress.report(0.6, "sweep");
   int layers = 0;
-  std::vector<Vec3> layer;
+  std::vector<Vec3> layer, unprojected;
   if (curved) {
     why.clear();
-    layer = curved_layers(mesh, sw, quads, out.hex_size, progress, layers, why);
+    layer = curved_layers(mesh, sw, quads, out.hex_size, progress, layers, unprojected, why);
     if (!why.empty()) not_implemented(graph, why);
   } else {
     layers = std::max(1, int(std::lround(ex.height / out.hex_size)));
-    layer = straight_layers(mesh, ex, quads, layers);
+    layer = straight_layers(mesh, ex, quads, layers, unprojected);
   }
   assemble_sweep(quads, layers, std::move(layer), out);
+  restore_folding_projections(unprojected, out);
   out.num_blocks = int(cap.faces.size());
   out.num_ignored_lines = num_ignored;
   out.num_boundary_block_faces = 2 * out.num_blocks + quads.num_outline_sides;
