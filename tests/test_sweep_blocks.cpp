@@ -215,6 +215,15 @@ static void extrusions_are_detected(void **) {
   }
 }
 
+// An L-shaped plate with a hole: four valence-5 lines around the hole, separatrices to the
+// concave corner's continuations. A separatrix traced twice at a shallow angle (to two outline
+// points 0.01 apart) is one; two points that already share a separatrix are not paired again
+// when each lost its own to the hole.
+static void l_with_hole_is_sixteen_blocks(void **) {
+  check_prism("l_hole", 0.1, 16);
+  check_prism("l_hole", 0.07, 16);
+}
+
 // A plate with two holes: the separatrices of its eight valence-5 lines cross one another (a
 // crossing is a block corner where four blocks meet) and some are lost in tracing (restored
 // between the two points that miss them). No count is known in advance: the structure must be
@@ -245,6 +254,7 @@ int main(void) {
       cmocka_unit_test(rounded_box_is_five_block_o_grid),
       cmocka_unit_test(off_centre_hole_is_the_ring_o_grid),
       cmocka_unit_test(extrusions_are_detected),
+      cmocka_unit_test(l_with_hole_is_sixteen_blocks),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -59,12 +59,21 @@ void restore_lost_separatrices(const std::vector<CapVertex> &vertices, const Out
     if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "cap %d: restored a separatrix at vertex %d\n", cap, r.vertex[0]);
     runs.push_back(std::move(r));
   };
+  // Two points already joined by a separatrix miss other ones: a second link between them would
+  // close a 2-sided block (four valence-5 points around an L's hole each lost the one to the
+  // hole, and neighbours were paired).
+  auto joined = [&](size_t a, size_t b) {
+    for (const Run &r : runs)
+      if ((r.vertex[0] == int(a) && r.vertex[1] == int(b)) || (r.vertex[0] == int(b) && r.vertex[1] == int(a)))
+        return true;
+    return false;
+  };
   for (Gap &g : gaps) {
     if (g.done) continue;
     const Vec2 p = vertices[g.vertex].p;
     Gap *best = nullptr;
     for (Gap &h : gaps) {
-      if (&h == &g || h.done) continue;
+      if (&h == &g || h.done || joined(g.vertex, h.vertex)) continue;
       const Vec2 q = vertices[h.vertex].p;
       if (!points_into(g, std::atan2(q.y() - p.y(), q.x() - p.x())) || !points_into(h, std::atan2(p.y() - q.y(), p.x() - q.x())))
         continue;

@@ -208,7 +208,23 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
     std::sort(splits[l].begin(), splits[l].end(), [](const Split &x, const Split &y) { return x.s < y.s; });
   }
 
-  // Separatrix edges; a separatrix found twice (same ends, close) is kept once.
+  // Separatrix edges; a separatrix found twice (same ends, close) is kept once. So is one
+  // traced twice from its singular point to two nearby outline points (a shallow-angle double
+  // trace: 6 degrees apart on an L with a hole): both leave the point within 10 degrees and
+  // stay within a reconnection distance of each other, where distinct separatrices of a point
+  // leave it 72 degrees or more apart.
+  auto same_from_singular = [&](const CapEdge &e, const Run &r, bool &reversed) {
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        const int c = e.v[size_t(i)], o = e.v[size_t(1 - i)], ro = r.vertex[size_t(1 - j)];
+        if (c < 0 || c != r.vertex[size_t(j)] || !out.vertices[size_t(c)].singular || o == ro || o < 0 || ro < 0)
+          continue;
+        if (!out.vertices[size_t(o)].on_outline || !out.vertices[size_t(ro)].on_outline) continue;
+        reversed = i != j;
+        return true;
+      }
+    return false;
+  };
   for (const Run &r : runs) {
     if (std::getenv("HB_DEBUG"))
       std::fprintf(stderr, "cap %d run %d -> %d  (%.3f %.3f) -> (%.3f %.3f) n %zu\n", cap, r.vertex[0], r.vertex[1],
@@ -218,10 +234,18 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
     bool dup = false;
     for (const CapEdge &e : out.edges) {
       const bool same = e.v[0] == r.vertex[0] && e.v[1] == r.vertex[1];
-      const bool rev = e.v[0] == r.vertex[1] && e.v[1] == r.vertex[0];
-      if (!same && !rev) continue;
+      bool rev = e.v[0] == r.vertex[1] && e.v[1] == r.vertex[0];
+      const bool shallow = !same && !rev && same_from_singular(e, r, rev);
+      if (!same && !rev && !shallow) continue;
       std::vector<Vec2> b = by_arc_length(e.poly, 15);
       if (rev) std::reverse(b.begin(), b.end());
+      if (shallow) {
+        // a and b both start at the singular point, or both end there.
+        const bool at_start = (a.front() - b.front()).norm() < (a.back() - b.back()).norm();
+        const Vec2 c = at_start ? a.front() : a.back(), da = (at_start ? a[2] : a[13]) - c,
+                   db = (at_start ? b[2] : b[13]) - c;
+        if (!(da.normalized().dot(db.normalized()) > std::cos(10.0 * kPi / 180.0))) continue;
+      }
       double gap = 0;
       for (size_t k = 0; k < 16; ++k) gap += (a[k] - b[k]).norm() / 16.0;
       dup = dup || gap < reconnect;

@@ -147,6 +147,17 @@ void build_shape(const std::string &name) {
     gmsh::vectorpair out;
     std::vector<gmsh::vectorpair> map;
     occ::cut({{3, outer}}, holes, out, map);
+  } else if (name == "l_hole") {
+    // An L-shaped plate 0.5 thick (a 2 x 1 bar and a 1 x 1 leg) with a hole of radius 0.2 in
+    // the bar: a concave corner and a hole, four valence-5 lines around the hole.
+    const int bar = occ::addBox(0, 0, 0, 2, 1, 0.5);
+    const int leg = occ::addBox(1, 1, 0, 1, 1, 0.5);
+    gmsh::vectorpair l;
+    std::vector<gmsh::vectorpair> map;
+    occ::fuse({{3, bar}}, {{3, leg}}, l, map);
+    const int hole = occ::addCylinder(0.5, 0.5, -0.1, 0, 0, 0.7, 0.2);
+    gmsh::vectorpair out;
+    occ::cut(l, {{3, hole}}, out, map);
   } else if (name == "torus") {
     occ::addTorus(0, 0, 0, 0.5, 0.2);
   } else if (name == "notch") {
@@ -211,7 +222,7 @@ const std::vector<std::string> &shape_names() {
   static const std::vector<std::string> names = {"box",      "rotated_box", "l_prism",  "t_prism",
                                                  "tri_prism", "pent_prism", "cylinder", "sphere",
                                                  "pipe",     "box_hole",    "quarter_bend", "bend_rod",
-                                                 "plate_holes", "rounded_box", "off_hole", "three_holes", "torus",    "notch"};
+                                                 "plate_holes", "rounded_box", "off_hole", "three_holes", "l_hole", "torus",    "notch"};
   return names;
 }
 
