@@ -6,6 +6,7 @@
 
 #include "blocks/block_grid.h"
 #include "blocks/consistent_frames.h"
+#include "blocks/graph_cell_mesh.h"
 #include "blocks/hex_grid.h"
 #include "blocks/hex_quality.h"
 #include "blocks/param_locator.h"
@@ -18,9 +19,22 @@ namespace hb {
 
 BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
                             const Params &params, const Progress &progress) {
-  // Singular lines: only extruded domains so far (the sweep slice); it throws NotImplemented,
-  // with the reason, for everything else.
-  if (graph.num_singular_faces > 0) return mesh_swept_blocks(mesh, graph, params, progress);
+  // Singular lines: extruded domains (the sweep slice) first, whose results the cells must not
+  // change; then the blocks the graph's cell complex bounds (the cubed sphere). Both throw
+  // NotImplemented with the reason; both reasons are kept when both fail.
+  if (graph.num_singular_faces > 0) {
+    try {
+      return mesh_swept_blocks(mesh, graph, params, progress);
+    } catch (const Error &sweep) {
+      if (sweep.status() != Status::NotImplemented) throw;
+      try {
+        return mesh_graph_cells(mesh, graph, params, progress);
+      } catch (const Error &cells) {
+        if (cells.status() != Status::NotImplemented) throw;
+        fail(Status::NotImplemented, std::string(sweep.what()) + "; " + cells.what());
+      }
+    }
+  }
   if (mesh.num_components != 1)
     fail(Status::NotImplemented, "block structures of meshes with " + std::to_string(mesh.num_components) +
                                      " connected components are not implemented yet");
@@ -70,13 +84,7 @@ BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const 
   }
 
   progress.report(0.8, "hex smoothing");
-  double unused_mean = 0;
-  hex_quality(out, out.min_scaled_jacobian_unsmoothed, unused_mean);
-  smooth_hex_mesh(out, 10);
-  hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
-  if (!(out.min_scaled_jacobian > 0))
-    fail(Status::Blocks, "mesh_blocks: the hex mesh has inverted hexes (minimum scaled Jacobian " +
-                             std::to_string(out.min_scaled_jacobian) + ")");
+  smooth_and_measure(out, 10, "hex mesh");
   progress.report(1.0, "hex mesh");
   return out;
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "core/error.h"
+
 namespace hb {
 
 double hex_scaled_jacobian(const std::array<Vec3, 8> &x) {
@@ -44,7 +46,7 @@ void hex_quality(const BlockMeshResult &out, double &min_sj, double &mean_sj) {
   mean_sj = out.hexes.empty() ? 0.0 : sum / double(out.hexes.size());
 }
 
-void smooth_hex_mesh(BlockMeshResult &out, int iterations) {
+void smooth_hex_mesh(BlockMeshResult &out, int iterations, const BoundaryPull &pull) {
   const size_t nn = out.nodes.size();
   // Node -> hexes (CSR) and node -> edge neighbours (from the hexes' 12 edges).
   std::vector<Index> start(nn + 1, 0);
@@ -81,10 +83,18 @@ void smooth_hex_mesh(BlockMeshResult &out, int iterations) {
   for (int it = 0; it < iterations; ++it) {
     size_t moved = 0;
     for (size_t v = 0; v < nn; ++v) {
-      if (out.node_class[v] != HexNodeClass::BlockInterior && out.node_class[v] != HexNodeClass::BlockFace) continue;
+      const HexNodeClass c = out.node_class[v];
+      const bool inside = c == HexNodeClass::BlockInterior || c == HexNodeClass::BlockFace;
+      if (!inside && !(pull && c == HexNodeClass::Surface)) continue;
       Vec3 target = Vec3::Zero();
-      for (Index w : nbr[v]) target += out.nodes[size_t(w)];
-      target /= double(nbr[v].size());
+      int count = 0;
+      for (Index w : nbr[v])
+        if (inside || int(out.node_class[size_t(w)]) >= int(HexNodeClass::Surface)) {
+          target += out.nodes[size_t(w)];
+          ++count;
+        }
+      target /= double(count);
+      if (!inside && !pull(v, target)) continue;
       const Vec3 old = out.nodes[v];
       if ((target - old).squaredNorm() < 1e-24) continue;
       double mn0, s0, mn1, s1;
@@ -96,6 +106,16 @@ void smooth_hex_mesh(BlockMeshResult &out, int iterations) {
     }
     if (moved == 0) break;
   }
+}
+
+void smooth_and_measure(BlockMeshResult &out, int iterations, const std::string &what, const BoundaryPull &pull) {
+  double unused_mean = 0;
+  hex_quality(out, out.min_scaled_jacobian_unsmoothed, unused_mean);
+  smooth_hex_mesh(out, iterations, pull);
+  hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
+  if (!(out.min_scaled_jacobian > 0))
+    fail(Status::Blocks, "mesh_blocks: the " + what + " has inverted hexes (minimum scaled Jacobian " +
+                             std::to_string(out.min_scaled_jacobian) + ")");
 }
 
 }  // namespace hb

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "blocks/arc_length.h"
 #include "blocks/sweep_cap_graph.h"
 
 namespace hb {
@@ -23,22 +24,7 @@ inline double poly_length(const std::vector<Vec2> &p) {
   return l;
 }
 
-// count+1 points along p, evenly spaced by arc length, ends exact.
-inline std::vector<Vec2> by_arc_length(const std::vector<Vec2> &p, int count) {
-  std::vector<double> s(p.size(), 0.0);
-  for (size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
-  std::vector<Vec2> out{p.front()};
-  size_t j = 0;
-  for (int k = 1; k < count; ++k) {
-    const double target = s.back() * k / count;
-    while (j + 2 < p.size() && s[j + 1] < target) ++j;
-    const double seg = s[j + 1] - s[j];
-    const double a = seg > 0 ? std::clamp((target - s[j]) / seg, 0.0, 1.0) : 0.0;
-    out.push_back((1 - a) * p[j] + a * p[j + 1]);
-  }
-  out.push_back(p.back());
-  return out;
-}
+using ::hb::by_arc_length;  // blocks/arc_length.h
 
 // Where a point sits on the outline: loop, and s = segment index + fraction along it.
 struct OutlineSpot {

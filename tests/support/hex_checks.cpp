@@ -137,4 +137,29 @@ std::string check_blocks(const std::vector<std::array<Index, 8>> &hexes, const s
   return check_block_corners(hexes, hex_block, block_corners);
 }
 
+std::string check_conformity(const std::vector<std::array<Index, 8>> &hexes, size_t num_nodes,
+                             std::vector<char> &on_boundary) {
+  std::map<std::array<Index, 4>, std::vector<std::pair<size_t, int>>> quads;  // (hex, face)
+  for (size_t h = 0; h < hexes.size(); ++h)
+    for (int f = 0; f < 6; ++f) quads[face_key(hexes[h], f)].push_back({h, f});
+  std::map<std::pair<Index, Index>, int> boundary_edges;
+  on_boundary.assign(num_nodes, 0);
+  for (const auto &kv : quads) {
+    if (kv.second.size() > 2) return "a quad is in " + std::to_string(kv.second.size()) + " hexes";
+    if (kv.second.size() == 2) continue;
+    const auto &h = hexes[kv.second[0].first];
+    const int f = kv.second[0].second;
+    for (int e = 0; e < 4; ++e) {
+      const Index p = h[size_t(kHexFaces[f][e])], q = h[size_t(kHexFaces[f][(e + 1) % 4])];
+      on_boundary[size_t(p)] = 1;
+      ++boundary_edges[{std::min(p, q), std::max(p, q)}];
+    }
+  }
+  for (const auto &kv : boundary_edges)
+    if (kv.second != 2)
+      return "boundary edge (" + std::to_string(kv.first.first) + ", " + std::to_string(kv.first.second) + ") in " +
+             std::to_string(kv.second) + " boundary quads";
+  return "";
+}
+
 }  // namespace hbtest

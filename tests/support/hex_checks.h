@@ -33,6 +33,12 @@ double relative_volume_error(const std::vector<Vec3> &x, const std::vector<std::
 double max_boundary_distance(const std::vector<Vec3> &x, const std::vector<char> &on_boundary,
                              const hb::TetMesh &mesh);
 
+// Conformity of a hex mesh: every quad in 1 or 2 hexes, every edge of the boundary quads in
+// exactly 2 of them (the boundary closes up). Fills on_boundary (nodes of boundary quads).
+// Empty string when it holds, else what is wrong.
+std::string check_conformity(const std::vector<std::array<Index, 8>> &hexes, size_t num_nodes,
+                             std::vector<char> &on_boundary);
+
 // Whether block_corners describes the blocks of a structured hex mesh: for each block, the
 // nodes that lie in exactly one of its hexes are exactly its 8 corners (true of any n x m x l
 // grid of hexes), and corner p sits at position p of one of the block's hexes (the Gmsh order,

@@ -1,0 +1,114 @@
+// Stage 4 (hb_mesh_blocks), blocks from the singularity graph's cell complex: domains whose
+// graph alone bounds the blocks (the ball: 8 inner points on a cube, 8 radial lines to the
+// surface, 12 boundary lines; the 7-block cubed sphere). The real pipeline, checked from the
+// outside (support/hex_checks.h): block count, an independent scaled Jacobian, conformity,
+// node classes against the boundary, volume, block corners.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "hex_checks.h"
+#include "pipeline_run.h"
+#include "test_shapes.h"
+
+#include "cmocka_cpp.h"  // last: it drops cmocka's fail() macro
+
+using namespace hb;
+using namespace hbtest;
+
+// The independent checks; returns the volume error.
+static double check_hex_mesh(const char *name, double h, const PipelineRun &r) {
+  const BlockMeshResult &b = r.blocks;
+  assert_int_equal(b.hexes.size(), b.hex_block.size());
+  assert_int_equal(b.nodes.size(), b.node_class.size());
+  assert_true(!b.hexes.empty());
+  double min_sj = 1e300, mean_sj = 0;
+  for (const auto &hx : b.hexes) {
+    const double q = scaled_jacobian(b.nodes, hx);
+    min_sj = std::min(min_sj, q);
+    mean_sj += q / double(b.hexes.size());
+  }
+  std::vector<char> on_boundary;
+  const std::string conform = check_conformity(b.hexes, b.nodes.size(), on_boundary);
+  if (!conform.empty()) std::printf("  conformity: %s\n", conform.c_str());
+  assert_true(conform.empty());
+  for (size_t v = 0; v < b.nodes.size(); ++v)
+    assert_int_equal(on_boundary[v] != 0, int(b.node_class[v]) >= int(HexNodeClass::Surface));
+  const std::string blocks = check_blocks(b.hexes, b.hex_block, b.num_blocks, b.block_corners);
+  if (!blocks.empty()) std::printf("  blocks: %s\n", blocks.c_str());
+  assert_true(blocks.empty());
+  const double volume_error = relative_volume_error(b.nodes, b.hexes, r.mesh);
+  const double boundary_distance = max_boundary_distance(b.nodes, on_boundary, r.mesh);
+  std::printf(
+      "  %-8s h %.3f  graph: %zu points %zu lines  blocks %d (faces %d inner, %d boundary)  hexes %zu  "
+      "SJ min %.4f mean %.4f (engine %.4f/%.4f, unsmoothed min %.4f)  volume error %.2e  boundary distance "
+      "%.1e\n",
+      name, h, r.graph.points.size(), r.graph.lines.size(), b.num_blocks, b.num_inner_block_faces,
+      b.num_boundary_block_faces, b.hexes.size(), min_sj, mean_sj, b.min_scaled_jacobian, b.mean_scaled_jacobian,
+      b.min_scaled_jacobian_unsmoothed, volume_error, boundary_distance);
+  assert_true(min_sj > 0);  // no inverted hex
+  assert_true(std::abs(min_sj - b.min_scaled_jacobian) < 1e-9);
+  assert_true(boundary_distance < 1e-3);
+  return volume_error;
+}
+
+// The cubed sphere: an inner cube and six shells; 24 block faces, 6 of them on the sphere.
+static double check_sphere(double h) {
+  const PipelineRun r = run_pipeline(mesh_shape("sphere", h));
+  if (r.status != Status::Ok) std::printf("  sphere h %.3f: status %d: %s\n", h, int(r.status), r.message.c_str());
+  assert_int_equal(int(r.status), int(Status::Ok));
+  const double volume_error = check_hex_mesh("sphere", h, r);
+  assert_int_equal(r.blocks.num_blocks, 7);
+  assert_int_equal(r.blocks.num_inner_block_faces, 18);
+  assert_int_equal(r.blocks.num_boundary_block_faces, 6);
+  // Both meshes are inscribed in the sphere: a flat facet of diameter d stands off it by
+  // d^2 / (8 R) at its centre, and 3 / R times the mean gap is the volume lost. The hexes'
+  // quads (diagonal ~ 1.4 h, their nodes on the tets' facets) lose about h^2 / (2 R^2), the
+  // tets' triangles half as much: the difference stays below (h / R)^2 and falls as h^2.
+  const double R = 0.5;
+  assert_true(volume_error < (h / R) * (h / R));
+  assert_true(r.blocks.mean_scaled_jacobian > 0.8);
+  return volume_error;
+}
+
+static void sphere_is_seven_block_cubed_sphere(void **) {
+  const double coarse = check_sphere(0.1), fine = check_sphere(0.07);
+  assert_true(fine < coarse);
+}
+
+// HexMe models (../shared, skipped when absent): s04 (a tetrahedron: one inner singular
+// point, four valence-3 lines to its corners' opposite faces) and s05 (a hemisphere on a
+// cube). Whatever the graph gives, the result is a valid mesh or a NotImplemented that says
+// why: never a wrong mesh.
+static void hexme_models_mesh_or_say_why(void **) {
+  for (const char *model : {"s04o_tetrahedron", "s05o_cube_sphere"}) {
+    const std::string geo = shared_dir() + "/data/hexme/" + model + ".geo";
+    const double h = 0.15;
+    const MeshInput in = mesh_geo_file(geo, h);
+    if (in.xyz.empty()) {
+      print_message("skipped HexMe %s: %s not found\n", model, geo.c_str());
+      continue;
+    }
+    const PipelineRun r = run_pipeline(in);
+    std::printf("  %s h %.2f: %d tets, graph %zu points %zu lines (%lld turning, %zu dangling): status %d %s\n", model,
+                h, r.mesh.num_tets(), r.graph.points.size(), r.graph.lines.size(),
+                (long long)r.graph.num_turning_points, r.graph.dangling_ends.size(), int(r.status), r.message.c_str());
+    if (r.status == Status::Ok) {
+      check_hex_mesh(model, h, r);
+    } else {
+      assert_int_equal(int(r.status), int(Status::NotImplemented));
+      assert_true(r.message.find("blocks from the singularity graph's cells: ") != std::string::npos);
+    }
+  }
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(sphere_is_seven_block_cubed_sphere),
+      cmocka_unit_test(hexme_models_mesh_or_say_why),
+  };
+  return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
