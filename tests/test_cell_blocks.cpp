@@ -1,6 +1,7 @@
 // Stage 4 (hb_mesh_blocks), blocks from the singularity graph's cell complex: domains whose
 // graph alone bounds the blocks (the ball: 8 inner points on a cube, 8 radial lines to the
-// surface, 12 boundary lines; the 7-block cubed sphere). The real pipeline, checked from the
+// surface, 12 boundary lines; the 7-block cubed sphere; HexMe's tetrahedron, with feature
+// curves and corners). The real pipeline, checked from the
 // outside (support/hex_checks.h): block count, an independent scaled Jacobian, conformity,
 // node classes against the boundary, volume, block corners.
 #include <algorithm>
@@ -55,15 +56,24 @@ static double check_hex_mesh(const char *name, double h, const PipelineRun &r) {
   return volume_error;
 }
 
+// The pipeline on `in` must succeed with this many blocks and inner / boundary block faces;
+// returns the volume error of the independent checks.
+static double check_blocks_of(const char *name, double h, const MeshInput &in, int blocks, int inner, int boundary,
+                              PipelineRun &r) {
+  r = run_pipeline(in);
+  if (r.status != Status::Ok) std::printf("  %s h %.3f: status %d: %s\n", name, h, int(r.status), r.message.c_str());
+  assert_int_equal(int(r.status), int(Status::Ok));
+  const double volume_error = check_hex_mesh(name, h, r);
+  assert_int_equal(r.blocks.num_blocks, blocks);
+  assert_int_equal(r.blocks.num_inner_block_faces, inner);
+  assert_int_equal(r.blocks.num_boundary_block_faces, boundary);
+  return volume_error;
+}
+
 // The cubed sphere: an inner cube and six shells; 24 block faces, 6 of them on the sphere.
 static double check_sphere(double h) {
-  const PipelineRun r = run_pipeline(mesh_shape("sphere", h));
-  if (r.status != Status::Ok) std::printf("  sphere h %.3f: status %d: %s\n", h, int(r.status), r.message.c_str());
-  assert_int_equal(int(r.status), int(Status::Ok));
-  const double volume_error = check_hex_mesh("sphere", h, r);
-  assert_int_equal(r.blocks.num_blocks, 7);
-  assert_int_equal(r.blocks.num_inner_block_faces, 18);
-  assert_int_equal(r.blocks.num_boundary_block_faces, 6);
+  PipelineRun r;
+  const double volume_error = check_blocks_of("sphere", h, mesh_shape("sphere", h), 7, 18, 6, r);
   // Both meshes are inscribed in the sphere: a flat facet of diameter d stands off it by
   // d^2 / (8 R) at its centre, and 3 / R times the mean gap is the volume lost. The hexes'
   // quads (diagonal ~ 1.4 h, their nodes on the tets' facets) lose about h^2 / (2 R^2), the
@@ -79,36 +89,51 @@ static void sphere_is_seven_block_cubed_sphere(void **) {
   assert_true(fine < coarse);
 }
 
-// HexMe models (../shared, skipped when absent): s04 (a tetrahedron: one inner singular
-// point, four valence-3 lines to its corners' opposite faces) and s05 (a hemisphere on a
-// cube). Whatever the graph gives, the result is a valid mesh or a NotImplemented that says
-// why: never a wrong mesh.
-static void hexme_models_mesh_or_say_why(void **) {
-  for (const char *model : {"s04o_tetrahedron", "s05o_cube_sphere"}) {
-    const std::string geo = shared_dir() + "/data/hexme/" + model + ".geo";
-    const double h = 0.15;
-    const MeshInput in = mesh_geo_file(geo, h);
-    if (in.xyz.empty()) {
-      print_message("skipped HexMe %s: %s not found\n", model, geo.c_str());
-      continue;
-    }
-    const PipelineRun r = run_pipeline(in);
-    std::printf("  %s h %.2f: %d tets, graph %zu points %zu lines (%lld turning, %zu dangling): status %d %s\n", model,
-                h, r.mesh.num_tets(), r.graph.points.size(), r.graph.lines.size(),
-                (long long)r.graph.num_turning_points, r.graph.dangling_ends.size(), int(r.status), r.message.c_str());
-    if (r.status == Status::Ok) {
-      check_hex_mesh(model, h, r);
-    } else {
-      assert_int_equal(int(r.status), int(Status::NotImplemented));
-      assert_true(r.message.find("blocks from the singularity graph's cells: ") != std::string::npos);
-    }
+// HexMe models (../shared, skipped when absent).
+static MeshInput hexme(const char *model, double h) {
+  const std::string geo = shared_dir() + "/data/hexme/" + model + ".geo";
+  const MeshInput in = mesh_geo_file(geo, h);
+  if (in.xyz.empty()) print_message("skipped HexMe %s: %s not found\n", model, geo.c_str());
+  return in;
+}
+
+// s04, a tetrahedron: one inner singular point joined to the 4 face centres (valence-3 boundary
+// points), whose separatrices cross the 6 edges at block corners: the tetrahedron cut into 4
+// hexahedra, one per corner (6 inner faces, 3 boundary faces per block). Planar faces: the
+// volume is exact.
+static void tetrahedron_is_four_blocks(void **) {
+  for (double h : {0.15, 0.1}) {
+    const MeshInput in = hexme("s04o_tetrahedron", h);
+    if (in.xyz.empty()) return;
+    PipelineRun r;
+    assert_true(check_blocks_of("s04", h, in, 4, 6, 12, r) < 1e-9);
+  }
+}
+
+// s05, a hemisphere on a cube: its graph has lines that turn from valence 3 to 5 inside the
+// volume (no hex mesh has such a point): a valid mesh or a NotImplemented that says why, never a
+// wrong mesh.
+static void cube_sphere_meshes_or_says_why(void **) {
+  const double h = 0.15;
+  const MeshInput in = hexme("s05o_cube_sphere", h);
+  if (in.xyz.empty()) return;
+  const PipelineRun r = run_pipeline(in);
+  std::printf("  s05 h %.2f: %d tets, graph %zu points %zu lines (%lld turning points): status %d %s\n", h,
+              r.mesh.num_tets(), r.graph.points.size(), r.graph.lines.size(), (long long)r.graph.num_turning_points,
+              int(r.status), r.message.c_str());
+  if (r.status == Status::Ok) {
+    check_hex_mesh("s05", h, r);
+  } else {
+    assert_int_equal(int(r.status), int(Status::NotImplemented));
+    assert_true(r.message.find("blocks from the singularity graph's cells: ") != std::string::npos);
   }
 }
 
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(sphere_is_seven_block_cubed_sphere),
-      cmocka_unit_test(hexme_models_mesh_or_say_why),
+      cmocka_unit_test(tetrahedron_is_four_blocks),
+      cmocka_unit_test(cube_sphere_meshes_or_says_why),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

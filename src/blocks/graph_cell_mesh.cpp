@@ -252,14 +252,11 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
   std::vector<HexNodeClass> &cls = out.node_class;
   x.assign(size_t(nodes.num_nodes()), Vec3::Zero());
   cls.assign(size_t(nodes.num_nodes()), HexNodeClass::BlockFace);
-  std::vector<char> on_curve_vertex(c.vertices.size(), 0);
-  for (const CellEdge &e : c.edges)
-    if (e.on_curve) on_curve_vertex[size_t(e.v[0])] = on_curve_vertex[size_t(e.v[1])] = 1;
   for (size_t v = 0; v < c.vertices.size(); ++v) {
     x[v] = c.vertices[v];
     if (c.vertex_is_corner[v]) {
       cls[v] = HexNodeClass::Corner;
-    } else if (on_curve_vertex[v]) {
+    } else if (c.vertex_on_curve[v]) {
       cls[v] = HexNodeClass::Curve;
       x[v] = surface.onto_curve(x[v]);
     } else if (c.vertex_on_boundary[v]) {

@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <set>
+
+#include "blocks/sweep_projector.h"
+#include "mesh/spatial_grid.h"
 
 namespace hb {
 
@@ -43,6 +47,7 @@ void merge_points(const SingularityGraph &graph, double merge_distance, GraphCel
       out.vertices.push_back(Vec3::Zero());
       out.vertex_on_boundary.push_back(0);
       out.vertex_is_corner.push_back(0);
+      out.vertex_on_curve.push_back(0);
       members.push_back(0);
     }
     const int v = it->second;
@@ -59,6 +64,7 @@ void merge_points(const SingularityGraph &graph, double merge_distance, GraphCel
       ++members[size_t(v)];
     }
     if (p.kind != PointKind::Inner) out.vertex_on_boundary[size_t(v)] = 1;
+    if (p.kind == PointKind::Curve || p.kind == PointKind::Corner) out.vertex_on_curve[size_t(v)] = 1;
   }
 }
 
@@ -90,9 +96,64 @@ void add_edge(GraphCellComplex &c, const std::vector<Vec3> &poly, int a, int b, 
   c.edges.push_back({std::move(kept), {{a, b}}, on_boundary, on_curve});
 }
 
+// Where a boundary line crosses a feature curve. The tracer carries separatrices across
+// curves (into the next surface, to the point there), but a block corner sits at the crossing:
+// the line is cut there. A point's surface is its nearest surface node's; near the curve that
+// flickers, so each point takes the surface most of the points within half a merge distance
+// of arc hold, and a crossing is where that changes.
+class CurveCrossings {
+ public:
+  explicit CurveCrossings(const TetMesh &mesh) : mesh_(mesh) {
+    std::vector<Index> tris(mesh.boundary_tris.size());
+    std::iota(tris.begin(), tris.end(), 0);
+    projector_ = std::make_unique<SideProjector>(mesh, tris);
+    std::vector<Vec3> pts;
+    for (Index v = 0; v < mesh.num_nodes(); ++v)
+      if (mesh.node_kind[size_t(v)] == NodeKind::Surface) {
+        nodes_.push_back(v);
+        pts.push_back(mesh.points[size_t(v)]);
+      }
+    grid_.build(pts, mesh.mean_edge_length);
+  }
+  // The points where poly crosses a curve, in order; "" or what is wrong.
+  std::string find(const std::vector<Vec3> &poly, double merge, std::vector<Vec3> &out) const {
+    out.clear();
+    const size_t n = poly.size();
+    std::vector<double> arc(n, 0.0);
+    for (size_t i = 1; i < n; ++i) arc[i] = arc[i - 1] + (poly[i] - poly[i - 1]).norm();
+    std::vector<Index> raw(n);
+    for (size_t i = 0; i < n; ++i) raw[i] = mesh_.node_surface[size_t(nodes_[size_t(grid_.nearest(poly[i]))])];
+    std::vector<Index> surf(n);
+    for (size_t i = 0; i < n; ++i) {
+      std::map<Index, int> votes;
+      for (size_t j = 0; j < n; ++j)
+        if (std::abs(arc[j] - arc[i]) <= 0.5 * merge) ++votes[raw[j]];
+      surf[i] = std::max_element(votes.begin(), votes.end(), [](const auto &a, const auto &b) {
+                  return a.second < b.second;
+                })->first;
+    }
+    for (size_t i = 0; i + 1 < n; ++i) {
+      if (surf[i] == surf[i + 1]) continue;
+      const Vec3 mid = 0.5 * (poly[i] + poly[i + 1]);
+      const Vec3 q = projector_->onto_curve(mid);
+      if ((q - mid).norm() > merge)
+        return "a boundary line goes from surface " + std::to_string(surf[i]) + " to " + std::to_string(surf[i + 1]) +
+               " at " + at(mid) + ", away from a feature curve";
+      out.push_back(q);
+    }
+    return "";
+  }
+
+ private:
+  const TetMesh &mesh_;
+  std::unique_ptr<SideProjector> projector_;
+  std::vector<Index> nodes_;
+  SpatialGrid grid_;
+};
+
 // The singular lines as edges. Returns what is wrong, "" when nothing is.
 std::string add_line_edges(const SingularityGraph &graph, const std::vector<int> &vertex_of, double merge_distance,
-                           GraphCellComplex &c) {
+                           const CurveCrossings *crossings, GraphCellComplex &c) {
   for (size_t i = 0; i < graph.lines.size(); ++i) {
     const GraphLine &l = graph.lines[i];
     if (l.kind == LineKind::Feature) continue;  // the curves are taken from the mesh
@@ -110,7 +171,38 @@ std::string add_line_edges(const SingularityGraph &graph, const std::vector<int>
       return std::string(what) + " singular line " + std::to_string(i) + " starts and ends at the point at " +
              at(c.vertices[size_t(v[0])]) + " (closed, or its ends closer than " + std::to_string(merge_distance) +
              ": no room for a hex across it)";
-    add_edge(c, l.polyline, v[0], v[1], merge_distance, l.kind != LineKind::Inner, false);
+    std::vector<Vec3> cuts;
+    if (l.kind == LineKind::Boundary && crossings) {
+      const std::string why = crossings->find(l.polyline, merge_distance, cuts);
+      if (!why.empty()) return why;
+    }
+    // Pieces between the cuts, each cut a new vertex on a curve (or one it is near).
+    int from = v[0];
+    size_t start = 0;
+    for (const Vec3 &q : cuts) {
+      int w = nearest_vertex(c, q, merge_distance);
+      if (w < 0) {
+        w = int(c.vertices.size());
+        c.vertices.push_back(q);
+        c.vertex_on_boundary.push_back(1);
+        c.vertex_is_corner.push_back(0);
+        c.vertex_on_curve.push_back(0);
+      }
+      c.vertex_on_curve[size_t(w)] = 1;
+      size_t k = start;
+      double best = 1e300;
+      for (size_t j = start; j < l.polyline.size(); ++j)
+        if ((l.polyline[j] - q).norm() < best) best = (l.polyline[j] - q).norm(), k = j;
+      if (w == from) continue;
+      add_edge(c, std::vector<Vec3>(l.polyline.begin() + long(start), l.polyline.begin() + long(k) + 1), from, w,
+               merge_distance, true, false);
+      from = w;
+      start = k;
+    }
+    if (from == v[1])
+      return "boundary line " + std::to_string(i) + " comes back to the point at " + at(c.vertices[size_t(from)]);
+    add_edge(c, std::vector<Vec3>(l.polyline.begin() + long(start), l.polyline.end()), from, v[1], merge_distance,
+             l.kind != LineKind::Inner, false);
   }
   return "";
 }
@@ -119,16 +211,17 @@ std::string add_line_edges(const SingularityGraph &graph, const std::vector<int>
 // lines on a curve): each piece is an edge.
 std::string add_curve_edges(const TetMesh &mesh, double merge_distance, GraphCellComplex &c) {
   if (mesh.num_curves == 0) return "";
-  // Curve nodes that are vertices: the nearest curve node of each boundary vertex near a curve.
+  // Curve nodes that are vertices: the nearest curve node of each vertex on a curve.
   std::map<Index, int> node_vertex;
   std::vector<Index> curve_nodes;
   for (Index v = 0; v < mesh.num_nodes(); ++v)
     if (mesh.node_kind[size_t(v)] == NodeKind::Curve || mesh.node_kind[size_t(v)] == NodeKind::Corner)
       curve_nodes.push_back(v);
   for (size_t w = 0; w < c.vertices.size(); ++w) {
-    if (!c.vertex_on_boundary[w]) continue;
+    if (!c.vertex_on_curve[w]) continue;
+    // A vertex on a curve edge is within half a mesh edge of a curve node.
     Index best = -1;
-    double d = merge_distance;
+    double d = merge_distance + mesh.mean_edge_length;
     for (Index v : curve_nodes)
       if ((mesh.points[size_t(v)] - c.vertices[w]).norm() < d) {
         d = (mesh.points[size_t(v)] - c.vertices[w]).norm();
@@ -388,7 +481,9 @@ std::string build_graph_cells(const TetMesh &mesh, const SingularityGraph &graph
            at(graph.improper_face_centroids.front());
   std::vector<int> vertex_of;
   merge_points(graph, merge_distance, out, vertex_of);
-  std::string why = add_line_edges(graph, vertex_of, merge_distance, out);
+  std::unique_ptr<CurveCrossings> crossings;
+  if (mesh.num_curves > 0) crossings = std::make_unique<CurveCrossings>(mesh);
+  std::string why = add_line_edges(graph, vertex_of, merge_distance, crossings.get(), out);
   if (why.empty()) why = add_curve_edges(mesh, merge_distance, out);
   if (!why.empty()) return why;
   // A vertex on fewer than three edges is the end of a lost line: no block corner.

@@ -37,7 +37,9 @@ struct Cell {
 
 struct GraphCellComplex {
   std::vector<Vec3> vertices;
-  std::vector<char> vertex_on_boundary, vertex_is_corner;  // corner: a CAD corner
+  // Per vertex: on the boundary; a CAD corner; on a feature curve (corners, ends of boundary
+  // lines on a curve, crossings of a boundary line with a curve).
+  std::vector<char> vertex_on_boundary, vertex_is_corner, vertex_on_curve;
   std::vector<CellEdge> edges;
   std::vector<CellFace> faces;
   std::vector<Cell> cells;
