@@ -208,9 +208,10 @@ static void tapered_box_is_one_deformed_block(void **) {
   assert_true(c.max_boundary_distance < 1e-6);
 }
 
-// Fields with singular lines are beyond this slice: a clear NotImplemented, no result.
+// Fields with singular lines are beyond this slice: a clear NotImplemented, no result. (The
+// sphere, once here, is now the cubed sphere of the graph's cells: test_cell_blocks.)
 static void singular_fields_are_not_implemented(void **) {
-  for (const char *shape : {"sphere", "torus"}) {  // curved, not extrusions: no block structure yet
+  for (const char *shape : {"torus"}) {  // curved, not an extrusion, no cell complex: no block structure yet
     const Run r = run_pipeline(hbtest::mesh_shape(shape, 0.12));
     std::printf("  %-10s singular faces %lld: status %d: %s\n", shape, (long long)r.graph.num_singular_faces,
                 int(r.status), r.message.c_str());

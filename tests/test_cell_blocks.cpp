@@ -84,9 +84,12 @@ static double check_sphere(double h) {
   return volume_error;
 }
 
+// At h = 0.05 the graph has a 13th boundary line (a separatrix traced to the opposite corner of
+// a face) and a trace that reaches its corner along another: the structure must not change.
 static void sphere_is_seven_block_cubed_sphere(void **) {
-  const double coarse = check_sphere(0.1), fine = check_sphere(0.07);
+  const double coarse = check_sphere(0.1), fine = check_sphere(0.07), finer = check_sphere(0.05);
   assert_true(fine < coarse);
+  assert_true(finer < fine);
 }
 
 // HexMe models (../shared, skipped when absent).

@@ -136,10 +136,11 @@ static void pent_prism_is_five_blocks(void **) {
   check_prism("pent_prism", 0.08, 5);
 }
 
-// Not an extrusion: still NotImplemented, saying why.
-static void sphere_is_not_implemented(void **) {
-  const Run r = run_pipeline(hbtest::mesh_shape("sphere", 0.12));
-  std::printf("  sphere: singular faces %lld: status %d: %s\n", (long long)r.graph.num_singular_faces, int(r.status),
+// Not an extrusion: still NotImplemented, saying why. (The sphere, once here, is now the cubed
+// sphere of the graph's cells: test_cell_blocks.)
+static void torus_is_not_implemented(void **) {
+  const Run r = run_pipeline(hbtest::mesh_shape("torus", 0.12));
+  std::printf("  torus: singular faces %lld: status %d: %s\n", (long long)r.graph.num_singular_faces, int(r.status),
               r.message.c_str());
   assert_int_equal(int(r.status), int(Status::NotImplemented));
   assert_true(r.message.find("not an extrusion") != std::string::npos);
@@ -191,7 +192,7 @@ int main(void) {
       cmocka_unit_test(cylinder_is_five_block_o_grid),
       cmocka_unit_test(tri_prism_is_three_blocks),
       cmocka_unit_test(pent_prism_is_five_blocks),
-      cmocka_unit_test(sphere_is_not_implemented),
+      cmocka_unit_test(torus_is_not_implemented),
       cmocka_unit_test(box_hole_is_twelve_blocks),
       cmocka_unit_test(pipe_is_four_blocks),
       cmocka_unit_test(quarter_bend_is_four_blocks),

@@ -264,10 +264,10 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
       x[v] = surface.onto_surface(x[v]);
     }
   }
-  for (size_t e = 0; e < c.edges.size(); ++e) {
+  auto place_edge = [&](size_t e, const std::vector<Vec3> &polyline) {
     const CellEdge &ce = c.edges[e];
     const int n = nodes.edge_n(int(e));
-    const std::vector<Vec3> p = by_arc_length(ce.polyline, n);
+    const std::vector<Vec3> p = by_arc_length(polyline, n);
     for (int k = 1; k < n; ++k) {
       const size_t id = size_t(nodes.edge_node(int(e), k, ce.v[0]));
       x[id] = ce.on_curve      ? surface.onto_curve(p[size_t(k)])
@@ -275,20 +275,64 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
                                : p[size_t(k)];
       cls[id] = ce.on_curve ? HexNodeClass::Curve : ce.on_boundary ? HexNodeClass::Surface : HexNodeClass::BlockFace;
     }
-  }
-  // Two edges of a face leaving its corner nearly together (the traces of two separatrices
-  // that leave a point as one, seen on the sphere at h = 0.05) make a face with no room at the
-  // corner: the hex there inverts whatever the grid does.
+  };
+  for (size_t e = 0; e < c.edges.size(); ++e) place_edge(e, c.edges[e].polyline);
+
+  // Two edges of a face leaving its corner nearly together make a face with no room at the
+  // corner: the hex there inverts whatever the grid does. Seen on the sphere at h = 0.05: a
+  // separatrix traced from the far point reaches the corner along another one (the corner's own
+  // trace went astray, the diagonal line dropped above). The topology is right, the trace is
+  // not: such an edge is replaced by its chord (pulled onto the boundary for a boundary edge),
+  // the one of the two whose replacement leaves the wider corners; a curve piece is never moved.
+  std::vector<std::vector<int>> faces_of_edge(c.edges.size());
+  for (size_t f = 0; f < c.faces.size(); ++f)
+    for (int e : c.faces[f].edges) faces_of_edge[size_t(e)].push_back(int(f));
+  auto corner_degrees = [&](const CellFace &cf, int k) {
+    const int v = cf.verts[size_t(k)];
+    const Vec3 a = x[size_t(nodes.edge_node(cf.edges[size_t(k)], 1, v))] - x[size_t(v)];
+    const Vec3 b = x[size_t(nodes.edge_node(cf.edges[size_t((k + 3) % 4)], 1, v))] - x[size_t(v)];
+    return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / M_PI;
+  };
+  auto narrowest_at = [&](int e) {  // the narrowest corner of the faces along edge e at its ends
+    double worst = 180;
+    for (int f : faces_of_edge[size_t(e)])
+      for (int k = 0; k < 4; ++k)
+        if (c.faces[size_t(f)].verts[size_t(k)] == c.edges[size_t(e)].v[0] ||
+            c.faces[size_t(f)].verts[size_t(k)] == c.edges[size_t(e)].v[1])
+          worst = std::min(worst, corner_degrees(c.faces[size_t(f)], k));
+    return worst;
+  };
+  auto chord = [&](int e) {
+    const CellEdge &ce = c.edges[size_t(e)];
+    std::vector<Vec3> p;
+    for (int k = 0; k <= kSamples; ++k) {
+      const double t = double(k) / kSamples;
+      const Vec3 q = (1 - t) * x[size_t(ce.v[0])] + t * x[size_t(ce.v[1])];
+      p.push_back(ce.on_boundary && k > 0 && k < kSamples ? surface.onto_surface(q) : q);
+    }
+    return p;
+  };
+  const double kNarrowest = 20.0;
   for (const CellFace &cf : c.faces)
     for (int k = 0; k < 4; ++k) {
-      const int v = cf.verts[size_t(k)];
-      const Vec3 a = x[size_t(nodes.edge_node(cf.edges[size_t(k)], 1, v))] - x[size_t(v)];
-      const Vec3 b = x[size_t(nodes.edge_node(cf.edges[size_t((k + 3) % 4)], 1, v))] - x[size_t(v)];
-      const double degrees = std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / M_PI;
-      if (degrees < 20.0)
-        not_implemented("two block edges leave the corner at " + std::to_string(x[size_t(v)].x()) + ", " +
-                        std::to_string(x[size_t(v)].y()) + ", " + std::to_string(x[size_t(v)].z()) + " only " +
-                        std::to_string(int(std::lround(degrees))) + " degrees apart");
+      if (corner_degrees(cf, k) >= kNarrowest) continue;
+      int best = -1;
+      double best_degrees = -1;
+      for (int e : {cf.edges[size_t(k)], cf.edges[size_t((k + 3) % 4)]}) {
+        if (c.edges[size_t(e)].on_curve) continue;
+        place_edge(size_t(e), chord(e));
+        const double d = narrowest_at(e);
+        if (d > best_degrees) best = e, best_degrees = d;
+        place_edge(size_t(e), c.edges[size_t(e)].polyline);
+      }
+      if (best >= 0 && best_degrees >= kNarrowest) {
+        place_edge(size_t(best), chord(best));
+        ++out.num_ignored_lines;  // a traced line the mesh does not follow
+        continue;
+      }
+      const Vec3 &p = x[size_t(cf.verts[size_t(k)])];
+      not_implemented("two block edges leave the corner at " + format_point(p) + " only " +
+                      std::to_string(int(std::lround(corner_degrees(cf, k)))) + " degrees apart");
     }
   std::vector<char> on_face(x.size(), 0);  // face grid nodes (not on an edge)
   auto coons_face = [&](size_t f) {
@@ -310,6 +354,28 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
   for (size_t f = 0; f < c.faces.size(); ++f)
     if (c.faces[f].on_boundary) coons_face(f);
   relax_boundary_faces(c, nodes, surface, x);
+  // Each boundary 4-cycle must bound a disc of the boundary, and together they must cover it
+  // once: a 4-cycle around no disc of its own (a belt of the surface) doubles or misses area.
+  double quad_area = 0, boundary_area = 0;
+  for (size_t f = 0; f < c.faces.size(); ++f) {
+    const CellFace &cf = c.faces[f];
+    if (!cf.on_boundary) continue;
+    auto at = [&](int i, int j) { return x[size_t(nodes.face_node(int(f), i, j))]; };
+    for (int j = 0; j < nodes.face_n(cf, 1); ++j)
+      for (int i = 0; i < nodes.face_n(cf, 0); ++i)
+        quad_area += 0.5 * ((at(i + 1, j) - at(i, j)).cross(at(i + 1, j + 1) - at(i, j)).norm() +
+                            (at(i + 1, j + 1) - at(i, j)).cross(at(i, j + 1) - at(i, j)).norm());
+  }
+  for (const auto &t : mesh.boundary_tris)
+    boundary_area += 0.5 * (mesh.points[size_t(t[1])] - mesh.points[size_t(t[0])])
+                               .cross(mesh.points[size_t(t[2])] - mesh.points[size_t(t[0])])
+                               .norm();
+  if (!(std::abs(quad_area - boundary_area) < 0.05 * boundary_area))
+    not_implemented(
+        "the " +
+        std::to_string(std::count_if(c.faces.begin(), c.faces.end(), [](const CellFace &f) { return f.on_boundary; })) +
+        " boundary 4-cycles cover " + std::to_string(quad_area) + " of the boundary's area " +
+        std::to_string(boundary_area));
   // The inner faces from the boundary edges.
   for (size_t f = 0; f < c.faces.size(); ++f)
     if (!c.faces[f].on_boundary) coons_face(f);
@@ -396,7 +462,7 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
     out.block_corners.push_back(bc);
   }
   out.num_blocks = int(c.cells.size());
-  out.num_ignored_lines = c.num_ignored_lines;
+  out.num_ignored_lines += c.num_ignored_lines;
   for (const CellFace &f : c.faces) ++(f.on_boundary ? out.num_boundary_block_faces : out.num_inner_block_faces);
 
   // The cells must fill the domain: a cell the graph missed, or one counted twice, shows here.

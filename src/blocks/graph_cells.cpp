@@ -12,13 +12,15 @@
 
 namespace hb {
 
-namespace {
-
-std::string at(const Vec3 &p) {
+std::string format_point(const Vec3 &p) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f)", p.x(), p.y(), p.z());
   return buf;
 }
+
+namespace {
+
+std::string at(const Vec3 &p) { return format_point(p); }
 
 int find_root(std::vector<int> &parent, int x) {
   while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
@@ -32,9 +34,15 @@ void merge_points(const SingularityGraph &graph, double merge_distance, GraphCel
   const size_t n = graph.points.size();
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
+  // Two ends of one line are two points however close (a short radial line of the sphere,
+  // from an inner point just below the surface): only points no line joins merge.
+  std::set<std::pair<size_t, size_t>> joined;
+  for (const GraphLine &l : graph.lines)
+    if (l.end[0] >= 0 && l.end[1] >= 0)
+      joined.insert({size_t(std::min(l.end[0], l.end[1])), size_t(std::max(l.end[0], l.end[1]))});
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j)
-      if ((graph.points[i].position - graph.points[j].position).norm() < merge_distance)
+      if ((graph.points[i].position - graph.points[j].position).norm() < merge_distance && !joined.count({i, j}))
         parent[size_t(find_root(parent, int(i)))] = find_root(parent, int(j));
   std::map<int, int> root_vertex;
   vertex_of.assign(n, -1);

@@ -49,6 +49,9 @@ struct GraphCellComplex {
   int num_ignored_lines = 0;
 };
 
+// "(x, y, z)" with 3 decimals: where, in the reasons given.
+std::string format_point(const Vec3 &p);
+
 // Builds the complex from the graph; vertices closer than merge_distance are one. Returns ""
 // on success, else what stops it and where (the caller reports NotImplemented).
 std::string build_graph_cells(const TetMesh &mesh, const SingularityGraph &graph, double merge_distance,
