@@ -278,28 +278,32 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
   };
   for (size_t e = 0; e < c.edges.size(); ++e) place_edge(e, c.edges[e].polyline);
 
-  // Two edges of a face leaving its corner nearly together make a face with no room at the
-  // corner: the hex there inverts whatever the grid does. Seen on the sphere at h = 0.05: a
-  // separatrix traced from the far point reaches the corner along another one (the corner's own
-  // trace went astray, the diagonal line dropped above). The topology is right, the trace is
-  // not: such an edge is replaced by its chord (pulled onto the boundary for a boundary edge),
-  // the one of the two whose replacement leaves the wider corners; a curve piece is never moved.
+  // Two edges of a face leaving its corner nearly together, or nearly opposite, make a face
+  // with no room at the corner (or at the grid node across it): the hex there inverts whatever
+  // the grid does. Seen on the sphere: at h = 0.05 a separatrix traced from the far point
+  // reaches the corner along another one (the corner's own trace went astray, the diagonal
+  // line dropped above); at 0.045 two traces leave a point 169 degrees apart. The topology is
+  // right, the traces are not: such an edge is replaced by its chord (pulled onto the boundary
+  // for a boundary edge), the one of the two whose replacement leaves more room at the corners
+  // along it; a curve piece is never moved. The room of a corner is its angle's distance to 0
+  // or 180 degrees.
   std::vector<std::vector<int>> faces_of_edge(c.edges.size());
   for (size_t f = 0; f < c.faces.size(); ++f)
     for (int e : c.faces[f].edges) faces_of_edge[size_t(e)].push_back(int(f));
-  auto corner_degrees = [&](const CellFace &cf, int k) {
+  auto corner_room = [&](const CellFace &cf, int k) {
     const int v = cf.verts[size_t(k)];
     const Vec3 a = x[size_t(nodes.edge_node(cf.edges[size_t(k)], 1, v))] - x[size_t(v)];
     const Vec3 b = x[size_t(nodes.edge_node(cf.edges[size_t((k + 3) % 4)], 1, v))] - x[size_t(v)];
-    return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / M_PI;
+    const double degrees = std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / M_PI;
+    return std::min(degrees, 180.0 - degrees);
   };
-  auto narrowest_at = [&](int e) {  // the narrowest corner of the faces along edge e at its ends
+  auto narrowest_at = [&](int e) {  // the least room at the corners of the faces along edge e at its ends
     double worst = 180;
     for (int f : faces_of_edge[size_t(e)])
       for (int k = 0; k < 4; ++k)
         if (c.faces[size_t(f)].verts[size_t(k)] == c.edges[size_t(e)].v[0] ||
             c.faces[size_t(f)].verts[size_t(k)] == c.edges[size_t(e)].v[1])
-          worst = std::min(worst, corner_degrees(c.faces[size_t(f)], k));
+          worst = std::min(worst, corner_room(c.faces[size_t(f)], k));
     return worst;
   };
   auto chord = [&](int e) {
@@ -312,28 +316,37 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
     }
     return p;
   };
-  const double kNarrowest = 20.0;
+  // Repaired below 30 degrees of room when a chord gives more (a 154-degree corner on the
+  // sphere at h = 0.05 inverts its hex). What stays narrow is judged by the hexes: inverted
+  // ones refuse the mesh (Status::Blocks).
+  const double kRepair = 30.0;
+  std::vector<char> replaced(c.edges.size(), 0);
   for (const CellFace &cf : c.faces)
     for (int k = 0; k < 4; ++k) {
-      if (corner_degrees(cf, k) >= kNarrowest) continue;
-      int best = -1;
-      double best_degrees = -1;
-      for (int e : {cf.edges[size_t(k)], cf.edges[size_t((k + 3) % 4)]}) {
-        if (c.edges[size_t(e)].on_curve) continue;
-        place_edge(size_t(e), chord(e));
-        const double d = narrowest_at(e);
-        if (d > best_degrees) best = e, best_degrees = d;
-        place_edge(size_t(e), c.edges[size_t(e)].polyline);
+      const double room = corner_room(cf, k);
+      if (room >= kRepair) continue;
+      const int ea = cf.edges[size_t(k)], eb = cf.edges[size_t((k + 3) % 4)];
+      std::vector<std::vector<int>> options;
+      if (!c.edges[size_t(ea)].on_curve) options.push_back({ea});
+      if (!c.edges[size_t(eb)].on_curve) options.push_back({eb});
+      if (options.size() == 2) options.push_back({ea, eb});
+      size_t best = options.size();
+      double best_room = room;
+      for (size_t o = 0; o < options.size(); ++o) {
+        for (int e : options[o]) place_edge(size_t(e), chord(e));
+        double r = 180;
+        for (int e : options[o]) r = std::min(r, narrowest_at(e));
+        if (r > best_room) best = o, best_room = r;
+        for (int e : options[o]) place_edge(size_t(e), c.edges[size_t(e)].polyline);
       }
-      if (best >= 0 && best_degrees >= kNarrowest) {
-        place_edge(size_t(best), chord(best));
-        ++out.num_ignored_lines;  // a traced line the mesh does not follow
-        continue;
-      }
-      const Vec3 &p = x[size_t(cf.verts[size_t(k)])];
-      not_implemented("two block edges leave the corner at " + format_point(p) + " only " +
-                      std::to_string(int(std::lround(corner_degrees(cf, k)))) + " degrees apart");
+      if (best < options.size())
+        for (int e : options[best]) {
+          place_edge(size_t(e), chord(e));
+          replaced[size_t(e)] = 1;
+        }
     }
+  // The traced lines the mesh does not follow.
+  out.num_ignored_lines += int(std::count(replaced.begin(), replaced.end(), 1));
   std::vector<char> on_face(x.size(), 0);  // face grid nodes (not on an edge)
   auto coons_face = [&](size_t f) {
     const CellFace &cf = c.faces[f];
