@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "blocks/graph_cells.h"
 #include "hex_checks.h"
 #include "pipeline_run.h"
 #include "test_shapes.h"
@@ -54,6 +55,68 @@ static double check_hex_mesh(const char *name, double h, const PipelineRun &r) {
   assert_true(std::abs(min_sj - b.min_scaled_jacobian) < 1e-9);
   assert_true(boundary_distance < 1e-3);
   return volume_error;
+}
+
+// The complex alone, on a synthetic graph of the ball (no field, no Gmsh): inner points on a
+// cube, boundary points above its corners, the cube's edges, radial lines and great-circle
+// arcs between the boundary points. The tesseract graph: 16 vertices, 32 edges, 24 4-cycles (6
+// on the boundary), 7 cells once the outside shell is dropped.
+static SingularityGraph ball_graph(bool drop_one_arc) {
+  SingularityGraph g;
+  auto corner = [](int k) { return Vec3(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1); };
+  for (int k = 0; k < 8; ++k) g.points.push_back({0.2 * corner(k), PointKind::Inner, -1, 0});
+  for (int k = 0; k < 8; ++k) g.points.push_back({0.5 / std::sqrt(3.0) * corner(k), PointKind::Boundary, -1, 3});
+  auto line = [&](int a, int b, LineKind kind) {
+    GraphLine l;
+    l.kind = kind;
+    l.valence = 3;
+    l.end[0] = a;
+    l.end[1] = b;
+    for (int s = 0; s <= 8; ++s) {
+      const Vec3 p =
+          g.points[size_t(a)].position + (g.points[size_t(b)].position - g.points[size_t(a)].position) * s / 8.0;
+      l.polyline.push_back(kind == LineKind::Boundary ? Vec3(0.5 * p.normalized()) : p);
+    }
+    g.lines.push_back(l);
+  };
+  bool dropped = false;
+  for (int a = 0; a < 8; ++a) {
+    line(a, a + 8, LineKind::Inner);
+    for (int bit : {1, 2, 4}) {
+      if (a & bit) continue;
+      line(a, a | bit, LineKind::Inner);
+      if (drop_one_arc && !dropped) {
+        dropped = true;
+        continue;
+      }
+      line(a + 8, (a | bit) + 8, LineKind::Boundary);
+    }
+  }
+  return g;
+}
+
+static void ball_graph_is_tesseract_complex(void **) {
+  const TetMesh no_curves;
+  GraphCellComplex c;
+  const std::string why = build_graph_cells(no_curves, ball_graph(false), 0.05, c);
+  if (!why.empty()) std::printf("  ball graph: %s\n", why.c_str());
+  assert_true(why.empty());
+  assert_int_equal(c.vertices.size(), 16);
+  assert_int_equal(c.edges.size(), 32);
+  assert_int_equal(c.faces.size(), 24);
+  assert_int_equal(std::count_if(c.faces.begin(), c.faces.end(), [](const CellFace &f) { return f.on_boundary; }), 6);
+  assert_int_equal(c.cells.size(), 7);
+  // Every cell a cube: 8 distinct corners, corner k + 4 above corner k along an edge of it.
+  for (const Cell &cell : c.cells) {
+    std::vector<int> corners(cell.corners.begin(), cell.corners.end());
+    std::sort(corners.begin(), corners.end());
+    assert_true(std::unique(corners.begin(), corners.end()) == corners.end());
+  }
+  // One arc missing: its two surface faces and two radial faces are gone; refused, saying where.
+  GraphCellComplex broken;
+  const std::string missing = build_graph_cells(no_curves, ball_graph(true), 0.05, broken);
+  std::printf("  ball graph without one arc: %s\n", missing.c_str());
+  assert_false(missing.empty());
 }
 
 // The pipeline on `in` must succeed with this many blocks and inner / boundary block faces;
@@ -134,6 +197,7 @@ static void cube_sphere_meshes_or_says_why(void **) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(ball_graph_is_tesseract_complex),
       cmocka_unit_test(sphere_is_seven_block_cubed_sphere),
       cmocka_unit_test(tetrahedron_is_four_blocks),
       cmocka_unit_test(cube_sphere_meshes_or_says_why),
