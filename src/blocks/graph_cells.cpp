@@ -201,7 +201,7 @@ std::string add_line_edges(const SingularityGraph &graph, const std::vector<int>
       double best = 1e300;
       for (size_t j = start; j < l.polyline.size(); ++j)
         if ((l.polyline[j] - q).norm() < best) best = (l.polyline[j] - q).norm(), k = j;
-      if (w == from) continue;
+      if (w == from || w == v[1]) continue;  // a crossing at an end: that end is the corner
       add_edge(c, std::vector<Vec3>(l.polyline.begin() + long(start), l.polyline.begin() + long(k) + 1), from, w,
                merge_distance, true, false);
       from = w;
