@@ -283,10 +283,10 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
   // the grid does. Seen on the sphere: at h = 0.05 a separatrix traced from the far point
   // reaches the corner along another one (the corner's own trace went astray, the diagonal
   // line dropped above); at 0.045 two traces leave a point 169 degrees apart. The topology is
-  // right, the traces are not: such an edge is replaced by its chord (pulled onto the boundary
-  // for a boundary edge), the one of the two whose replacement leaves more room at the corners
-  // along it; a curve piece is never moved. The room of a corner is its angle's distance to 0
-  // or 180 degrees.
+  // right, the traces are not: one or both of the corner's edges are replaced by their chords
+  // (pulled onto the boundary for boundary edges), whichever leaves the most room at the
+  // corners along them; a curve piece is never moved. The room of a corner is its angle's
+  // distance to 0 or 180 degrees.
   std::vector<std::vector<int>> faces_of_edge(c.edges.size());
   for (size_t f = 0; f < c.faces.size(); ++f)
     for (int e : c.faces[f].edges) faces_of_edge[size_t(e)].push_back(int(f));
