@@ -186,6 +186,22 @@ static void plate_with_two_holes_keeps_its_structure(void **) {
   check_prism("plate_holes", 0.08, coarse.blocks.num_blocks);
 }
 
+// Closed rings (sweep_ring): no cap; cut open along one section into a sweep whose two caps lie
+// back to back, swept around and closed onto the start, the swept 2D blocks split into 4
+// segments along the loop. The torus's cross-section is the cylinder's 5-block O-grid (its
+// field's four valence-3 lines go round the ring; at h = 0.07 they close up only after four
+// turns, as one line, and at 0.1 and above, 2-3 tets across the tube, the field is no sweep:
+// refused), so 4 x 5 blocks. The diamond ring (a square section standing on a corner, sharp
+// edges, no planar surface, no singular line) is one block per section, 4 in all.
+static void torus_is_twenty_blocks(void **) {
+  check_prism("torus", 0.06, 20);
+  check_prism("torus", 0.05, 20);
+}
+static void diamond_ring_is_four_blocks(void **) {
+  check_prism("diamond_ring", 0.07, 4);
+  check_prism("diamond_ring", 0.05, 4);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(cylinder_is_five_block_o_grid),
@@ -197,6 +213,8 @@ int main(void) {
       cmocka_unit_test(quarter_bend_is_four_blocks),
       cmocka_unit_test(bend_rod_is_five_block_o_grid),
       cmocka_unit_test(plate_with_two_holes_keeps_its_structure),
+      cmocka_unit_test(torus_is_twenty_blocks),
+      cmocka_unit_test(diamond_ring_is_four_blocks),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -10,17 +10,40 @@
 #include "blocks/hex_quality.h"
 #include "blocks/param_locator.h"
 #include "blocks/polycube_map.h"
+#include "blocks/ring_cut.h"
 #include "blocks/sweep_blocks.h"
+#include "blocks/sweep_ring.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
 
 namespace hb {
 
+namespace {
+
+// A sweep between two caps, else, for a solid torus, a closed ring sweep; NotImplemented with
+// both reasons when neither applies.
+BlockMeshResult sweep_or_ring(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
+                              const Params &params, const Progress &progress) {
+  try {
+    return mesh_swept_blocks(mesh, graph, params, progress);
+  } catch (const Error &sweep) {
+    if (sweep.status() != Status::NotImplemented || !is_solid_torus(mesh)) throw;
+    try {
+      return mesh_ring_blocks(mesh, field, params, progress);
+    } catch (const Error &ring) {
+      if (ring.status() != Status::NotImplemented) throw;
+      fail(Status::NotImplemented, std::string(sweep.what()) + "; " + ring.what());
+    }
+  }
+}
+
+}  // namespace
+
 BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
                             const Params &params, const Progress &progress) {
-  // Singular lines: only extruded domains so far (the sweep slice); it throws NotImplemented,
-  // with the reason, for everything else.
-  if (graph.num_singular_faces > 0) return mesh_swept_blocks(mesh, graph, params, progress);
+  // Singular lines: only sweeps so far (between two caps, or around a closed ring); they throw
+  // NotImplemented, with the reason, for everything else.
+  if (graph.num_singular_faces > 0) return sweep_or_ring(mesh, field, graph, params, progress);
   if (mesh.num_components != 1)
     fail(Status::NotImplemented, "block structures of meshes with " + std::to_string(mesh.num_components) +
                                      " connected components are not implemented yet");
@@ -40,7 +63,7 @@ BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const 
   } catch (const Error &e) {
     if (e.status() != Status::NotImplemented) throw;
     try {
-      return mesh_swept_blocks(mesh, graph, params, progress);
+      return sweep_or_ring(mesh, field, graph, params, progress);
     } catch (const Error &sweep) {
       if (sweep.status() != Status::NotImplemented) throw;
       fail(Status::NotImplemented, std::string(e.what()) + "; as a sweep: " + sweep.what());

@@ -30,7 +30,6 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
   // Singular points are exact; separatrix points less so: a line traced from both ends is the
   // blend of two traces, which cuts the cap-to-side turn a little above the cap.
   const double point_tol = 1e-3 * mesh.bbox_diagonal, line_tol = 0.25 * hex_size;
-  auto on_plane = [&](const Vec3 &p) { return std::abs(ex.level(p) - level) < line_tol; };
 
   // The outline, and its geometric corners: mesh corners (CAD corners, or where feature curves
   // meet), or kinks of a curve sharper than 60 degrees (a polygon through a smooth curve turns
@@ -53,6 +52,12 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
     }
   }
 
+  // On the cap: on its plane and over it (the plane may meet the domain elsewhere too: the two
+  // sides of a ring cut open, a U-bend's caps).
+  auto on_plane = [&](const Vec3 &p) {
+    return std::abs(ex.level(p) - level) < line_tol && outline.covers(ex.to2d(p), line_tol);
+  };
+
   // Singular vertices: boundary singular points on this cap that end a graph line.
   std::map<int64_t, int> singular_vertex;
   for (const GraphLine &l : graph.lines) {
@@ -60,7 +65,9 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
     for (int64_t p : l.end) {
       if (p < 0 || singular_vertex.count(p)) continue;
       const GraphPoint &gp = graph.points[size_t(p)];
-      if (gp.kind != PointKind::Boundary || gp.face < 0 || std::abs(ex.level(gp.position) - level) > point_tol) continue;
+      if (gp.kind != PointKind::Boundary || gp.face < 0 || std::abs(ex.level(gp.position) - level) > point_tol ||
+          !outline.covers(ex.to2d(gp.position), line_tol))
+        continue;
       singular_vertex[p] = int(out.vertices.size());
       CapVertex v;
       v.p = ex.to2d(gp.position);

@@ -60,6 +60,17 @@ struct Outline {
     const size_t i = size_t(std::floor(o.s));
     return a[i] + (o.s - double(i)) * (a[i + 1] - a[i]);
   }
+  // Inside the loops (even-odd), or within tol of them.
+  bool covers(const Vec2 &q, double tol) const {
+    bool in = false;
+    for (const auto &l : loops)
+      for (size_t i = 0, j = l.size() - 1; i < l.size(); j = i++)
+        if ((l[i].y() > q.y()) != (l[j].y() > q.y()) &&
+            q.x() < l[j].x() + (q.y() - l[j].y()) * (l[i].x() - l[j].x()) / (l[i].y() - l[j].y()))
+          in = !in;
+    OutlineSpot unused;
+    return in || nearest(q, unused) < tol;
+  }
   double nearest(const Vec2 &q, OutlineSpot &o) const {
     double best = 1e300;
     for (size_t l = 0; l < loops.size(); ++l)

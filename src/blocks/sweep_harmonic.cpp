@@ -99,6 +99,8 @@ std::string build_curved_sweep(const TetMesh &mesh, const std::array<Index, 2> &
   }
   if (out.cap[0].outline[0].size() != out.cap[1].outline[0].size())
     return "the caps have different numbers of outline loops";
+  out.periodic = out.cap[0].d.dot(out.cap[1].d) < -1 + 1e-9 &&
+                 std::abs(out.cap[1].level(out.cap[0].origin)) < 1e-9 * mesh.bbox_diagonal;
   for (size_t t = 0; t < mesh.boundary_tris.size(); ++t)
     if (!in_cap[0][t] && !in_cap[1][t]) out.side_tris.push_back(Index(t));
 
@@ -219,6 +221,7 @@ std::vector<Vec3> StreamTracer::trace(const Vec3 &start, int steps, int side) co
       if (side == 2) x = side_.onto_curve(x);
       double t_here = 0;
       const Vec3 v = velocity(x, &t_here);
+      if (sweep_.periodic) t_here += std::round((k + 1) * h - t_here);
       if (it == 2 || std::abs(t_here - (k + 1) * h) < 1e-9) break;
       x += ((k + 1) * h - t_here) * v;
     }
@@ -227,6 +230,7 @@ std::vector<Vec3> StreamTracer::trace(const Vec3 &start, int steps, int side) co
   // The last point must be on cap 1: t there close to 1 and on its plane.
   double t_end = 0;
   velocity(x, &t_end);
+  if (sweep_.periodic) t_end += std::round(1.0 - t_end);
   const double off_plane = std::abs(sweep_.cap[1].level(x));
   if (std::abs(t_end - 1.0) > 0.02 || off_plane > 0.05 * mesh_.bbox_diagonal) return {};
   out.back() = x - sweep_.cap[1].level(x) * sweep_.cap[1].d;

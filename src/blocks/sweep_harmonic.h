@@ -21,6 +21,10 @@ struct CurvedSweep {
   std::vector<Index> side_tris;   // boundary triangles on neither cap
   std::vector<double> t;          // per node: 0 on cap 0, 1 on cap 1, harmonic inside
   std::vector<Vec3> grad;         // per node: recovered gradient of t, tangent on side surfaces
+  // The caps lie on one plane, back to back: the two sides of a ring cut open along a section.
+  // t is then an angle (turns): a point on the cut is at t = 0 and t = 1 alike, and a point
+  // located just across it reads t off by one.
+  bool periodic = false;
 };
 
 // Pairs of planar surfaces (surface ids) that may be the caps of a sweep: they share no node,

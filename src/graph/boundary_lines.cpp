@@ -53,10 +53,11 @@ struct TraceEnd {
 
 class Tracer {
  public:
+  // target_normals: per target, the outward normal of its triangle (zero for corners).
   Tracer(const SurfaceCrossField &cf, const SingularityGraph &graph, const std::vector<int64_t> &targets,
-         double step, double reconnect, double max_length)
-      : cf_(cf), graph_(graph), targets_(targets), step_(step), reconnect_(reconnect),
-        max_length_(max_length) {}
+         const std::vector<Vec3> &target_normals, double step, double reconnect, double max_length)
+      : cf_(cf), graph_(graph), targets_(targets), target_normals_(target_normals), step_(step),
+        reconnect_(reconnect), max_length_(max_length) {}
 
   // Follows the cross field from p (in triangle t) along d. Returns the polyline and its end.
   std::vector<Vec3> trace(int64_t from, Index t, Vec3 x, Vec3 dir, TraceEnd &end) const {
@@ -115,7 +116,7 @@ class Tracer {
         x += 1e-9 * step_ * dir;
       }
       poly.push_back(x);
-      const int64_t hit = nearby_target(x, from, length);
+      const int64_t hit = nearby_target(x, from, length, cf_.normal(t));
       if (hit >= 0) {
         poly.push_back(graph_.points[hit].position);
         end.point = hit;
@@ -128,9 +129,13 @@ class Tracer {
   }
 
  private:
-  int64_t nearby_target(const Vec3 &x, int64_t from, double length) const {
-    for (int64_t q : targets_) {
+  // A point on a surface facing this one (the far side of a thin wall, the other side of a cut
+  // along a section) is no end of the line, however close.
+  int64_t nearby_target(const Vec3 &x, int64_t from, double length, const Vec3 &normal) const {
+    for (size_t i = 0; i < targets_.size(); ++i) {
+      const int64_t q = targets_[i];
       if (q == from && length < 4 * reconnect_) continue;  // just left it
+      if (target_normals_[i].dot(normal) < -0.5) continue;
       if ((graph_.points[q].position - x).norm() < reconnect_) return q;
     }
     return -1;
@@ -139,6 +144,7 @@ class Tracer {
   const SurfaceCrossField &cf_;
   const SingularityGraph &graph_;
   const std::vector<int64_t> &targets_;
+  const std::vector<Vec3> &target_normals_;
   double step_, reconnect_, max_length_;
 };
 
@@ -176,7 +182,13 @@ void build_boundary_lines(const TetMesh &mesh, const FrameField &field, const Fa
     }
   const double hex = effective_hex_size(mesh, params);
   const double reconnect = params.reconnect_distance * hex;
-  const Tracer tracer(cf, graph, targets, 0.25 * mesh.mean_edge_length, reconnect, 3.0 * mesh.bbox_diagonal);
+  std::vector<Vec3> target_normals;
+  for (int64_t p : targets) {
+    const Index f = graph.points[size_t(p)].face;
+    target_normals.push_back(f >= 0 ? cf.normal(tri_of_face.at(f)) : Vec3::Zero());
+  }
+  const Tracer tracer(cf, graph, targets, target_normals, 0.25 * mesh.mean_edge_length, reconnect,
+                      3.0 * mesh.bbox_diagonal);
 
   std::vector<GraphLine> traced;
   const size_t n_points = graph.points.size();

@@ -125,6 +125,24 @@ void build_shape(const std::string &name) {
     occ::cut({{3, plate}}, {{3, h1}, {3, h2}}, out, map);
   } else if (name == "torus") {
     occ::addTorus(0, 0, 0, 0.5, 0.2);
+  } else if (name == "diamond_ring") {
+    // A square of diagonal 0.4 standing on a corner in the plane y = 0 around (0.6, 0, 0),
+    // revolved a full turn about the z axis: a closed ring with four sharp edges (circles), no
+    // planar surface.
+    const double c = 0.6, r = 0.2;
+    const int p0 = occ::addPoint(c + r, 0, 0), p1 = occ::addPoint(c, 0, r), p2 = occ::addPoint(c - r, 0, 0),
+              p3 = occ::addPoint(c, 0, -r);
+    const int loop = occ::addCurveLoop({occ::addLine(p0, p1), occ::addLine(p1, p2), occ::addLine(p2, p3),
+                                        occ::addLine(p3, p0)});
+    const int square = occ::addPlaneSurface({loop});
+    gmsh::vectorpair out;
+    occ::revolve({{2, square}}, 0, 0, 0, 0, 0, 1, 2 * pi, out);
+    occ::remove({{2, square}});  // a full turn leaves the section inside the solid
+  } else if (name == "oval_torus") {
+    // The torus stretched by 1.4 along x: a closed ring whose cross-sections change along the
+    // loop (the streamlines around it need not close by symmetry).
+    const int v = occ::addTorus(0, 0, 0, 0.5, 0.2);
+    occ::dilate({{3, v}}, 0, 0, 0, 1.4, 1, 1);
   } else if (name == "notch") {
     const int box = occ::addBox(-0.5, -0.5, 0, 1, 1, 1);
     const int cyl = occ::addCylinder(0.1, 0.5, 0, 1, 0, 0, 0.5);
@@ -187,7 +205,7 @@ const std::vector<std::string> &shape_names() {
   static const std::vector<std::string> names = {"box",      "rotated_box", "l_prism",  "t_prism",
                                                  "tri_prism", "pent_prism", "cylinder", "sphere",
                                                  "pipe",     "box_hole",    "quarter_bend", "bend_rod",
-                                                 "plate_holes", "torus",    "notch"};
+                                                 "plate_holes", "torus",    "diamond_ring", "oval_torus", "notch"};
   return names;
 }
 

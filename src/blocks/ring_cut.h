@@ -1,0 +1,31 @@
+// Ring slice, step 1: a closed ring (a solid torus: one boundary surface of genus 1) cut open
+// along one planar cross-section, so that it becomes a sweep between two planar caps that lie
+// on top of each other. The plane comes from the domain alone: two geodesically farthest seeds
+// split the tets into two halves (the one nearer each seed), the interface between them is two
+// discs across the ring, and the larger disc's best-fitting plane is the section. Only the
+// connected piece of that plane's section through the disc is cut (a plane through a ring's
+// axis meets it twice); tets crossing it are split, and the nodes on it are doubled.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "mesh/mesh_input.h"
+#include "mesh/tet_mesh.h"
+
+namespace hb {
+
+struct RingCut {
+  MeshInput input;                 // the cut tets (no classification: surfaces by dihedral angle)
+  std::vector<Index> source_node;  // per cut node: the mesh node it copies or the nearer end of
+                                   // the edge it splits (for carrying the frames over)
+  std::vector<Index> twin;         // per cut node: its copy on the other side of the cut, or -1
+  Vec3 origin = Vec3::Zero(), normal = Vec3::UnitZ();  // the section plane
+};
+
+// Whether the boundary is one closed surface of genus 1 (V - E + F = 0, connected).
+bool is_solid_torus(const TetMesh &mesh);
+
+// Empty string on success, else why the ring cannot be cut.
+std::string cut_ring(const TetMesh &mesh, RingCut &out);
+
+}  // namespace hb

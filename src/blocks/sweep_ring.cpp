@@ -1,0 +1,185 @@
+#include "blocks/sweep_ring.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "blocks/hex_quality.h"
+#include "blocks/ring_cut.h"
+#include "blocks/sweep_blocks.h"
+#include "blocks/sweep_projector.h"
+#include "core/error.h"
+#include "graph/boundary_lines.h"
+#include "smooth/smooth_field.h"
+
+namespace hb {
+
+namespace {
+
+[[noreturn]] void not_a_ring(const std::string &why) {
+  fail(Status::NotImplemented, "not a closed ring sweep: " + why);
+}
+
+// The frames on the cut tets: the boundary ones constrained by the cut's surfaces (the caps are
+// new surfaces), the inner ones the given field's at the node they come from; smoothed again.
+FrameField cut_frames(const TetMesh &cut, const RingCut &rc, const FrameField &field, const Params &params,
+                      const Progress &progress) {
+  FrameField init = init_field(cut, params, progress);
+  for (size_t v = 0; v < init.size(); ++v)
+    if (cut.node_kind[v] == NodeKind::Inner) init[v] = field[size_t(rc.source_node[v])];
+  return smooth_field(cut, init, params, progress).frames;
+}
+
+// Closes the sweep of the cut ring: its last layer lies on the first (the two sides of the
+// cut). The sweep's nodes are layer by layer (layer k has parameter w = k / layers), so layer
+// 0 is the first nq nodes. Nodes moved by the closing go back onto the ring's boundary.
+BlockMeshResult close_ring(const TetMesh &mesh, const BlockMeshResult &s) {
+  size_t nq = 0;
+  while (nq < s.node_param.size() && s.node_param[nq].z() == 0.0) ++nq;
+  if (nq == 0 || s.nodes.size() % nq != 0) fail(Status::Internal, "mesh_blocks: the ring's sweep has no layers");
+  const int layers = int(s.nodes.size() / nq) - 1;
+  if (layers < kRingSegments)
+    not_a_ring("the ring holds " + std::to_string(layers) + " hex layers, fewer than its " +
+               std::to_string(kRingSegments) + " segments");
+  const size_t last = size_t(layers) * nq;
+  double worst = 0;
+  for (size_t q = 0; q < nq; ++q) worst = std::max(worst, (s.nodes[q] - s.nodes[last + q]).norm());
+  // Within a hex, node q came back to its own place (the cap's block structure is the same on
+  // both sides); spread over the layers, that is a shear of a hex over the whole loop.
+  if (worst > s.hex_size)
+    not_a_ring("the sweep around the ring does not close: a streamline returns " + std::to_string(worst / s.hex_size) +
+               " hex sizes away from where it started");
+
+  BlockMeshResult out = s;
+  out.nodes.resize(last);
+  out.node_param.resize(last);
+  out.node_class.resize(last);
+  // What each streamline misses, spread over the layers.
+  for (int k = 1; k < layers; ++k)
+    for (size_t q = 0; q < nq; ++q)
+      out.nodes[size_t(k) * nq + q] += (double(k) / layers) * (s.nodes[q] - s.nodes[last + q]);
+  std::vector<Index> boundary(mesh.boundary_tris.size());
+  std::iota(boundary.begin(), boundary.end(), Index(0));
+  const SideProjector side(mesh, boundary);
+  for (size_t v = nq; v < last; ++v) {
+    if (out.node_class[v] == HexNodeClass::Surface) out.nodes[v] = side.onto_surface(out.nodes[v]);
+    if (out.node_class[v] == HexNodeClass::Curve) out.nodes[v] = side.onto_curve(out.nodes[v]);
+  }
+  std::vector<int> cut_layer(size_t(kRingSegments) + 1);
+  for (int j = 0; j <= kRingSegments; ++j) cut_layer[size_t(j)] = int(std::lround(double(j) * layers / kRingSegments));
+  // The caps are inside now; the segment ends are block faces.
+  for (size_t q = 0; q < nq; ++q) {
+    HexNodeClass &c = out.node_class[q];
+    c = c == HexNodeClass::Corner ? HexNodeClass::Curve
+        : c == HexNodeClass::Curve ? HexNodeClass::Surface
+                                   : HexNodeClass::BlockFace;
+  }
+  for (int j = 1; j < kRingSegments; ++j)
+    for (size_t q = 0; q < nq; ++q) {
+      HexNodeClass &c = out.node_class[size_t(cut_layer[size_t(j)]) * nq + q];
+      if (c == HexNodeClass::BlockInterior) c = HexNodeClass::BlockFace;
+    }
+
+  const int blocks2d = s.num_blocks;
+  auto segment = [&](int k) {
+    int j = 0;
+    while (j + 1 < kRingSegments && k >= cut_layer[size_t(j + 1)]) ++j;
+    return j;
+  };
+  for (size_t h = 0; h < out.hexes.size(); ++h) {
+    auto &hex = out.hexes[h];
+    const int k = int(*std::min_element(hex.begin(), hex.end()) / Index(nq));
+    for (Index &v : hex)
+      if (size_t(v) >= last) v -= Index(last);
+    out.hex_block[h] = s.hex_block[h] + blocks2d * segment(k);
+  }
+  out.block_corners.clear();
+  for (int j = 0; j < kRingSegments; ++j)
+    for (int b = 0; b < blocks2d; ++b) {
+      const auto &c = s.block_corners[size_t(b)];
+      std::array<Index, 8> n;
+      for (int i = 0; i < 4; ++i) {
+        n[size_t(i)] = c[size_t(i)] + Index(size_t(cut_layer[size_t(j)]) * nq);
+        n[size_t(i + 4)] = Index((size_t(c[size_t(i + 4)]) - last + size_t(cut_layer[size_t(j + 1)]) * nq) % last);
+      }
+      out.block_corners.push_back(n);
+    }
+  out.num_blocks = kRingSegments * blocks2d;
+  const int outline_sides = s.num_boundary_block_faces - 2 * blocks2d;
+  out.num_inner_block_faces = kRingSegments * (s.num_inner_block_faces + blocks2d);
+  out.num_boundary_block_faces = kRingSegments * outline_sides;
+  hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
+  out.min_scaled_jacobian_unsmoothed = std::min(out.min_scaled_jacobian, s.min_scaled_jacobian_unsmoothed);
+  if (!(out.min_scaled_jacobian > 0))
+    fail(Status::Blocks, "mesh_blocks: the closed ring has inverted hexes (minimum scaled Jacobian " +
+                             std::to_string(out.min_scaled_jacobian) + ")");
+  return out;
+}
+
+// The two caps of the cut ring lie on one plane, so the cap graph (which finds what lies on
+// a cap by its position) would see both caps' singular points and separatrices on top of each
+// other. The sweep is built from one side of the cut: the points on the other side (the copies)
+// no longer count as boundary points, and the separatrices that touch them are dropped.
+SingularityGraph one_side_of_cut(const TetMesh &cut, const RingCut &rc, SingularityGraph graph) {
+  std::vector<char> copy_surface(size_t(cut.num_surfaces), 0);
+  for (size_t t = 0; t < cut.boundary_tris.size(); ++t) {
+    bool copies = true;
+    for (Index v : cut.boundary_tris[t]) copies = copies && rc.twin[size_t(v)] >= 0 && rc.twin[size_t(v)] < v;
+    if (copies) copy_surface[size_t(cut.boundary_tri_surface[t])] = 1;
+  }
+  std::vector<Index> surface_of_face(cut.faces.size(), -1);
+  for (size_t t = 0; t < cut.boundary_faces.size(); ++t)
+    surface_of_face[size_t(cut.boundary_faces[t])] = cut.boundary_tri_surface[t];
+  std::vector<char> hidden(graph.points.size(), 0);
+  for (size_t p = 0; p < graph.points.size(); ++p) {
+    GraphPoint &gp = graph.points[p];
+    if (gp.kind != PointKind::Boundary || gp.face < 0) continue;
+    const Index s = surface_of_face[size_t(gp.face)];
+    if (s >= 0 && copy_surface[size_t(s)]) {
+      hidden[p] = 1;
+      gp.kind = PointKind::Inner;
+    }
+  }
+  std::vector<GraphLine> kept;
+  for (GraphLine &l : graph.lines) {
+    const bool touches = (l.end[0] >= 0 && hidden[size_t(l.end[0])]) || (l.end[1] >= 0 && hidden[size_t(l.end[1])]);
+    if (l.kind == LineKind::Boundary && touches) continue;
+    kept.push_back(std::move(l));
+  }
+  graph.lines = std::move(kept);
+  return graph;
+}
+
+}  // namespace
+
+BlockMeshResult mesh_ring_blocks(const TetMesh &mesh, const FrameField &field, const Params &params,
+                                 const Progress &progress) {
+  if (!is_solid_torus(mesh)) not_a_ring("the boundary is not one closed surface of genus 1");
+  RingCut rc;
+  const std::string why = cut_ring(mesh, rc);
+  if (!why.empty()) not_a_ring(why);
+  progress.report(0.05, "ring cut open");
+  TetMesh cut;
+  try {
+    cut = build_tet_mesh(rc.input, params, Progress());
+  } catch (const Error &e) {
+    not_a_ring(std::string("the ring cut open is no valid tet mesh: ") + e.what());
+  }
+  if (cut.num_components != 1) not_a_ring("its section separates the domain");
+  const FrameField frames = cut_frames(cut, rc, field, params, Progress());
+  const SingularityGraph graph = one_side_of_cut(cut, rc, extract_graph(cut, frames, params, Progress()));
+  // The hex size of the ring, not of its cut (whose split tets are smaller).
+  Params swept = params;
+  swept.hex_size = effective_hex_size(mesh, params);
+  BlockMeshResult open;
+  try {
+    open = mesh_swept_blocks(cut, graph, swept, progress);
+  } catch (const Error &e) {
+    if (e.status() != Status::NotImplemented) throw;
+    not_a_ring(std::string("cut open at a section: ") + e.what());
+  }
+  return close_ring(mesh, open);
+}
+
+}  // namespace hb

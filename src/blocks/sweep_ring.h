@@ -1,0 +1,21 @@
+// Ring slice: closed sweeps (a solid torus with a loop direction and no caps: a round torus, a
+// square ring). The ring is cut open along one planar section (ring_cut.h) into a sweep between
+// two caps lying on top of each other; the frames are carried over to the cut tets and
+// re-smoothed there (the new caps are boundary surfaces the frames must align with), the cut
+// domain is swept like any curved sweep (the harmonic coordinate between the two sides of the
+// cut is the ring's periodic angle), and the last layer is closed onto the first: what a
+// streamline misses of its start (the return map of the sweep) is spread linearly over the
+// layers, refused when it exceeds a third of a hex. The swept 2D blocks are split into
+// kRingSegments segments along the loop so that every block has 8 distinct corners.
+#pragma once
+#include "blocks/block_mesh.h"
+
+namespace hb {
+
+inline constexpr int kRingSegments = 4;
+
+// Throws NotImplemented (with the reason) when the domain is no ring or the sweep fails.
+BlockMeshResult mesh_ring_blocks(const TetMesh &mesh, const FrameField &field, const Params &params,
+                                 const Progress &progress);
+
+}  // namespace hb
