@@ -29,7 +29,7 @@ BlockMeshResult sweep_or_ring(const TetMesh &mesh, const FrameField &field, cons
   } catch (const Error &sweep) {
     if (sweep.status() != Status::NotImplemented || !is_solid_torus(mesh)) throw;
     try {
-      return mesh_ring_blocks(mesh, field, params, progress);
+      return mesh_ring_blocks(mesh, field, graph, params, progress);
     } catch (const Error &ring) {
       if (ring.status() != Status::NotImplemented) throw;
       fail(Status::NotImplemented, std::string(sweep.what()) + "; " + ring.what());

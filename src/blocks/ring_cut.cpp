@@ -129,10 +129,14 @@ bool is_solid_torus(const TetMesh &mesh) {
   return int64_t(nodes.size()) - int64_t(edges.size()) + int64_t(mesh.boundary_tris.size()) == 0;
 }
 
-std::string cut_ring(const TetMesh &mesh, RingCut &out) {
+std::string rough_section(const TetMesh &mesh, Vec3 &origin, Vec3 &normal) {
+  return section_plane(mesh, origin, normal);
+}
+
+std::string cut_ring(const TetMesh &mesh, const Vec3 &origin, const Vec3 &normal, RingCut &out) {
   out = RingCut();
-  std::string why = section_plane(mesh, out.origin, out.normal);
-  if (!why.empty()) return why;
+  out.origin = origin;
+  out.normal = normal.normalized();
   const size_t n = mesh.points.size();
   std::vector<Vec3> x = mesh.points;
   std::vector<double> phi(n);

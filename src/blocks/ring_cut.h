@@ -1,10 +1,11 @@
 // Ring slice, step 1: a closed ring (a solid torus: one boundary surface of genus 1) cut open
 // along one planar cross-section, so that it becomes a sweep between two planar caps that lie
-// on top of each other. The plane comes from the domain alone: two geodesically farthest seeds
-// split the tets into two halves (the one nearer each seed), the interface between them is two
-// discs across the ring, and the larger disc's best-fitting plane is the section. Only the
-// connected piece of that plane's section through the disc is cut (a plane through a ring's
-// axis meets it twice); tets crossing it are split, and the nodes on it are doubled.
+// on top of each other. A first plane comes from the domain alone: two geodesically farthest
+// seeds split the tets into two halves (the one nearer each seed), the interface between them
+// is two discs across the ring, and the larger disc's best-fitting plane is the section (a few
+// degrees off a true cross-section: sweep_ring.cpp refines it). Only the connected piece of the
+// plane's section around its origin is cut (a plane through a ring's axis meets it twice); tets
+// crossing it are split, and the nodes on it are doubled.
 #pragma once
 #include <string>
 #include <vector>
@@ -25,7 +26,11 @@ struct RingCut {
 // Whether the boundary is one closed surface of genus 1 (V - E + F = 0, connected).
 bool is_solid_torus(const TetMesh &mesh);
 
-// Empty string on success, else why the ring cannot be cut.
-std::string cut_ring(const TetMesh &mesh, RingCut &out);
+// The first plane (origin on it, unit normal). Empty string on success, else why not.
+std::string rough_section(const TetMesh &mesh, Vec3 &origin, Vec3 &normal);
+
+// Cuts along the piece of the plane (origin, normal) around origin. Empty string on success,
+// else why the ring cannot be cut there.
+std::string cut_ring(const TetMesh &mesh, const Vec3 &origin, const Vec3 &normal, RingCut &out);
 
 }  // namespace hb

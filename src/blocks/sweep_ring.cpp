@@ -1,5 +1,6 @@
 #include "blocks/sweep_ring.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -8,6 +9,7 @@
 #include "blocks/hex_quality.h"
 #include "blocks/ring_cut.h"
 #include "blocks/sweep_blocks.h"
+#include "blocks/sweep_harmonic.h"
 #include "blocks/sweep_projector.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
@@ -151,15 +153,9 @@ SingularityGraph one_side_of_cut(const TetMesh &cut, const RingCut &rc, Singular
   return graph;
 }
 
-}  // namespace
-
-BlockMeshResult mesh_ring_blocks(const TetMesh &mesh, const FrameField &field, const Params &params,
-                                 const Progress &progress) {
-  if (!is_solid_torus(mesh)) not_a_ring("the boundary is not one closed surface of genus 1");
-  RingCut rc;
-  const std::string why = cut_ring(mesh, rc);
+TetMesh cut_open(const TetMesh &mesh, const Vec3 &origin, const Vec3 &normal, const Params &params, RingCut &rc) {
+  const std::string why = cut_ring(mesh, origin, normal, rc);
   if (!why.empty()) not_a_ring(why);
-  progress.report(0.05, "ring cut open");
   TetMesh cut;
   try {
     cut = build_tet_mesh(rc.input, params, Progress());
@@ -167,19 +163,92 @@ BlockMeshResult mesh_ring_blocks(const TetMesh &mesh, const FrameField &field, c
     not_a_ring(std::string("the ring cut open is no valid tet mesh: ") + e.what());
   }
   if (cut.num_components != 1) not_a_ring("its section separates the domain");
+  return cut;
+}
+
+// Where to cut. The ring cut open along the first plane has a harmonic coordinate t, whose level
+// sets away from that cut are cross-sections of the ring (levels of its periodic angle, the
+// first cut's tilt faded); each level set's best-fitting plane (through the points where it
+// crosses the mesh edges) is a candidate section. The field decides among them: a cut through a
+// point where its singular lines meet or touch the boundary keeps that point on a cap, which no
+// sweep follows, so the sections farthest from the graph's inner and boundary points come first.
+struct Section {
+  Vec3 origin, normal;
+  double clearance = 1e300;
+};
+
+std::vector<Section> candidate_sections(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
+                                        const Section &rough) {
+  std::vector<Section> out;
+  RingCut rc;
+  const TetMesh cut = cut_open(mesh, rough.origin, rough.normal, params, rc);
+  const auto caps = sweep_cap_candidates(cut);
+  CurvedSweep sw;
+  if (caps.empty() || !build_curved_sweep(cut, caps[0], sw).empty()) return {rough};  // the sweep will say why
+  for (double level : {0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875, 0.0}) {
+    std::vector<Vec3> points;
+    for (const auto &e : cut.edges) {
+      const double a = sw.t[size_t(e[0])] - level, b = sw.t[size_t(e[1])] - level;
+      if (level == 0.0) {
+        if (a == 0.0) points.push_back(cut.points[size_t(e[0])]);
+        continue;
+      }
+      if ((a < 0) == (b < 0)) continue;
+      const double f = a / (a - b);
+      points.push_back((1 - f) * cut.points[size_t(e[0])] + f * cut.points[size_t(e[1])]);
+    }
+    if (points.size() < 3) continue;
+    Section sec = rough;
+    if (level > 0) {
+      sec.origin = Vec3::Zero();
+      for (const Vec3 &p : points) sec.origin += p / double(points.size());
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      for (const Vec3 &p : points) cov += (p - sec.origin) * (p - sec.origin).transpose();
+      sec.normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0).normalized();
+    }
+    for (const GraphPoint &gp : graph.points)
+      if (gp.kind == PointKind::Inner || gp.kind == PointKind::Boundary)
+        for (const Vec3 &p : points) sec.clearance = std::min(sec.clearance, (p - gp.position).norm());
+    out.push_back(sec);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Section &a, const Section &b) { return a.clearance > b.clearance; });
+  return out;
+}
+
+// The ring cut open along one section, swept, closed.
+BlockMeshResult sweep_cut_ring(const TetMesh &mesh, const FrameField &field, const Params &params,
+                               const Progress &progress, const Section &section) {
+  RingCut rc;
+  const TetMesh cut = cut_open(mesh, section.origin, section.normal, params, rc);
   const FrameField frames = cut_frames(cut, rc, field, params, Progress());
   const SingularityGraph graph = one_side_of_cut(cut, rc, extract_graph(cut, frames, params, Progress()));
   // The hex size of the ring, not of its cut (whose split tets are smaller).
   Params swept = params;
   swept.hex_size = effective_hex_size(mesh, params);
-  BlockMeshResult open;
-  try {
-    open = mesh_swept_blocks(cut, graph, swept, progress);
-  } catch (const Error &e) {
-    if (e.status() != Status::NotImplemented) throw;
-    not_a_ring(std::string("cut open at a section: ") + e.what());
+  return close_ring(mesh, mesh_swept_blocks(cut, graph, swept, progress));
+}
+
+}  // namespace
+
+BlockMeshResult mesh_ring_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
+                                 const Params &params, const Progress &progress) {
+  if (!is_solid_torus(mesh)) not_a_ring("the boundary is not one closed surface of genus 1");
+  Section rough;
+  const std::string why = rough_section(mesh, rough.origin, rough.normal);
+  if (!why.empty()) not_a_ring(why);
+  const std::vector<Section> sections = candidate_sections(mesh, graph, params, rough);
+  progress.report(0.05, "ring sections");
+  std::string reasons;
+  const size_t tries = std::min<size_t>(sections.size(), kRingSectionsTried);
+  for (size_t i = 0; i < tries; ++i) {
+    try {
+      return sweep_cut_ring(mesh, field, params, progress, sections[i]);
+    } catch (const Error &e) {
+      if (e.status() != Status::NotImplemented && e.status() != Status::Blocks) throw;
+      reasons += std::string(i ? "; " : "") + "cut open at section " + std::to_string(i + 1) + ": " + e.what();
+    }
   }
-  return close_ring(mesh, open);
+  not_a_ring(reasons);
 }
 
 }  // namespace hb

@@ -8,14 +8,19 @@
 // layers, refused when it exceeds a third of a hex. The swept 2D blocks are split into
 // kRingSegments segments along the loop so that every block has 8 distinct corners.
 #pragma once
+#include <cstddef>
+
 #include "blocks/block_mesh.h"
 
 namespace hb {
 
 inline constexpr int kRingSegments = 4;
+// Sections tried, the farthest from the field's singular nodes first (sweep_ring.cpp).
+inline constexpr size_t kRingSectionsTried = 3;
 
-// Throws NotImplemented (with the reason) when the domain is no ring or the sweep fails.
-BlockMeshResult mesh_ring_blocks(const TetMesh &mesh, const FrameField &field, const Params &params,
-                                 const Progress &progress);
+// Throws NotImplemented (with the reasons) when the domain is no ring or the sweep fails at
+// every section tried. graph: the field's, for where not to cut.
+BlockMeshResult mesh_ring_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
+                                 const Params &params, const Progress &progress);
 
 }  // namespace hb
