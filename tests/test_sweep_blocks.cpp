@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "blocks/block_mesh.h"
+#include "blocks/ring_cut.h"
 #include "core/error.h"
 #include "field/frame_field.h"
 #include "graph/singularity_graph.h"
@@ -202,6 +203,53 @@ static void diamond_ring_is_four_blocks(void **) {
   check_prism("diamond_ring", 0.05, 4);
 }
 
+// A ring whose section is an annulus (the torus with a thinner one taken out, wall 0.1): the
+// pipe's four cuts swept round, 4 x 4 blocks. At h = 0.07 (1.4 tets across the wall) the field
+// is no sweep (refused); from 0.06 on the smoothing leaves valence-3/5 pairs across the wall,
+// which the sweep leaves out, as on the quarter bend.
+static void hollow_torus_is_sixteen_blocks(void **) {
+  check_prism("hollow_torus", 0.06, 16);
+  check_prism("hollow_torus", 0.04, 16);
+}
+
+// The cut itself (ring_cut.h): the tets split along the section keep the volume, stay one piece,
+// and the two caps are planar, back to back, of the same area.
+static void ring_cut_keeps_the_volume(void **) {
+  const Params params;
+  const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape("torus", 0.08), params, Progress());
+  assert_true(is_ring(mesh));
+  Vec3 origin, normal;
+  assert_true(rough_section(mesh, origin, normal).empty());
+  RingCut rc;
+  assert_true(cut_ring(mesh, origin, normal, rc).empty());
+  const TetMesh cut = build_tet_mesh(rc.input, params, Progress());
+  assert_int_equal(cut.num_components, 1);
+  assert_int_equal(cut.num_reoriented, 0);
+  auto volume = [](const TetMesh &m) {
+    double v = 0;
+    for (const auto &t : m.tets)
+      v += (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]).dot(m.points[t[3]] - m.points[t[0]]) / 6;
+    return v;
+  };
+  const double v0 = volume(mesh), v1 = volume(cut);
+  // Nodes moved onto the plane (within 15% of an edge) change it a little.
+  std::printf("  torus h 0.08: volume %.6f, cut open %.6f; tets %zu -> %zu\n", v0, v1, mesh.tets.size(), cut.tets.size());
+  assert_true(std::abs(v1 - v0) < 1e-3 * v0);
+  // Boundary triangles on the plane: facing either way, the same area, within the tube.
+  double area[2] = {0, 0};
+  for (const auto &t : cut.boundary_tris) {
+    const Vec3 n = (cut.points[t[1]] - cut.points[t[0]]).cross(cut.points[t[2]] - cut.points[t[0]]);
+    bool on_plane = true;
+    for (Index v : t) on_plane = on_plane && std::abs((cut.points[v] - origin).dot(normal)) < 1e-12;
+    if (on_plane) area[n.dot(normal) > 0 ? 1 : 0] += 0.5 * n.norm();
+  }
+  std::printf("  cap areas %.6f %.6f (section of the tube: %.6f)\n", area[0], area[1], M_PI * 0.2 * 0.2);
+  assert_true(std::abs(area[0] - area[1]) < 1e-12);
+  assert_true(std::abs(area[0] - M_PI * 0.2 * 0.2) < 0.05 * M_PI * 0.2 * 0.2);
+  // Not a ring: the sphere.
+  assert_false(is_ring(build_tet_mesh(hbtest::mesh_shape("sphere", 0.15), params, Progress())));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(cylinder_is_five_block_o_grid),
@@ -215,6 +263,8 @@ int main(void) {
       cmocka_unit_test(plate_with_two_holes_keeps_its_structure),
       cmocka_unit_test(torus_is_twenty_blocks),
       cmocka_unit_test(diamond_ring_is_four_blocks),
+      cmocka_unit_test(hollow_torus_is_sixteen_blocks),
+      cmocka_unit_test(ring_cut_keeps_the_volume),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -27,7 +27,7 @@ BlockMeshResult sweep_or_ring(const TetMesh &mesh, const FrameField &field, cons
   try {
     return mesh_swept_blocks(mesh, graph, params, progress);
   } catch (const Error &sweep) {
-    if (sweep.status() != Status::NotImplemented || !is_solid_torus(mesh)) throw;
+    if (sweep.status() != Status::NotImplemented || !is_ring(mesh)) throw;
     try {
       return mesh_ring_blocks(mesh, field, graph, params, progress);
     } catch (const Error &ring) {

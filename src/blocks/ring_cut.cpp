@@ -113,20 +113,25 @@ std::string section_plane(const TetMesh &mesh, Vec3 &origin, Vec3 &normal) {
 
 }  // namespace
 
-bool is_solid_torus(const TetMesh &mesh) {
+bool is_ring(const TetMesh &mesh) {
   if (mesh.num_components != 1 || mesh.boundary_tris.empty()) return false;
-  std::set<Index> nodes;
-  std::set<std::pair<Index, Index>> edges;
-  for (const auto &t : mesh.boundary_tris)
-    for (int k = 0; k < 3; ++k) {
-      nodes.insert(t[size_t(k)]);
-      const Index p = t[size_t(k)], q = t[size_t((k + 1) % 3)];
-      edges.insert({std::min(p, q), std::max(p, q)});
-    }
-  // Connected through shared edges.
   std::vector<Index> faces(mesh.boundary_faces.begin(), mesh.boundary_faces.end());
-  if (face_components(mesh, faces).size() != 1) return false;
-  return int64_t(nodes.size()) - int64_t(edges.size()) + int64_t(mesh.boundary_tris.size()) == 0;
+  std::map<Index, Index> tri_of_face;
+  for (size_t t = 0; t < mesh.boundary_faces.size(); ++t) tri_of_face[mesh.boundary_faces[t]] = Index(t);
+  for (const auto &part : face_components(mesh, faces)) {
+    std::set<Index> nodes;
+    std::set<std::pair<Index, Index>> edges;
+    for (Index f : part) {
+      const auto &t = mesh.boundary_tris[size_t(tri_of_face.at(f))];
+      for (int k = 0; k < 3; ++k) {
+        nodes.insert(t[size_t(k)]);
+        const Index p = t[size_t(k)], q = t[size_t((k + 1) % 3)];
+        edges.insert({std::min(p, q), std::max(p, q)});
+      }
+    }
+    if (int64_t(nodes.size()) - int64_t(edges.size()) + int64_t(part.size()) != 0) return false;
+  }
+  return true;
 }
 
 std::string rough_section(const TetMesh &mesh, Vec3 &origin, Vec3 &normal) {

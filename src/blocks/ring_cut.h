@@ -1,4 +1,4 @@
-// Ring slice, step 1: a closed ring (a solid torus: one boundary surface of genus 1) cut open
+// Ring slice, step 1: a closed ring (a solid torus, or one with tori taken out) cut open
 // along one planar cross-section, so that it becomes a sweep between two planar caps that lie
 // on top of each other. A first plane comes from the domain alone: two geodesically farthest
 // seeds split the tets into two halves (the one nearer each seed), the interface between them
@@ -23,8 +23,9 @@ struct RingCut {
   Vec3 origin = Vec3::Zero(), normal = Vec3::UnitZ();  // the section plane
 };
 
-// Whether the boundary is one closed surface of genus 1 (V - E + F = 0, connected).
-bool is_solid_torus(const TetMesh &mesh);
+// Whether every connected piece of the boundary is a closed surface of genus 1 (V - E + F = 0):
+// a solid torus, or one with tori taken out (a ring whose section has holes).
+bool is_ring(const TetMesh &mesh);
 
 // The first plane (origin on it, unit normal). Empty string on success, else why not.
 std::string rough_section(const TetMesh &mesh, Vec3 &origin, Vec3 &normal);

@@ -232,7 +232,7 @@ BlockMeshResult sweep_cut_ring(const TetMesh &mesh, const FrameField &field, con
 
 BlockMeshResult mesh_ring_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
                                  const Params &params, const Progress &progress) {
-  if (!is_solid_torus(mesh)) not_a_ring("the boundary is not one closed surface of genus 1");
+  if (!is_ring(mesh)) not_a_ring("a piece of the boundary is no closed surface of genus 1");
   Section rough;
   const std::string why = rough_section(mesh, rough.origin, rough.normal);
   if (!why.empty()) not_a_ring(why);

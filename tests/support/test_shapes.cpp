@@ -143,6 +143,11 @@ void build_shape(const std::string &name) {
     // loop (the streamlines around it need not close by symmetry).
     const int v = occ::addTorus(0, 0, 0, 0.5, 0.2);
     occ::dilate({{3, v}}, 0, 0, 0, 1.4, 1, 1);
+  } else if (name == "hollow_torus") {
+    // The torus with a torus of minor radius 0.1 taken out: a ring whose section is an annulus.
+    const int outer = occ::addTorus(0, 0, 0, 0.5, 0.2);
+    const int inner = occ::addTorus(0, 0, 0, 0.5, 0.1);
+    cut(3, outer, inner);
   } else if (name == "notch") {
     const int box = occ::addBox(-0.5, -0.5, 0, 1, 1, 1);
     const int cyl = occ::addCylinder(0.1, 0.5, 0, 1, 0, 0, 0.5);
@@ -205,7 +210,7 @@ const std::vector<std::string> &shape_names() {
   static const std::vector<std::string> names = {"box",      "rotated_box", "l_prism",  "t_prism",
                                                  "tri_prism", "pent_prism", "cylinder", "sphere",
                                                  "pipe",     "box_hole",    "quarter_bend", "bend_rod",
-                                                 "plate_holes", "torus",    "diamond_ring", "oval_torus", "notch"};
+                                                 "plate_holes", "torus",    "diamond_ring", "oval_torus", "hollow_torus", "notch"};
   return names;
 }
 
