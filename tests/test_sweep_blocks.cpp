@@ -250,6 +250,37 @@ static void ring_cut_keeps_the_volume(void **) {
   assert_false(is_ring(build_tet_mesh(hbtest::mesh_shape("sphere", 0.15), params, Progress())));
 }
 
+// The ring reruns the field stages on its cut: they report into the blocks stage's progress,
+// which only grows from the ring's first report on (the sweep tried before restarts it), and a
+// cancel there stops them.
+static void ring_reports_progress_and_cancels(void **) {
+  const Params params;
+  const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape("torus", 0.06), params, Progress());
+  const SmoothResult sm = smooth_field(mesh, init_field(mesh, params, Progress()), params, Progress());
+  const SingularityGraph graph = extract_graph(mesh, sm.frames, params, Progress());
+  std::vector<double> seen;  // from the ring's first report on
+  const Progress watch(
+      [&](int, double f, const char *m) {
+        if (!seen.empty() || (m && std::string(m) == "ring sections")) seen.push_back(f);
+        return true;
+      },
+      4);
+  const BlockMeshResult r = mesh_blocks(mesh, sm.frames, graph, params, watch);
+  assert_int_equal(r.num_blocks, 20);
+  assert_true(seen.size() > 10);
+  for (size_t i = 1; i < seen.size(); ++i) assert_true(seen[i] >= seen[i - 1]);
+  int calls = 0;
+  const Progress cancel([&](int, double f, const char *) { return ++calls < 5 || f < 0.1; }, 4);
+  Status status = Status::Ok;
+  try {
+    mesh_blocks(mesh, sm.frames, graph, params, cancel);
+  } catch (const Error &e) {
+    status = e.status();
+  }
+  std::printf("  torus h 0.06: %zu progress reports, cancelled after %d\n", seen.size(), calls);
+  assert_int_equal(int(status), int(Status::Cancelled));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(cylinder_is_five_block_o_grid),
@@ -265,6 +296,7 @@ int main(void) {
       cmocka_unit_test(diamond_ring_is_four_blocks),
       cmocka_unit_test(hollow_torus_is_sixteen_blocks),
       cmocka_unit_test(ring_cut_keeps_the_volume),
+      cmocka_unit_test(ring_reports_progress_and_cancels),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <string>
 
@@ -23,14 +24,27 @@ namespace {
   fail(Status::NotImplemented, "not a closed ring sweep: " + why);
 }
 
+// The stages run again on the cut tets report into [from, to] of this stage's progress, so that
+// the user can still cancel; the fraction only grows (their own phases each restart from 0).
+Progress sub_progress(const Progress &outer, double from, double to) {
+  auto reached = std::make_shared<double>(from);
+  return Progress(
+      [&outer, from, to, reached](int, double f, const char *message) {
+        *reached = std::max(*reached, from + (to - from) * std::clamp(f, 0.0, 1.0));
+        outer.report(*reached, message);
+        return true;
+      },
+      0);
+}
+
 // The frames on the cut tets: the boundary ones constrained by the cut's surfaces (the caps are
 // new surfaces), the inner ones the given field's at the node they come from; smoothed again.
 FrameField cut_frames(const TetMesh &cut, const RingCut &rc, const FrameField &field, const Params &params,
-                      const Progress &progress) {
-  FrameField init = init_field(cut, params, progress);
+                      const Progress &init_progress, const Progress &smooth_progress) {
+  FrameField init = init_field(cut, params, init_progress);
   for (size_t v = 0; v < init.size(); ++v)
     if (cut.node_kind[v] == NodeKind::Inner) init[v] = field[size_t(rc.source_node[v])];
-  return smooth_field(cut, init, params, progress).frames;
+  return smooth_field(cut, init, params, smooth_progress).frames;
 }
 
 // Closes the sweep of the cut ring: its last layer lies on the first (the two sides of the
@@ -215,17 +229,20 @@ std::vector<Section> candidate_sections(const TetMesh &mesh, const SingularityGr
   return out;
 }
 
-// The ring cut open along one section, swept, closed.
+// The ring cut open along one section, swept, closed; progress in [from, to].
 BlockMeshResult sweep_cut_ring(const TetMesh &mesh, const FrameField &field, const Params &params,
-                               const Progress &progress, const Section &section) {
+                               const Progress &progress, double from, double to, const Section &section) {
+  auto at = [&](double a) { return from + a * (to - from); };
   RingCut rc;
   const TetMesh cut = cut_open(mesh, section.origin, section.normal, params, rc);
-  const FrameField frames = cut_frames(cut, rc, field, params, Progress());
-  const SingularityGraph graph = one_side_of_cut(cut, rc, extract_graph(cut, frames, params, Progress()));
+  const FrameField frames = cut_frames(cut, rc, field, params, sub_progress(progress, at(0.0), at(0.1)),
+                                       sub_progress(progress, at(0.1), at(0.5)));
+  const SingularityGraph graph =
+      one_side_of_cut(cut, rc, extract_graph(cut, frames, params, sub_progress(progress, at(0.5), at(0.6))));
   // The hex size of the ring, not of its cut (whose split tets are smaller).
   Params swept = params;
   swept.hex_size = effective_hex_size(mesh, params);
-  return close_ring(mesh, mesh_swept_blocks(cut, graph, swept, progress));
+  return close_ring(mesh, mesh_swept_blocks(cut, graph, swept, sub_progress(progress, at(0.6), at(1.0))));
 }
 
 }  // namespace
@@ -242,7 +259,8 @@ BlockMeshResult mesh_ring_blocks(const TetMesh &mesh, const FrameField &field, c
   const size_t tries = std::min<size_t>(sections.size(), kRingSectionsTried);
   for (size_t i = 0; i < tries; ++i) {
     try {
-      return sweep_cut_ring(mesh, field, params, progress, sections[i]);
+      const double from = 0.05 + 0.95 * double(i) / double(tries), to = 0.05 + 0.95 * double(i + 1) / double(tries);
+      return sweep_cut_ring(mesh, field, params, progress, from, to, sections[i]);
     } catch (const Error &e) {
       if (e.status() != Status::NotImplemented && e.status() != Status::Blocks) throw;
       reasons += std::string(i ? "; " : "") + "cut open at section " + std::to_string(i + 1) + ": " + e.what();
