@@ -13,6 +13,7 @@
 
 #include "blocks/block_mesh.h"
 #include "blocks/sweep_extrusion.h"
+#include "blocks/ring_cut.h"
 #include "core/error.h"
 #include "field/frame_field.h"
 #include "graph/singularity_graph.h"
@@ -137,11 +138,11 @@ static void pent_prism_is_five_blocks(void **) {
   check_prism("pent_prism", 0.08, 5);
 }
 
-// Not an extrusion: still NotImplemented, saying why. (The sphere, once here, is now the cubed
-// sphere of the graph's cells: test_cell_blocks.)
-static void torus_is_not_implemented(void **) {
-  const Run r = run_pipeline(hbtest::mesh_shape("torus", 0.12));
-  std::printf("  torus: singular faces %lld: status %d: %s\n", (long long)r.graph.num_singular_faces, int(r.status),
+// Not an extrusion: still NotImplemented, saying why. (The sphere and the torus, once here, are
+// the graph cells' cubed sphere and the ring sweep.)
+static void notch_is_not_implemented(void **) {
+  const Run r = run_pipeline(hbtest::mesh_shape("notch", 0.12));
+  std::printf("  notch: singular faces %lld: status %d: %s\n", (long long)r.graph.num_singular_faces, int(r.status),
               r.message.c_str());
   assert_int_equal(int(r.status), int(Status::NotImplemented));
   assert_true(r.message.find("not an extrusion") != std::string::npos);
@@ -241,12 +242,106 @@ static void plate_with_two_holes_keeps_its_structure(void **) {
   check_prism("plate_holes", 0.06, coarse.blocks.num_blocks);
 }
 
+// Closed rings (sweep_ring): no cap; cut open along one section into a sweep whose two caps lie
+// back to back, swept around and closed onto the start, the swept 2D blocks split into 4
+// segments along the loop. The torus's cross-section is the cylinder's 5-block O-grid (its
+// field's four valence-3 lines go round the ring; at h = 0.07 they close up only after four
+// turns, as one line, and at 0.1 and above, 2-3 tets across the tube, the field is no sweep:
+// refused), so 4 x 5 blocks. The diamond ring (a square section standing on a corner, sharp
+// edges, no planar surface, no singular line) is one block per section, 4 in all.
+static void torus_is_twenty_blocks(void **) {
+  check_prism("torus", 0.06, 20);
+  check_prism("torus", 0.05, 20);
+}
+static void diamond_ring_is_four_blocks(void **) {
+  check_prism("diamond_ring", 0.07, 4);
+  check_prism("diamond_ring", 0.05, 4);
+}
+
+// A ring whose section is an annulus (the torus with a thinner one taken out, wall 0.1): the
+// pipe's four cuts swept round, 4 x 4 blocks. At h = 0.07 (1.4 tets across the wall) the field
+// is no sweep (refused); from 0.06 on the smoothing leaves valence-3/5 pairs across the wall,
+// which the sweep leaves out, as on the quarter bend.
+static void hollow_torus_is_sixteen_blocks(void **) {
+  check_prism("hollow_torus", 0.06, 16);
+  check_prism("hollow_torus", 0.04, 16);
+}
+
+// The cut itself (ring_cut.h): the tets split along the section keep the volume, stay one piece,
+// and the two caps are planar, back to back, of the same area.
+static void ring_cut_keeps_the_volume(void **) {
+  const Params params;
+  const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape("torus", 0.08), params, Progress());
+  assert_true(is_ring(mesh));
+  Vec3 origin, normal;
+  assert_true(rough_section(mesh, origin, normal).empty());
+  RingCut rc;
+  assert_true(cut_ring(mesh, origin, normal, rc).empty());
+  const TetMesh cut = build_tet_mesh(rc.input, params, Progress());
+  assert_int_equal(cut.num_components, 1);
+  assert_int_equal(cut.num_reoriented, 0);
+  auto volume = [](const TetMesh &m) {
+    double v = 0;
+    for (const auto &t : m.tets)
+      v += (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]).dot(m.points[t[3]] - m.points[t[0]]) / 6;
+    return v;
+  };
+  const double v0 = volume(mesh), v1 = volume(cut);
+  // Nodes moved onto the plane (within 15% of an edge) change it a little.
+  std::printf("  torus h 0.08: volume %.6f, cut open %.6f; tets %zu -> %zu\n", v0, v1, mesh.tets.size(), cut.tets.size());
+  assert_true(std::abs(v1 - v0) < 1e-3 * v0);
+  // Boundary triangles on the plane: facing either way, the same area, within the tube.
+  double area[2] = {0, 0};
+  for (const auto &t : cut.boundary_tris) {
+    const Vec3 n = (cut.points[t[1]] - cut.points[t[0]]).cross(cut.points[t[2]] - cut.points[t[0]]);
+    bool on_plane = true;
+    for (Index v : t) on_plane = on_plane && std::abs((cut.points[v] - origin).dot(normal)) < 1e-12;
+    if (on_plane) area[n.dot(normal) > 0 ? 1 : 0] += 0.5 * n.norm();
+  }
+  std::printf("  cap areas %.6f %.6f (section of the tube: %.6f)\n", area[0], area[1], M_PI * 0.2 * 0.2);
+  assert_true(std::abs(area[0] - area[1]) < 1e-12);
+  assert_true(std::abs(area[0] - M_PI * 0.2 * 0.2) < 0.05 * M_PI * 0.2 * 0.2);
+  // Not a ring: the sphere.
+  assert_false(is_ring(build_tet_mesh(hbtest::mesh_shape("sphere", 0.15), params, Progress())));
+}
+
+// The ring reruns the field stages on its cut: they report into the blocks stage's progress,
+// which only grows from the ring's first report on (the sweep tried before restarts it), and a
+// cancel there stops them.
+static void ring_reports_progress_and_cancels(void **) {
+  const Params params;
+  const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape("torus", 0.06), params, Progress());
+  const SmoothResult sm = smooth_field(mesh, init_field(mesh, params, Progress()), params, Progress());
+  const SingularityGraph graph = extract_graph(mesh, sm.frames, params, Progress());
+  std::vector<double> seen;  // from the ring's first report on
+  const Progress watch(
+      [&](int, double f, const char *m) {
+        if (!seen.empty() || (m && std::string(m) == "ring sections")) seen.push_back(f);
+        return true;
+      },
+      4);
+  const BlockMeshResult r = mesh_blocks(mesh, sm.frames, graph, params, watch);
+  assert_int_equal(r.num_blocks, 20);
+  assert_true(seen.size() > 10);
+  for (size_t i = 1; i < seen.size(); ++i) assert_true(seen[i] >= seen[i - 1]);
+  int calls = 0;
+  const Progress cancel([&](int, double f, const char *) { return ++calls < 5 || f < 0.1; }, 4);
+  Status status = Status::Ok;
+  try {
+    mesh_blocks(mesh, sm.frames, graph, params, cancel);
+  } catch (const Error &e) {
+    status = e.status();
+  }
+  std::printf("  torus h 0.06: %zu progress reports, cancelled after %d\n", seen.size(), calls);
+  assert_int_equal(int(status), int(Status::Cancelled));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(cylinder_is_five_block_o_grid),
       cmocka_unit_test(tri_prism_is_three_blocks),
       cmocka_unit_test(pent_prism_is_five_blocks),
-      cmocka_unit_test(torus_is_not_implemented),
+      cmocka_unit_test(notch_is_not_implemented),
       cmocka_unit_test(box_hole_is_twelve_blocks),
       cmocka_unit_test(pipe_is_four_blocks),
       cmocka_unit_test(quarter_bend_is_four_blocks),
@@ -256,6 +351,11 @@ int main(void) {
       cmocka_unit_test(off_centre_hole_is_the_ring_o_grid),
       cmocka_unit_test(extrusions_are_detected),
       cmocka_unit_test(l_with_hole_is_sixteen_blocks),
+      cmocka_unit_test(torus_is_twenty_blocks),
+      cmocka_unit_test(diamond_ring_is_four_blocks),
+      cmocka_unit_test(hollow_torus_is_sixteen_blocks),
+      cmocka_unit_test(ring_cut_keeps_the_volume),
+      cmocka_unit_test(ring_reports_progress_and_cancels),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -2,7 +2,9 @@
 // structured hexes mapped back -> smoothing.
 #include "blocks/block_mesh.h"
 
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "blocks/block_grid.h"
 #include "blocks/consistent_frames.h"
@@ -11,29 +13,53 @@
 #include "blocks/hex_quality.h"
 #include "blocks/param_locator.h"
 #include "blocks/polycube_map.h"
+#include "blocks/ring_cut.h"
 #include "blocks/sweep_blocks.h"
+#include "blocks/sweep_ring.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
 
 namespace hb {
 
+namespace {
+
+using Method = std::function<BlockMeshResult()>;
+
+// Tries the methods in turn: the first one that does not say NotImplemented decides; when
+// they all say it, NotImplemented with their reasons (the empty ones left out) joined.
+BlockMeshResult first_implemented(const std::vector<Method> &methods) {
+  std::string why;
+  for (const Method &m : methods) {
+    try {
+      return m();
+    } catch (const Error &e) {
+      if (e.status() != Status::NotImplemented) throw;
+      if (*e.what()) why += (why.empty() ? "" : "; ") + std::string(e.what());
+    }
+  }
+  fail(Status::NotImplemented, why);
+}
+
+// A sweep between two caps, else, for a solid torus, a closed ring sweep.
+std::vector<Method> sweep_methods(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
+                                  const Params &params, const Progress &progress) {
+  return {[&] { return mesh_swept_blocks(mesh, graph, params, progress); },
+          [&] {
+            if (!is_ring(mesh)) fail(Status::NotImplemented, "");
+            return mesh_ring_blocks(mesh, field, graph, params, progress);
+          }};
+}
+
+}  // namespace
+
 BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
                             const Params &params, const Progress &progress) {
-  // Singular lines: extruded domains (the sweep slice) first, whose results the cells must not
-  // change; then the blocks the graph's cell complex bounds (the cubed sphere). Both throw
-  // NotImplemented with the reason; both reasons are kept when both fail.
+  // Singular lines: sweeps first (between two caps, around a closed ring), whose results the
+  // cells must not change; then the blocks the graph's cell complex bounds (the cubed sphere).
   if (graph.num_singular_faces > 0) {
-    try {
-      return mesh_swept_blocks(mesh, graph, params, progress);
-    } catch (const Error &sweep) {
-      if (sweep.status() != Status::NotImplemented) throw;
-      try {
-        return mesh_graph_cells(mesh, graph, params, progress);
-      } catch (const Error &cells) {
-        if (cells.status() != Status::NotImplemented) throw;
-        fail(Status::NotImplemented, std::string(sweep.what()) + "; " + cells.what());
-      }
-    }
+    std::vector<Method> methods = sweep_methods(mesh, field, graph, params, progress);
+    methods.push_back([&] { return mesh_graph_cells(mesh, graph, params, progress); });
+    return first_implemented(methods);
   }
   if (mesh.num_components != 1)
     fail(Status::NotImplemented, "block structures of meshes with " + std::to_string(mesh.num_components) +
@@ -54,7 +80,7 @@ BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const 
   } catch (const Error &e) {
     if (e.status() != Status::NotImplemented) throw;
     try {
-      return mesh_swept_blocks(mesh, graph, params, progress);
+      return first_implemented(sweep_methods(mesh, field, graph, params, progress));
     } catch (const Error &sweep) {
       if (sweep.status() != Status::NotImplemented) throw;
       fail(Status::NotImplemented, std::string(e.what()) + "; as a sweep: " + sweep.what());
