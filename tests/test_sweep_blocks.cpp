@@ -98,7 +98,7 @@ static Checks check_hex_mesh(const Run &r) {
   return c;
 }
 
-static void check_prism(const char *shape, double h, int expected_blocks) {
+static void check_prism(const char *shape, double h, int expected_blocks, double min_mean_sj = 0.9) {
   const Run r = run_pipeline(hbtest::mesh_shape(shape, h));
   if (r.status != Status::Ok) std::printf("  %s: status %d: %s\n", shape, int(r.status), r.message.c_str());
   assert_int_equal(int(r.status), int(Status::Ok));
@@ -114,7 +114,7 @@ static void check_prism(const char *shape, double h, int expected_blocks) {
   // Reached: min >= 0.56, mean >= 0.94 on these shapes (the O-grid's thin outer blocks and the
   // 135-degree corners at its singular points bound the cylinder's minimum).
   assert_true(c.min_sj > 0.5);
-  assert_true(c.mean_sj > 0.9);
+  assert_true(c.mean_sj > min_mean_sj);
   assert_true(std::abs(c.min_sj - r.blocks.min_scaled_jacobian) < 1e-9);
   assert_true(c.volume_error < 0.01);
   assert_true(c.max_boundary_distance < 1e-3);
@@ -224,6 +224,19 @@ static void extrusions_are_detected(void **) {
 static void l_with_hole_is_sixteen_blocks(void **) {
   check_prism("l_hole", 0.1, 16);
   check_prism("l_hole", 0.07, 16);
+}
+
+// Sections whose field lines fit no sweep and whose own layout (corners, hole cuts) has blocks
+// with 3, 5 or 6 corners: the layout is split at its blocks' side midpoints. A hexagonal prism
+// (its field puts valence-5 lines by two of its 120-degree edges, whose separatrices fan into
+// them) becomes 6 blocks around a valence-6 centre; the hex nut's 4 hole cuts leave 4 blocks
+// of 5 and 6 corners: 20 blocks.
+static void hexagonal_sections_are_split_at_midpoints(void **) {
+  check_prism("hex_prism", 0.1, 6);
+  check_prism("hex_prism", 0.07, 6);
+  // The nut's split blocks are skewed by the cuts: mean 0.85-0.87, min 0.74-0.76.
+  check_prism("hex_nut", 0.1, 20, 0.8);
+  check_prism("hex_nut", 0.07, 20, 0.8);
 }
 
 // A plate with two holes: the separatrices of its eight valence-5 lines cross one another (a
@@ -351,6 +364,7 @@ int main(void) {
       cmocka_unit_test(off_centre_hole_is_the_ring_o_grid),
       cmocka_unit_test(extrusions_are_detected),
       cmocka_unit_test(l_with_hole_is_sixteen_blocks),
+      cmocka_unit_test(hexagonal_sections_are_split_at_midpoints),
       cmocka_unit_test(torus_is_twenty_blocks),
       cmocka_unit_test(diamond_ring_is_four_blocks),
       cmocka_unit_test(hollow_torus_is_sixteen_blocks),

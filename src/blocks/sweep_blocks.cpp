@@ -83,12 +83,13 @@ std::string check_inner_lines(const SingularityGraph &graph, const OnCap &on_cap
 // badly spoils only one cap). caps[c] is cap c seen as the bottom of a sweep (its plane frame,
 // outline[0] its loops). Returns the base (0 or 1); throws NotImplemented when neither works.
 int choose_base_cap(const TetMesh &mesh, const SingularityGraph &graph, const Extrusion caps[2], double reconnect,
-                    double hex_size, int num_inner, const std::vector<char> &skip_points, CapGraph &base,
-                    CapQuadMesh &base_quads) {
+                    double hex_size, int num_inner, const std::vector<char> &skip_points, bool midpoint_split,
+                    CapGraph &base, CapQuadMesh &base_quads) {
   CapGraph cap[2];
   CapQuadMesh quads[2];
   std::string why[2];
-  for (int c = 0; c < 2; ++c) why[c] = build_cap_graph(mesh, graph, caps[c], 0, reconnect, hex_size, skip_points, cap[c]);
+  for (int c = 0; c < 2; ++c)
+    why[c] = build_cap_graph(mesh, graph, caps[c], 0, reconnect, hex_size, skip_points, midpoint_split, cap[c]);
   if (why[0].empty() && why[1].empty() &&
       (cap[0].vertices.size() != cap[1].vertices.size() || cap[0].edges.size() != cap[1].edges.size() ||
        cap[0].faces.size() != cap[1].faces.size() || cap[0].num_singular != cap[1].num_singular))
@@ -314,7 +315,10 @@ BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph,
     if (!why.empty()) fail(Status::Internal, "mesh_blocks: the flipped extrusion fails: " + why);
   }
   CapQuadMesh quads;
-  const int base = choose_base_cap(mesh, graph, caps, reconnect, out.hex_size, num_inner, ignored_points, cap, quads);
+  // With no line to follow, the section's own layout may have blocks of 3, 5, 6 corners: they
+  // are split at their sides' midpoints (every block, to keep shared sides alike).
+  const int base =
+      choose_base_cap(mesh, graph, caps, reconnect, out.hex_size, num_inner, ignored_points, ignore_lines, cap, quads);
   if (base == 1) {
     if (curved) flip_curved_sweep(sw);
     else ex = caps[1];

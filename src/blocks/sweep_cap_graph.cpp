@@ -22,8 +22,15 @@ std::vector<Vec2> half_poly(const CapGraph &g, int h) {
   return p;
 }
 
-std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, const Extrusion &ex, int cap,
-                            double reconnect, double hex_size, const std::vector<char> &skip_points, CapGraph &out) {
+namespace {
+
+// One construction of the cap graph. With `split` (the second pass), its centres join the
+// vertices and its spokes the separatrices, after the cuts and the concave continuations (so
+// that those are the first pass's). With `plan` (the first pass of a split), faces that do
+// not have 4 corners are planned for the midpoint split rather than refused at once.
+std::string build_pass(const TetMesh &mesh, const SingularityGraph &graph, const Extrusion &ex, int cap,
+                       double reconnect, double hex_size, const std::vector<char> &skip_points,
+                       const MidpointSplit *split, MidpointSplit *plan, CapGraph &out) {
   auto skipped = [&](int64_t p) { return p >= 0 && size_t(p) < skip_points.size() && skip_points[size_t(p)]; };
   out = CapGraph();
   const double level = cap ? ex.height : 0.0;
@@ -77,6 +84,15 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
       ++out.num_singular;
     }
   }
+
+  // Centres of a midpoint split (second pass).
+  const int first_centre = int(out.vertices.size());
+  if (split)
+    for (const Vec2 &c : split->centres) {
+      CapVertex v;
+      v.p = c;
+      out.vertices.push_back(v);
+    }
 
   // Separatrix pieces: maximal runs of boundary-line points on the cap plane.
   std::vector<Run> runs;
@@ -157,6 +173,13 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
   }
 
   continue_concave_corners(outline, sharp_spots, mesh.bbox_diagonal, runs);
+  if (split)
+    for (Run r : split->spokes) {
+      for (int e = 0; e < 2; ++e)
+        if (r.vertex[size_t(e)] >= 0) r.vertex[size_t(e)] += first_centre;
+        else outline.nearest(r.poly[e ? r.poly.size() - 1 : 0], r.spot[size_t(e)]);
+      runs.push_back(std::move(r));
+    }
 
   // Outline vertices: the sharp corners and the separatrix ends, merged when closer along the
   // outline than a quarter hex (a separatrix reaching a corner ends there).
@@ -328,6 +351,9 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
     return a[(i + a.size() - 1) % a.size()];
   };
   std::vector<char> seen(size_t(nh), 0);
+  std::string bad_face;  // the first face without 4 corners
+  std::vector<CapFace> all_faces;
+  std::vector<std::vector<size_t>> all_corners;
   for (int h0 = 0; h0 < nh; ++h0) {
     if (seen[size_t(h0)]) continue;
     CapFace f;
@@ -361,14 +387,24 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
                      std::fmod(angle[size_t(hin ^ 1)] - angle[size_t(hout)] + 4 * kPi, 2 * kPi) * 180 / kPi);
       }
     }
-    if (corners.size() != 4) {
+    if (corners.size() != 4 && bad_face.empty()) {
       const Vec2 c = out.vertices[size_t(half_tail(out, f.half_edges[0]))].p;
-      return "2D block " + std::to_string(out.faces.size()) + " of cap " + std::to_string(cap) + " (near (" +
-             std::to_string(c.x()) + ", " + std::to_string(c.y()) + ")) has " + std::to_string(corners.size()) +
-             " corners, not 4";
+      bad_face = "2D block " + std::to_string(all_faces.size()) + " of cap " + std::to_string(cap) + " (near (" +
+                 std::to_string(c.x()) + ", " + std::to_string(c.y()) + ")) has " + std::to_string(corners.size()) +
+                 " corners, not 4";
     }
+    all_faces.push_back(f);
+    all_corners.push_back(corners);
+    if (corners.size() != 4) continue;
     for (int c = 0; c < 4; ++c) f.corner[size_t(c)] = int(corners[size_t(c)]);
     out.faces.push_back(std::move(f));
+  }
+  if (!bad_face.empty()) {
+    if (plan) {
+      const std::string why = plan_midpoint_split(out, all_faces, all_corners, hex_size, *plan);
+      if (!why.empty()) return bad_face + "; no midpoint split: " + why;
+    }
+    return bad_face;
   }
   if (out.faces.empty()) return "cap " + std::to_string(cap) + " has no 2D block";
   // A singular point missing a separatrix (lost in tracing) would merge two blocks.
@@ -378,6 +414,19 @@ std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, 
              std::to_string(v.p.y()) + ") of valence " + std::to_string(v.valence) + " has " + std::to_string(v.degree) +
              " separatrices";
   return "";
+}
+
+}  // namespace
+
+std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, const Extrusion &ex, int cap,
+                            double reconnect, double hex_size, const std::vector<char> &skip_points,
+                            bool midpoint_split, CapGraph &out) {
+  MidpointSplit split;
+  const std::string why =
+      build_pass(mesh, graph, ex, cap, reconnect, hex_size, skip_points, nullptr, midpoint_split ? &split : nullptr, out);
+  if (why.empty() || split.centres.empty()) return why;
+  const std::string again = build_pass(mesh, graph, ex, cap, reconnect, hex_size, skip_points, &split, nullptr, out);
+  return again.empty() ? "" : why + "; split at side midpoints: " + again;
 }
 
 }  // namespace hb

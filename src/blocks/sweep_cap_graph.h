@@ -41,9 +41,12 @@ struct CapGraph {
 
 // Empty string on success, else why the cap has no valid block structure.
 // skip_points: graph points (by index, may be empty) whose boundary lines are left out: the
-// ends of inner lines the sweep does not follow.
+// ends of inner lines the sweep does not follow. midpoint_split: when some 2D block has 3 or
+// more corners but not 4, every block is split into as many quads as it has corners, around a
+// centre joined to its sides' midpoints (sweep_cap_split.cpp), and the graph built again.
 std::string build_cap_graph(const TetMesh &mesh, const SingularityGraph &graph, const Extrusion &ex, int cap,
-                            double reconnect, double hex_size, const std::vector<char> &skip_points, CapGraph &out);
+                            double reconnect, double hex_size, const std::vector<char> &skip_points,
+                            bool midpoint_split, CapGraph &out);
 
 // Tail and head vertex of half-edge h, and its polyline in its own direction.
 int half_tail(const CapGraph &g, int h);

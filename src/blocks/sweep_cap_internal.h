@@ -113,5 +113,20 @@ void continue_concave_corners(const Outline &outline, const std::vector<OutlineS
 // Empty string, or why not (two that cross at a shallow angle are one separatrix traced twice).
 std::string split_crossings(CapGraph &out, double hex_size, int cap);
 
+// The midpoint split of a cap graph whose faces do not all have 4 corners (Catmull-Clark on the
+// block layout): each face with n >= 3 corners gets a centre and n spokes to its sides'
+// midpoints, n quads. A side shared by two faces gets one spoke through it, from centre to
+// centre (split_crossings makes the crossing a vertex). Spoke ends: an index into centres, or
+// -1 on the outline (its spot found when the spokes are added).
+struct MidpointSplit {
+  std::vector<Vec2> centres;
+  std::vector<Run> spokes;
+};
+// corners[f]: positions in faces[f].half_edges whose tail is a corner. Empty string, or why
+// the split cannot be made (a face with fewer than 3 corners, a side not shared whole, a centre
+// outside its face).
+std::string plan_midpoint_split(const CapGraph &g, const std::vector<CapFace> &faces,
+                                const std::vector<std::vector<size_t>> &corners, double hex_size, MidpointSplit &out);
+
 }  // namespace cap_detail
 }  // namespace hb

@@ -48,7 +48,8 @@ void start_model(double h) {
 }
 
 // Extrudes the polygon (x, y) at z = 0 by `height` along z.
-void polygon_prism(const std::vector<std::array<double, 2>> &xy, double height) {
+// The polygon xy in the plane z = 0 extruded by height; returns the volume's tag.
+int polygon_prism(const std::vector<std::array<double, 2>> &xy, double height) {
   std::vector<int> pts, lines;
   for (const auto &p : xy) pts.push_back(occ::addPoint(p[0], p[1], 0.0));
   for (size_t i = 0; i < pts.size(); ++i) lines.push_back(occ::addLine(pts[i], pts[(i + 1) % pts.size()]));
@@ -56,6 +57,9 @@ void polygon_prism(const std::vector<std::array<double, 2>> &xy, double height) 
   const int surf = occ::addPlaneSurface({loop});
   gmsh::vectorpair out;
   occ::extrude({{2, surf}}, 0, 0, height, out);
+  for (const auto &dt : out)
+    if (dt.first == 3) return dt.second;
+  return -1;
 }
 
 void cut(int object_dim, int object, int tool) {
@@ -158,6 +162,13 @@ void build_shape(const std::string &name) {
     const int hole = occ::addCylinder(0.5, 0.5, -0.1, 0, 0, 0.7, 0.2);
     gmsh::vectorpair out;
     occ::cut(l, {{3, hole}}, out, map);
+  } else if (name == "hex_prism" || name == "hex_nut") {
+    // A regular hexagon of circumradius 0.5 extruded 0.5 (120-degree edges), and the same with
+    // a through-hole of radius 0.22: a hex nut.
+    std::vector<std::array<double, 2>> xy;
+    for (int i = 0; i < 6; ++i) xy.push_back({{0.5 * std::cos(pi * i / 3), 0.5 * std::sin(pi * i / 3)}});
+    const int prism = polygon_prism(xy, 0.5);
+    if (name == "hex_nut") cut(3, prism, occ::addCylinder(0, 0, -0.1, 0, 0, 0.7, 0.22));
   } else if (name == "torus") {
     occ::addTorus(0, 0, 0, 0.5, 0.2);
   } else if (name == "diamond_ring") {
@@ -245,7 +256,7 @@ const std::vector<std::string> &shape_names() {
   static const std::vector<std::string> names = {"box",      "rotated_box", "l_prism",  "t_prism",
                                                  "tri_prism", "pent_prism", "cylinder", "sphere",
                                                  "pipe",     "box_hole",    "quarter_bend", "bend_rod",
-                                                 "plate_holes", "rounded_box", "off_hole", "three_holes", "l_hole",
+                                                 "plate_holes", "rounded_box", "off_hole", "three_holes", "l_hole", "hex_prism", "hex_nut",
                                                  "torus", "diamond_ring", "oval_torus", "hollow_torus", "notch"};
   return names;
 }
