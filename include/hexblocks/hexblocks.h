@@ -223,9 +223,11 @@ typedef enum hb_result {
   HB_RESULT_SECONDS_BLOCKS = 30,      /* double */
   HB_RESULT_SECONDS_MESH = 31,        /* double */
   HB_RESULT_NUM_BOUNDARY_SINGULAR_POINTS = 32, /* int graph */
-  HB_RESULT_NUM_IGNORED_LINES = 33,   /* int   blocks: inner lines the block structure does not
+  HB_RESULT_NUM_IGNORED_LINES = 33,   /* int   blocks: lines the block structure does not
                                          follow (valence-3/5 pairs between two side points of a
-                                         sweep, a field the smoothing left short of its minimum) */
+                                         sweep, a field the smoothing left short of its minimum;
+                                         every inner line of a sweep that follows none; boundary
+                                         traces the graph cells leave out or replace by chords) */
   HB_RESULT_NUM_TURNING_POINTS = 34,  /* int   graph: inner points where a line changes valence */
   HB_RESULT_NUM_IMPROPER_FACES_IN_POINTS = 35, /* int graph: improper faces inside singular
                                          points (counted apart from HB_RESULT_NUM_IMPROPER_FACES) */
