@@ -14,6 +14,7 @@
 #include "blocks/param_locator.h"
 #include "blocks/polycube_map.h"
 #include "blocks/ring_cut.h"
+#include "blocks/stepped_blocks.h"
 #include "blocks/sweep_blocks.h"
 #include "blocks/sweep_ring.h"
 #include "core/error.h"
@@ -55,10 +56,13 @@ std::vector<Method> sweep_methods(const TetMesh &mesh, const FrameField &field, 
 BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
                             const Params &params, const Progress &progress) {
   // Singular lines: sweeps first (between two caps, around a closed ring), whose results the
-  // cells must not change; then the blocks the graph's cell complex bounds (the cubed sphere).
+  // cells must not change; then the blocks the graph's cell complex bounds (the cubed sphere);
+  // last, stepped extrusions, whose layout does not follow the field (tried after every
+  // method that does, so that it changes none of their results).
   if (graph.num_singular_faces > 0) {
     std::vector<Method> methods = sweep_methods(mesh, field, graph, params, progress);
     methods.push_back([&] { return mesh_graph_cells(mesh, graph, params, progress); });
+    methods.push_back([&] { return mesh_stepped_blocks(mesh, params, progress); });
     return first_implemented(methods);
   }
   if (mesh.num_components != 1)
@@ -80,7 +84,9 @@ BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const 
   } catch (const Error &e) {
     if (e.status() != Status::NotImplemented) throw;
     try {
-      return first_implemented(sweep_methods(mesh, field, graph, params, progress));
+      std::vector<Method> methods = sweep_methods(mesh, field, graph, params, progress);
+      methods.push_back([&] { return mesh_stepped_blocks(mesh, params, progress); });
+      return first_implemented(methods);
     } catch (const Error &sweep) {
       if (sweep.status() != Status::NotImplemented) throw;
       fail(Status::NotImplemented, std::string(e.what()) + "; as a sweep: " + sweep.what());

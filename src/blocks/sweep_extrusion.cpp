@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 
 namespace hb {
@@ -55,6 +56,25 @@ std::string outline_loops(const TetMesh &mesh, const std::vector<char> &in_cap, 
   return loops.empty() ? "a cap has no outline" : "";
 }
 
+}  // namespace
+
+std::string sides_parallel(const TetMesh &mesh, const Vec3 &d, const std::vector<Vec3> &unit_n,
+                           const std::vector<Index> &side_tris) {
+  for (Index t : side_tris) {
+    bool surface_node = false;
+    for (Index v : mesh.boundary_tris[size_t(t)]) {
+      if (mesh.node_kind[size_t(v)] != NodeKind::Surface) continue;
+      surface_node = true;
+      if (std::abs(mesh.node_normal[size_t(v)].dot(d)) > 0.05)
+        return "a side surface is not parallel to the axis (node " + std::to_string(v) + ")";
+    }
+    if (!surface_node && std::abs(unit_n[size_t(t)].dot(d)) > 0.2) return "a side triangle is not parallel to the axis";
+  }
+  return "";
+}
+
+namespace {
+
 // Tries axis d (bottom cap: outward normal -d). Empty string on success.
 std::string try_axis(const TetMesh &mesh, const Vec3 &d, const std::vector<Vec3> &unit_n, Extrusion &ex) {
   const size_t nt = mesh.boundary_tris.size();
@@ -97,16 +117,8 @@ std::string try_axis(const TetMesh &mesh, const Vec3 &d, const std::vector<Vec3>
   // normal is orthogonal to d. A triangle with no surface node (all on curves) has only its
   // own normal, a looser bound: the chords of a curved surface tilt (a skewed triangle on a
   // hole of radius 0.1 meshed at 0.08 tilts by 0.22, which its nodes' normals do not).
-  for (Index t : ex.lateral_tris) {
-    bool surface_node = false;
-    for (Index v : mesh.boundary_tris[size_t(t)]) {
-      if (mesh.node_kind[size_t(v)] != NodeKind::Surface) continue;
-      surface_node = true;
-      if (std::abs(mesh.node_normal[size_t(v)].dot(d)) > 0.05)
-        return "a side surface is not parallel to the axis (node " + std::to_string(v) + ")";
-    }
-    if (!surface_node && std::abs(unit_n[size_t(t)].dot(d)) > 0.2) return "a side triangle is not parallel to the axis";
-  }
+  const std::string parallel = sides_parallel(mesh, d, unit_n, ex.lateral_tris);
+  if (!parallel.empty()) return parallel;
   for (int s = 0; s < 2; ++s) {
     ex.outline[s].clear();
     const std::string r = outline_loops(mesh, cap[s], s == 0, ex.outline[s]);
@@ -186,12 +198,11 @@ std::string extrusion_along(const TetMesh &mesh, const Vec3 &d, Extrusion &ex) {
   return try_axis(mesh, d, unit_n, ex);
 }
 
-std::string detect_extrusion(const TetMesh &mesh, Extrusion &ex) {
+std::vector<Vec3> planar_surface_axes(const TetMesh &mesh) {
   const size_t nt = mesh.boundary_tris.size();
   std::vector<Vec3> unit_n(nt);
   for (size_t t = 0; t < nt; ++t) unit_n[t] = tri_normal(mesh, Index(t)).normalized();
-  // Candidate axes: the normals of planar surfaces (all triangles within the angle tolerance
-  // of their mean), each axis once.
+  // Planar surfaces: all triangles within the angle tolerance of their mean; each axis once.
   std::vector<Vec3> mean(size_t(mesh.num_surfaces), Vec3::Zero());
   for (size_t t = 0; t < nt; ++t) mean[size_t(mesh.boundary_tri_surface[t])] += tri_normal(mesh, Index(t));
   std::vector<char> planar(size_t(mesh.num_surfaces), 1);
@@ -205,19 +216,34 @@ std::string detect_extrusion(const TetMesh &mesh, Extrusion &ex) {
     if (!planar[s]) continue;
     bool seen = false;
     for (const Vec3 &a : axes) seen = seen || std::abs(a.dot(mean[s])) > std::cos(kAngleTol);
-    if (!seen) axes.push_back(-mean[s]);
+    if (!seen) axes.push_back(mean[s]);
   }
-  if (axes.empty()) return "not an extrusion: no planar surface";
+  return axes;
+}
+
+std::string first_axis(const std::vector<Vec3> &axes, const std::function<std::string(const Vec3 &)> &try_one) {
   std::string why;
   for (const Vec3 &a : axes) {
-    // Orientation: d points into the domain from the cap it was taken from.
-    const std::string r = try_axis(mesh, a, unit_n, ex);
+    const std::string r = try_one(a);
     if (r.empty()) return r;
     char axis[96];
     std::snprintf(axis, sizeof axis, "along (%.3f, %.3f, %.3f): ", a.x(), a.y(), a.z());
     why += (why.empty() ? "" : "; ") + std::string(axis) + r;
   }
-  return "not an extrusion: " + why;
+  return why;
+}
+
+std::string detect_extrusion(const TetMesh &mesh, Extrusion &ex) {
+  const size_t nt = mesh.boundary_tris.size();
+  std::vector<Vec3> unit_n(nt);
+  for (size_t t = 0; t < nt; ++t) unit_n[t] = tri_normal(mesh, Index(t)).normalized();
+  // Candidate axes: the normals of planar surfaces; d points into the domain from the cap it
+  // was taken from.
+  std::vector<Vec3> axes = planar_surface_axes(mesh);
+  for (Vec3 &a : axes) a = -a;
+  if (axes.empty()) return "not an extrusion: no planar surface";
+  const std::string why = first_axis(axes, [&](const Vec3 &a) { return try_axis(mesh, a, unit_n, ex); });
+  return why.empty() ? why : "not an extrusion: " + why;
 }
 
 }  // namespace hb

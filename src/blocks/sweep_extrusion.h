@@ -4,6 +4,7 @@
 // a quad mesh of the bottom cap, swept along d, is a hex mesh of the domain.
 #pragma once
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,22 @@ std::string extrusion_along(const TetMesh &mesh, const Vec3 &d, Extrusion &ex);
 // loops (cap on their left), height 0 and no lateral triangles. Empty string on success, else
 // why it is no planar cap. For the curved sweep, whose two caps need not be parallel.
 std::string planar_cap(const TetMesh &mesh, const std::vector<char> &in_cap, Extrusion &ex);
+
+// The outward unit normals of the mesh's planar surfaces (every triangle within the angle
+// tolerance of their mean), one per axis: the first surface's, in surface order. The candidate
+// axes of extrusions.
+std::vector<Vec3> planar_surface_axes(const TetMesh &mesh);
+
+// Tries each axis in turn: an empty string at the first try_one that gives one, else every
+// reason, each after its axis.
+std::string first_axis(const std::vector<Vec3> &axes, const std::function<std::string(const Vec3 &)> &try_one);
+
+// Side surfaces parallel to d: at every surface node of a side triangle (indices into
+// boundary_tris; unit_n their unit outward normals) the node normal is orthogonal to d; a
+// triangle with no surface node has only its own normal, a looser bound. Empty string when
+// they are, else why not.
+std::string sides_parallel(const TetMesh &mesh, const Vec3 &d, const std::vector<Vec3> &unit_n,
+                           const std::vector<Index> &side_tris);
 
 // Distance from q to the closed polyline loops of 2D points (the projected outline).
 double distance_to_loops(const std::vector<std::vector<Vec2>> &loops, const Vec2 &q);

@@ -187,6 +187,13 @@ void build_shape(const std::string &name) {
     const int box = occ::addBox(-0.5, -0.5, 0, 1, 1, 1);
     const int cyl = occ::addCylinder(0.1, 0.5, 0, 1, 0, 0, 0.5);
     cut(3, box, cyl);
+  } else if (name == "stepped_shaft") {
+    // Two coaxial cylinders fused: radius 0.5 for z in [0, 0.5], radius 0.3 for z in [0.5, 1].
+    const int big = occ::addCylinder(0, 0, 0, 0, 0, 0.5, 0.5);
+    const int small = occ::addCylinder(0, 0, 0.5, 0, 0, 0.5, 0.3);
+    gmsh::vectorpair out;
+    std::vector<gmsh::vectorpair> map;
+    occ::fuse({{3, big}}, {{3, small}}, out, map);
   } else {
     throw std::runtime_error("hbtest::mesh_shape: unknown shape '" + name + "'");
   }
@@ -246,7 +253,8 @@ const std::vector<std::string> &shape_names() {
                                                  "tri_prism", "pent_prism", "cylinder", "sphere",
                                                  "pipe",     "box_hole",    "quarter_bend", "bend_rod",
                                                  "plate_holes", "rounded_box", "off_hole", "three_holes", "l_hole",
-                                                 "torus", "diamond_ring", "oval_torus", "hollow_torus", "notch"};
+                                                 "torus", "diamond_ring", "oval_torus", "hollow_torus", "notch",
+                                                 "stepped_shaft"};
   return names;
 }
 

@@ -1,0 +1,330 @@
+#include "blocks/stepped_overlay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numeric>
+
+#include "blocks/sweep_cap_internal.h"
+
+namespace hb {
+
+using namespace cap_detail;  // cross2, poly_length, segments_cross, Outline, kPi
+
+namespace {
+
+// A section outline turns at a corner by more than the cap graph's kink angle (60 degrees: a
+// polygon through a smooth curve turns by less), or by more than 10 degrees where it crosses
+// a feature curve of the mesh (a prism edge of an obtuse corner).
+constexpr double kKinkDeg = 60.0, kFeatureTurnDeg = 10.0;
+// A region's side passes a vertex when it turns there by less than this: no corner.
+constexpr double kFlatDeg = 30.0;
+
+double cos_deg(double deg) { return std::cos(deg * kPi / 180.0); }
+
+// Nearest point of polyline p to q: segment index and its distance.
+double nearest_on(const std::vector<Vec2> &p, const Vec2 &q, size_t &seg) {
+  double best = 1e300;
+  for (size_t i = 0; i + 1 < p.size(); ++i) {
+    const Vec2 ab = p[i + 1] - p[i];
+    const double t = ab.squaredNorm() > 0 ? std::clamp((q - p[i]).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    const double d = (p[i] + t * ab - q).norm();
+    if (d < best) {
+      best = d;
+      seg = i;
+    }
+  }
+  return best;
+}
+
+// The point at arc length s along p (clamped).
+Vec2 point_at(const std::vector<Vec2> &p, double s) {
+  for (size_t i = 0; i + 1 < p.size(); ++i) {
+    const double l = (p[i + 1] - p[i]).norm();
+    if (s <= l && l > 0) return p[i] + (s / l) * (p[i + 1] - p[i]);
+    s -= l;
+  }
+  return p.back();
+}
+
+// p cut at half its arc length into its two halves.
+void split_half(const std::vector<Vec2> &p, std::vector<Vec2> &a, std::vector<Vec2> &b) {
+  double s = 0.5 * poly_length(p);
+  a = {p.front()};
+  size_t i = 0;
+  for (; i + 1 < p.size(); ++i) {
+    const double l = (p[i + 1] - p[i]).norm();
+    if (s < l) break;
+    s -= l;
+    a.push_back(p[i + 1]);
+  }
+  if (i + 1 >= p.size()) i = p.size() - 2;
+  const double l = (p[i + 1] - p[i]).norm();
+  const Vec2 m = l > 0 ? Vec2(p[i] + std::min(1.0, s / l) * (p[i + 1] - p[i])) : p[i];
+  if ((m - a.back()).norm() > 0) a.push_back(m);
+  b = {m};
+  for (size_t j = i + 1; j < p.size(); ++j)
+    if ((p[j] - b.back()).norm() > 0) b.push_back(p[j]);
+  if (b.size() < 2) b.push_back(p.back());
+  if (a.size() < 2) a.push_back(m);
+}
+
+// A loop cut at its corners into curves (corner to corner); its corners appended to corners.
+std::string loop_curves(const std::vector<Vec2> &p, const std::vector<char> &feature,
+                        std::vector<std::vector<Vec2>> &curves, std::vector<Vec2> &corners) {
+  const size_t n = p.size();
+  std::vector<size_t> c;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 a = (p[i] - p[(i + n - 1) % n]).normalized(), b = (p[(i + 1) % n] - p[i]).normalized();
+    const double cosine = a.dot(b);
+    if (cosine < cos_deg(kKinkDeg) || (feature[i] && cosine < cos_deg(kFeatureTurnDeg))) c.push_back(i);
+  }
+  if (c.size() < 2)
+    return "a section outline loop has " + std::to_string(c.size()) +
+           " corners (a round section needs the field's O-grid, not a polygon split)";
+  for (size_t k = 0; k < c.size(); ++k) {
+    std::vector<Vec2> curve;
+    const size_t end = c[(k + 1) % c.size()];
+    for (size_t i = c[k];; i = (i + 1) % n) {
+      curve.push_back(p[i]);
+      if (i == end && curve.size() > 1) break;
+    }
+    curves.push_back(std::move(curve));
+    corners.push_back(p[c[k]]);
+  }
+  return "";
+}
+
+bool inside(const std::vector<std::vector<Vec2>> &loops, const Vec2 &q) {
+  Outline o;
+  o.loops = loops;
+  return o.covers(q, 0.0);
+}
+
+}  // namespace
+
+std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, SteppedLayout &out) {
+  out = SteppedLayout();
+  const size_t slabs = ex.sections.size();
+  double side_tol = tol;
+  for (double m : ex.max_segment) side_tol = std::max(side_tol, tol + 0.1 * m);
+
+  // 1. Every slab's outline cut at its corners.
+  std::vector<std::vector<Vec2>> curves;
+  out.slab_corners.resize(slabs);
+  for (size_t s = 0; s < slabs; ++s)
+    for (size_t l = 0; l < ex.sections[s].size(); ++l) {
+      const std::string r = loop_curves(ex.sections[s][l], ex.on_feature[s][l], curves, out.slab_corners[s]);
+      if (!r.empty()) return "slab " + std::to_string(s) + ": " + r;
+    }
+  std::vector<Vec2> all_corners;
+  for (const auto &c : out.slab_corners) all_corners.insert(all_corners.end(), c.begin(), c.end());
+
+  // 2. Imprint: a curve passing another outline's corner is cut there (a T-junction).
+  for (size_t i = 0; i < curves.size(); ++i)
+    for (const Vec2 &p : all_corners) {
+      auto &c = curves[i];
+      if ((p - c.front()).norm() < tol || (p - c.back()).norm() < tol) continue;
+      size_t seg = 0;
+      if (nearest_on(c, p, seg) > side_tol) continue;
+      std::vector<Vec2> head(c.begin(), c.begin() + long(seg) + 1), tail{p};
+      if ((head.back() - p).norm() < tol) head.pop_back();
+      head.push_back(p);
+      for (size_t j = seg + 1; j < c.size(); ++j)
+        if ((c[j] - tail.back()).norm() >= tol || j + 1 == c.size()) tail.push_back(c[j]);
+      if ((tail.back() - p).norm() < tol) return "an outline corner sits at a curve's end and inside it";
+      c = std::move(head);
+      curves.push_back(std::move(tail));
+    }
+  // 3. One curve for the outline pieces several slabs share (same ends, same path within
+  // the sagitta).
+  auto midpoint = [](const std::vector<Vec2> &c) { return point_at(c, 0.5 * poly_length(c)); };
+  std::vector<std::vector<Vec2>> unique;
+  for (auto &c : curves) {
+    bool dup = false;
+    for (const auto &u : unique) {
+      const bool ends = ((c.front() - u.front()).norm() < tol && (c.back() - u.back()).norm() < tol) ||
+                        ((c.front() - u.back()).norm() < tol && (c.back() - u.front()).norm() < tol);
+      size_t seg = 0;
+      dup = dup || (ends && nearest_on(u, midpoint(c), seg) < side_tol);
+    }
+    if (!dup) unique.push_back(std::move(c));
+  }
+  // Outlines that cross or overlap without sharing their corners are not cut by this overlay.
+  for (size_t i = 0; i < unique.size(); ++i)
+    for (size_t j = 0; j < unique.size(); ++j) {
+      if (i == j) continue;
+      size_t seg = 0;
+      if (nearest_on(unique[j], midpoint(unique[i]), seg) < side_tol)
+        return "two section outlines overlap along a piece that is not cut at the same corners";
+      if (j < i) continue;
+      for (size_t a = 0; a + 1 < unique[i].size(); ++a)
+        for (size_t b = 0; b + 1 < unique[j].size(); ++b)
+          if (segments_cross(unique[i][a], unique[i][a + 1], unique[j][b], unique[j][b + 1]))
+            return "two section outlines cross";
+    }
+
+  // 4. The planar graph: curve ends merged into vertices.
+  std::vector<Vec2> vpos;
+  auto vertex_at = [&](const Vec2 &p) {
+    for (size_t v = 0; v < vpos.size(); ++v)
+      if ((vpos[v] - p).norm() < tol) return int(v);
+    vpos.push_back(p);
+    return int(vpos.size() - 1);
+  };
+  struct Edge {
+    int v[2];
+    std::vector<Vec2> poly;
+  };
+  std::vector<Edge> edges;
+  for (auto &c : unique) {
+    Edge e{{vertex_at(c.front()), vertex_at(c.back())}, c};
+    if (e.v[0] == e.v[1]) return "an outline curve closes on itself at one corner";
+    e.poly.front() = vpos[size_t(e.v[0])];
+    e.poly.back() = vpos[size_t(e.v[1])];
+    edges.push_back(std::move(e));
+  }
+  std::vector<int> parent(vpos.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
+    return x;
+  };
+  for (const Edge &e : edges) parent[size_t(find(e.v[0]))] = find(e.v[1]);
+  for (size_t v = 0; v < vpos.size(); ++v)
+    if (find(int(v)) != find(0)) return "a section outline loop touches no other (a hole needs a cut)";
+  // Half-edge h = 2 * edge + dir; its polyline, its direction leaving its tail.
+  auto hpoly = [&](int h) {
+    std::vector<Vec2> p = edges[size_t(h / 2)].poly;
+    if (h % 2) std::reverse(p.begin(), p.end());
+    return p;
+  };
+  auto hdir = [&](int h) {
+    const std::vector<Vec2> p = hpoly(h);
+    return Vec2((point_at(p, 0.25 * poly_length(p)) - p.front()).normalized());
+  };
+  auto tail = [&](int h) { return edges[size_t(h / 2)].v[h % 2]; };
+  auto head = [&](int h) { return edges[size_t(h / 2)].v[1 - h % 2]; };
+  std::vector<std::vector<int>> outgoing(vpos.size());
+  for (int h = 0; h < int(2 * edges.size()); ++h) outgoing[size_t(tail(h))].push_back(h);
+  for (auto &o : outgoing)
+    std::sort(o.begin(), o.end(), [&](int a, int b) {
+      const Vec2 da = hdir(a), db = hdir(b);
+      return std::atan2(da.y(), da.x()) < std::atan2(db.y(), db.x());
+    });
+  // Regions on the left of their half-edges: after h, the outgoing half-edge just clockwise of
+  // h's twin.
+  auto next = [&](int h) {
+    const auto &o = outgoing[size_t(head(h))];
+    const size_t i = size_t(std::find(o.begin(), o.end(), h ^ 1) - o.begin());
+    return o[(i + o.size() - 1) % o.size()];
+  };
+
+  // 5. Regions (bounded, inside some section), each split around its centre.
+  CapGraph &g = out.graph;
+  for (const Vec2 &p : vpos) {
+    CapVertex v;
+    v.p = p;
+    v.on_outline = v.sharp = true;
+    g.vertices.push_back(v);
+  }
+  std::vector<int> half_first(edges.size()), half_second(edges.size());  // the halves, v[0] side first
+  for (size_t e = 0; e < edges.size(); ++e) {
+    std::vector<Vec2> a, b;
+    split_half(edges[e].poly, a, b);
+    CapVertex m;
+    m.p = a.back();
+    m.on_outline = true;
+    g.vertices.push_back(m);
+    const int mid = int(g.vertices.size() - 1);
+    CapEdge ea, eb;
+    ea.v = {{edges[e].v[0], mid}};
+    ea.poly = a;
+    eb.v = {{mid, edges[e].v[1]}};
+    eb.poly = b;
+    ea.outline = eb.outline = true;
+    half_first[e] = int(g.edges.size());
+    g.edges.push_back(ea);
+    half_second[e] = int(g.edges.size());
+    g.edges.push_back(eb);
+  }
+  auto mid_vertex = [&](int e) { return g.edges[size_t(half_first[size_t(e)])].v[1]; };
+  std::vector<char> seen(2 * edges.size(), 0);
+  for (int h0 = 0; h0 < int(2 * edges.size()); ++h0) {
+    if (seen[size_t(h0)]) continue;
+    std::vector<int> cycle;
+    for (int h = h0; !seen[size_t(h)]; h = next(h)) {
+      seen[size_t(h)] = 1;
+      cycle.push_back(h);
+    }
+    std::vector<Vec2> poly;
+    for (int h : cycle) {
+      const std::vector<Vec2> p = hpoly(h);
+      poly.insert(poly.end(), p.begin(), p.end() - 1);
+    }
+    double area = 0;
+    Vec2 centre = Vec2::Zero();
+    for (size_t i = 0; i < poly.size(); ++i) {
+      const Vec2 &a = poly[i], &b = poly[(i + 1) % poly.size()];
+      area += 0.5 * cross2(a, b);
+      centre += cross2(a, b) * (a + b) / 6.0;
+    }
+    if (!(area > 0)) continue;  // the outer region
+    centre /= area;
+    if (!inside({poly}, centre)) return "the centroid of a 2D region is outside it";
+    std::vector<char> in(slabs, 0);
+    bool any = false;
+    for (size_t s = 0; s < slabs; ++s) {
+      in[s] = inside(ex.sections[s], centre);
+      any = any || in[s];
+    }
+    if (!any) continue;  // a region between the sections (outside the domain)
+    ++out.num_regions;
+    const size_t n = cycle.size();
+    if (std::getenv("HB_DEBUG")) {
+      std::fprintf(stderr, "stepped region: %zu corners, area %.4f, centre (%.3f %.3f), slabs", n, area, centre.x(), centre.y());
+      for (char c : in) std::fprintf(stderr, " %d", int(c));
+      std::fprintf(stderr, "\n");
+    }
+    if (n < 3) return "a 2D region has " + std::to_string(n) + " corners";
+    for (size_t k = 0; k < n; ++k) {
+      const int hin = cycle[(k + n - 1) % n], hout = cycle[k];
+      const Vec2 a = -hdir(hin ^ 1), b = hdir(hout);
+      if (a.dot(b) > cos_deg(kFlatDeg)) return "a 2D region's side passes another outline's corner without turning";
+    }
+    // The spokes: centre to each side's midpoint, inside the region.
+    CapVertex c;
+    c.p = centre;
+    g.vertices.push_back(c);
+    const int cv = int(g.vertices.size() - 1);
+    std::vector<int> spoke(n);
+    for (size_t k = 0; k < n; ++k) {
+      const Vec2 m = g.vertices[size_t(mid_vertex(cycle[k] / 2))].p;
+      for (size_t i = 0; i < poly.size(); ++i)
+        if (segments_cross(centre, m, poly[i], poly[(i + 1) % poly.size()]))
+          return "the centre of a 2D region does not see the midpoints of its sides";
+      CapEdge e;
+      e.v = {{cv, mid_vertex(cycle[k] / 2)}};
+      e.poly = {centre, m};
+      spoke[k] = int(g.edges.size());
+      g.edges.push_back(e);
+    }
+    // Quad k: corner k, midpoint of side k, centre, midpoint of side k - 1.
+    auto first_half = [&](int h) { return h % 2 ? 2 * half_second[size_t(h / 2)] + 1 : 2 * half_first[size_t(h / 2)]; };
+    auto second_half = [&](int h) { return h % 2 ? 2 * half_first[size_t(h / 2)] + 1 : 2 * half_second[size_t(h / 2)]; };
+    for (size_t k = 0; k < n; ++k) {
+      CapFace f;
+      f.half_edges = {first_half(cycle[k]), 2 * spoke[k] + 1, 2 * spoke[(k + n - 1) % n], second_half(cycle[(k + n - 1) % n])};
+      f.corner = {{0, 1, 2, 3}};
+      g.faces.push_back(f);
+      out.in_slab.push_back(in);
+    }
+  }
+  if (g.faces.empty()) return "the overlay has no region inside the sections";
+  for (const CapEdge &e : g.edges)
+    for (int v : e.v) ++g.vertices[size_t(v)].degree;
+  return "";
+}
+
+}  // namespace hb

@@ -1,0 +1,27 @@
+// Stepped extrusions, step 2: one 2D block structure for all slabs. Every slab's section
+// outline is imprinted on the others (projected along the axis): the overlay is a planar graph
+// whose regions are each inside or outside every section. Each region with n corners is split
+// into n quads around its centre, joined to the midpoints of its sides; every side is split at
+// its midpoint in both regions it bounds, so the layout conforms. The field plays no part:
+// every region is a polygon whose corners are the outlines' corners and meeting points.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "blocks/stepped_extrusion.h"
+#include "blocks/sweep_cap_graph.h"
+
+namespace hb {
+
+struct SteppedLayout {
+  CapGraph graph;                       // the 2D blocks (4 corners each) of the overlay
+  std::vector<std::vector<char>> in_slab;  // per 2D block, per slab: inside that slab's section
+  // Per slab, the corners of its section outline (2D points): a node there is sharp in that slab.
+  std::vector<std::vector<Vec2>> slab_corners;
+  int num_regions = 0;                  // overlay regions before the midpoint split
+};
+
+// Empty string on success, else why the overlay has no such layout.
+std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, SteppedLayout &out);
+
+}  // namespace hb

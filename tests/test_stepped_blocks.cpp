@@ -1,0 +1,86 @@
+// Stage 4 (hb_mesh_blocks), stepped extrusions: the real pipeline on the HexMe notch (a box
+// with a groove along x ending in a wall: two slabs along x, the square and the square minus
+// a quarter disc), checked from the outside: the same blocks at two sizes, an independent
+// scaled Jacobian, conformity, the block corners, volume, boundary nodes on the tet boundary.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "blocks/block_mesh.h"
+#include "core/error.h"
+#include "field/frame_field.h"
+#include "graph/singularity_graph.h"
+#include "mesh/tet_mesh.h"
+#include "smooth/smooth_field.h"
+#include "hex_checks.h"
+#include "test_shapes.h"
+
+#include "cmocka_cpp.h"  // last: it drops cmocka's fail() macro
+
+using namespace hb;
+using namespace hbtest;
+
+// Returns the block count.
+static int check_stepped(const char *shape, double h) {
+  const Params params;
+  const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape(shape, h), params, Progress());
+  const FrameField init = init_field(mesh, params, Progress());
+  const SmoothResult sm = smooth_field(mesh, init, params, Progress());
+  const SingularityGraph graph = extract_graph(mesh, sm.frames, params, Progress());
+  BlockMeshResult b;
+  try {
+    b = mesh_blocks(mesh, sm.frames, graph, params, Progress());
+  } catch (const Error &e) {
+    std::printf("  %s h %.3f: status %d: %s\n", shape, h, int(e.status()), e.what());
+    assert_true(false);
+  }
+  assert_int_equal(b.hexes.size(), b.hex_block.size());
+  assert_int_equal(b.nodes.size(), b.node_class.size());
+  double min_sj = 1e300, mean_sj = 0;
+  for (const auto &hex : b.hexes) {
+    const double q = scaled_jacobian(b.nodes, hex);
+    min_sj = std::min(min_sj, q);
+    mean_sj += q;
+  }
+  mean_sj /= double(b.hexes.size());
+  std::vector<char> on_boundary;
+  const std::string conform = check_conformity(b.hexes, b.nodes.size(), on_boundary);
+  if (!conform.empty()) std::printf("  conformity: %s\n", conform.c_str());
+  assert_true(conform.empty());
+  // The node classes agree with the boundary the hexes close.
+  int wrong_class = 0;
+  for (size_t v = 0; v < b.nodes.size(); ++v)
+    wrong_class += (on_boundary[v] != 0) != (int(b.node_class[v]) >= int(HexNodeClass::Surface));
+  const double volume_error = relative_volume_error(b.nodes, b.hexes, mesh);
+  const double boundary_distance = max_boundary_distance(b.nodes, on_boundary, mesh);
+  std::printf("  %-8s h %.3f  singular faces %lld  blocks %d (faces %d inner, %d boundary)  hexes %zu  SJ min %.4f "
+              "mean %.4f  volume error %.2e  boundary distance %.1e\n",
+              shape, h, (long long)graph.num_singular_faces, b.num_blocks, b.num_inner_block_faces,
+              b.num_boundary_block_faces, b.hexes.size(), min_sj, mean_sj, volume_error, boundary_distance);
+  assert_int_equal(wrong_class, 0);
+  assert_true(min_sj > 0.5);
+  assert_true(mean_sj > 0.9);
+  assert_true(std::abs(min_sj - b.min_scaled_jacobian) < 1e-9);
+  assert_true(volume_error < 0.01);
+  assert_true(boundary_distance < 1e-3);
+  const std::string blocks = check_blocks(b.hexes, b.hex_block, b.num_blocks, b.block_corners);
+  if (!blocks.empty()) std::printf("  blocks: %s\n", blocks.c_str());
+  assert_true(blocks.empty());
+  return b.num_blocks;
+}
+
+// The overlay of the two sections: the quarter disc (3 corners: 3 quads around its centre) and
+// the rest of the square (5 corners: 5 quads); 8 blocks in the full slab, 5 in the grooved one.
+static void notch_is_thirteen_blocks(void **) {
+  assert_int_equal(check_stepped("notch", 0.1), 13);
+  assert_int_equal(check_stepped("notch", 0.07), 13);
+}
+
+int main() {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(notch_is_thirteen_blocks),
+  };
+  return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
