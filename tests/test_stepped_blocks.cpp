@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "blocks/block_mesh.h"
+#include "blocks/stepped_blocks.h"
 #include "core/error.h"
 #include "field/frame_field.h"
 #include "graph/singularity_graph.h"
@@ -22,8 +23,9 @@
 using namespace hb;
 using namespace hbtest;
 
-// Returns the block count.
-static int check_stepped(const char *shape, double h) {
+// Returns the block count. direct: the stepped method itself, not the dispatcher (a domain
+// that another method meshes first).
+static int check_stepped(const char *shape, double h, bool direct = false) {
   const Params params;
   const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape(shape, h), params, Progress());
   const FrameField init = init_field(mesh, params, Progress());
@@ -31,7 +33,7 @@ static int check_stepped(const char *shape, double h) {
   const SingularityGraph graph = extract_graph(mesh, sm.frames, params, Progress());
   BlockMeshResult b;
   try {
-    b = mesh_blocks(mesh, sm.frames, graph, params, Progress());
+    b = direct ? mesh_stepped_blocks(mesh, params, Progress()) : mesh_blocks(mesh, sm.frames, graph, params, Progress());
   } catch (const Error &e) {
     std::printf("  %s h %.3f: status %d: %s\n", shape, h, int(e.status()), e.what());
     assert_true(false);
@@ -78,9 +80,19 @@ static void notch_is_thirteen_blocks(void **) {
   assert_int_equal(check_stepped("notch", 0.07), 13);
 }
 
+// A rectangular slot: the grooved slab's section has two concave corners, each cut along the
+// continuations of its two sides to the box's sides. The polycube meshes this shape first (11
+// blocks), so the stepped method is called itself. The overlay: the slot and the rest cut into
+// five rectangles, 6 regions of 4 quads: 24 blocks in the full slab, 20 in the grooved one.
+static void slot_step_continues_concave_corners(void **) {
+  assert_int_equal(check_stepped("slot_step", 0.1, true), 44);
+  assert_int_equal(check_stepped("slot_step", 0.07, true), 44);
+}
+
 int main() {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(notch_is_thirteen_blocks),
+      cmocka_unit_test(slot_step_continues_concave_corners),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -96,6 +96,45 @@ std::string loop_curves(const std::vector<Vec2> &p, const std::vector<char> &fea
   return "";
 }
 
+// The segment from p along unit direction dir to the nearest curve it meets (beyond tol),
+// added to curves, the curve met cut there. False when it meets none.
+bool continue_concave_corner(const Vec2 &p, const Vec2 &dir, double tol, std::vector<std::vector<Vec2>> &curves) {
+  double best = 1e300;
+  size_t best_curve = 0, best_seg = 0;
+  for (size_t c = 0; c < curves.size(); ++c)
+    for (size_t i = 0; i + 1 < curves[c].size(); ++i) {
+      const Vec2 &a = curves[c][i], ab = curves[c][i + 1] - curves[c][i];
+      const double den = cross2(dir, ab);
+      if (std::abs(den) < 1e-14) continue;
+      const double t = cross2(a - p, ab) / den, u = cross2(a - p, dir) / den;  // p + t dir = a + u ab
+      if (t > tol && u >= 0 && u <= 1 && t < best) {
+        best = t;
+        best_curve = c;
+        best_seg = i;
+      }
+    }
+  if (best > 1e299) return false;
+  const Vec2 hit = p + best * dir;
+  std::vector<Vec2> &c = curves[best_curve];
+  Vec2 end = hit;
+  if ((hit - c.front()).norm() < tol) {
+    end = c.front();
+  } else if ((hit - c.back()).norm() < tol) {
+    end = c.back();
+  } else {
+    std::vector<Vec2> head(c.begin(), c.begin() + long(best_seg) + 1), rest{hit};
+    if ((head.back() - hit).norm() < tol) head.pop_back();
+    head.push_back(hit);
+    for (size_t j = best_seg + 1; j < c.size(); ++j)
+      if ((c[j] - rest.back()).norm() >= tol || j + 1 == c.size()) rest.push_back(c[j]);
+    if ((rest.back() - hit).norm() < tol) rest.back() = c.back();
+    c = std::move(head);
+    curves.push_back(std::move(rest));
+  }
+  curves.push_back({p, end});
+  return true;
+}
+
 bool inside(const std::vector<std::vector<Vec2>> &loops, const Vec2 &q) {
   Outline o;
   o.loops = loops;
@@ -165,162 +204,184 @@ std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, Stepped
             return "two section outlines cross";
     }
 
-  // 4. The planar graph: curve ends merged into vertices.
-  std::vector<Vec2> vpos;
-  auto vertex_at = [&](const Vec2 &p) {
+  // 4.-5. once more after each concave corner's continuation.
+  for (int round = 0;; ++round) {
+    if (round > 64) return "too many concave corners";
+    bool again = false;
+    out.graph = CapGraph();
+    out.in_slab.clear();
+    out.num_regions = 0;
+    // 4. The planar graph: curve ends merged into vertices.
+    std::vector<Vec2> vpos;
+    auto vertex_at = [&](const Vec2 &p) {
+      for (size_t v = 0; v < vpos.size(); ++v)
+        if ((vpos[v] - p).norm() < tol) return int(v);
+      vpos.push_back(p);
+      return int(vpos.size() - 1);
+    };
+    struct Edge {
+      int v[2];
+      std::vector<Vec2> poly;
+    };
+    std::vector<Edge> edges;
+    for (auto &c : unique) {
+      Edge e{{vertex_at(c.front()), vertex_at(c.back())}, c};
+      if (e.v[0] == e.v[1]) return "an outline curve closes on itself at one corner";
+      e.poly.front() = vpos[size_t(e.v[0])];
+      e.poly.back() = vpos[size_t(e.v[1])];
+      edges.push_back(std::move(e));
+    }
+    std::vector<int> parent(vpos.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](int x) {
+      while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
+      return x;
+    };
+    for (const Edge &e : edges) parent[size_t(find(e.v[0]))] = find(e.v[1]);
     for (size_t v = 0; v < vpos.size(); ++v)
-      if ((vpos[v] - p).norm() < tol) return int(v);
-    vpos.push_back(p);
-    return int(vpos.size() - 1);
-  };
-  struct Edge {
-    int v[2];
-    std::vector<Vec2> poly;
-  };
-  std::vector<Edge> edges;
-  for (auto &c : unique) {
-    Edge e{{vertex_at(c.front()), vertex_at(c.back())}, c};
-    if (e.v[0] == e.v[1]) return "an outline curve closes on itself at one corner";
-    e.poly.front() = vpos[size_t(e.v[0])];
-    e.poly.back() = vpos[size_t(e.v[1])];
-    edges.push_back(std::move(e));
-  }
-  std::vector<int> parent(vpos.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
-    return x;
-  };
-  for (const Edge &e : edges) parent[size_t(find(e.v[0]))] = find(e.v[1]);
-  for (size_t v = 0; v < vpos.size(); ++v)
-    if (find(int(v)) != find(0)) return "a section outline loop touches no other (a hole needs a cut)";
-  // Half-edge h = 2 * edge + dir; its polyline, its direction leaving its tail.
-  auto hpoly = [&](int h) {
-    std::vector<Vec2> p = edges[size_t(h / 2)].poly;
-    if (h % 2) std::reverse(p.begin(), p.end());
-    return p;
-  };
-  auto hdir = [&](int h) {
-    const std::vector<Vec2> p = hpoly(h);
-    return Vec2((point_at(p, 0.25 * poly_length(p)) - p.front()).normalized());
-  };
-  auto tail = [&](int h) { return edges[size_t(h / 2)].v[h % 2]; };
-  auto head = [&](int h) { return edges[size_t(h / 2)].v[1 - h % 2]; };
-  std::vector<std::vector<int>> outgoing(vpos.size());
-  for (int h = 0; h < int(2 * edges.size()); ++h) outgoing[size_t(tail(h))].push_back(h);
-  for (auto &o : outgoing)
-    std::sort(o.begin(), o.end(), [&](int a, int b) {
-      const Vec2 da = hdir(a), db = hdir(b);
-      return std::atan2(da.y(), da.x()) < std::atan2(db.y(), db.x());
-    });
-  // Regions on the left of their half-edges: after h, the outgoing half-edge just clockwise of
-  // h's twin.
-  auto next = [&](int h) {
-    const auto &o = outgoing[size_t(head(h))];
-    const size_t i = size_t(std::find(o.begin(), o.end(), h ^ 1) - o.begin());
-    return o[(i + o.size() - 1) % o.size()];
-  };
-
-  // 5. Regions (bounded, inside some section), each split around its centre.
-  CapGraph &g = out.graph;
-  for (const Vec2 &p : vpos) {
-    CapVertex v;
-    v.p = p;
-    v.on_outline = v.sharp = true;
-    g.vertices.push_back(v);
-  }
-  std::vector<int> half_first(edges.size()), half_second(edges.size());  // the halves, v[0] side first
-  for (size_t e = 0; e < edges.size(); ++e) {
-    std::vector<Vec2> a, b;
-    split_half(edges[e].poly, a, b);
-    CapVertex m;
-    m.p = a.back();
-    m.on_outline = true;
-    g.vertices.push_back(m);
-    const int mid = int(g.vertices.size() - 1);
-    CapEdge ea, eb;
-    ea.v = {{edges[e].v[0], mid}};
-    ea.poly = a;
-    eb.v = {{mid, edges[e].v[1]}};
-    eb.poly = b;
-    ea.outline = eb.outline = true;
-    half_first[e] = int(g.edges.size());
-    g.edges.push_back(ea);
-    half_second[e] = int(g.edges.size());
-    g.edges.push_back(eb);
-  }
-  auto mid_vertex = [&](int e) { return g.edges[size_t(half_first[size_t(e)])].v[1]; };
-  std::vector<char> seen(2 * edges.size(), 0);
-  for (int h0 = 0; h0 < int(2 * edges.size()); ++h0) {
-    if (seen[size_t(h0)]) continue;
-    std::vector<int> cycle;
-    for (int h = h0; !seen[size_t(h)]; h = next(h)) {
-      seen[size_t(h)] = 1;
-      cycle.push_back(h);
-    }
-    std::vector<Vec2> poly;
-    for (int h : cycle) {
+      if (find(int(v)) != find(0)) return "a section outline loop touches no other (a hole needs a cut)";
+    // Half-edge h = 2 * edge + dir; its polyline, its direction leaving its tail.
+    auto hpoly = [&](int h) {
+      std::vector<Vec2> p = edges[size_t(h / 2)].poly;
+      if (h % 2) std::reverse(p.begin(), p.end());
+      return p;
+    };
+    auto hdir = [&](int h) {
       const std::vector<Vec2> p = hpoly(h);
-      poly.insert(poly.end(), p.begin(), p.end() - 1);
+      return Vec2((point_at(p, 0.25 * poly_length(p)) - p.front()).normalized());
+    };
+    auto tail = [&](int h) { return edges[size_t(h / 2)].v[h % 2]; };
+    auto head = [&](int h) { return edges[size_t(h / 2)].v[1 - h % 2]; };
+    std::vector<std::vector<int>> outgoing(vpos.size());
+    for (int h = 0; h < int(2 * edges.size()); ++h) outgoing[size_t(tail(h))].push_back(h);
+    for (auto &o : outgoing)
+      std::sort(o.begin(), o.end(), [&](int a, int b) {
+        const Vec2 da = hdir(a), db = hdir(b);
+        return std::atan2(da.y(), da.x()) < std::atan2(db.y(), db.x());
+      });
+    // Regions on the left of their half-edges: after h, the outgoing half-edge just clockwise of
+    // h's twin.
+    auto next = [&](int h) {
+      const auto &o = outgoing[size_t(head(h))];
+      const size_t i = size_t(std::find(o.begin(), o.end(), h ^ 1) - o.begin());
+      return o[(i + o.size() - 1) % o.size()];
+    };
+
+    // 5. Regions (bounded, inside some section), each split around its centre.
+    CapGraph &g = out.graph;
+    for (const Vec2 &p : vpos) {
+      CapVertex v;
+      v.p = p;
+      v.on_outline = v.sharp = true;
+      g.vertices.push_back(v);
     }
-    double area = 0;
-    Vec2 centre = Vec2::Zero();
-    for (size_t i = 0; i < poly.size(); ++i) {
-      const Vec2 &a = poly[i], &b = poly[(i + 1) % poly.size()];
-      area += 0.5 * cross2(a, b);
-      centre += cross2(a, b) * (a + b) / 6.0;
+    std::vector<int> half_first(edges.size()), half_second(edges.size());  // the halves, v[0] side first
+    for (size_t e = 0; e < edges.size(); ++e) {
+      std::vector<Vec2> a, b;
+      split_half(edges[e].poly, a, b);
+      CapVertex m;
+      m.p = a.back();
+      m.on_outline = true;
+      g.vertices.push_back(m);
+      const int mid = int(g.vertices.size() - 1);
+      CapEdge ea, eb;
+      ea.v = {{edges[e].v[0], mid}};
+      ea.poly = a;
+      eb.v = {{mid, edges[e].v[1]}};
+      eb.poly = b;
+      ea.outline = eb.outline = true;
+      half_first[e] = int(g.edges.size());
+      g.edges.push_back(ea);
+      half_second[e] = int(g.edges.size());
+      g.edges.push_back(eb);
     }
-    if (!(area > 0)) continue;  // the outer region
-    centre /= area;
-    if (!inside({poly}, centre)) return "the centroid of a 2D region is outside it";
-    std::vector<char> in(slabs, 0);
-    bool any = false;
-    for (size_t s = 0; s < slabs; ++s) {
-      in[s] = inside(ex.sections[s], centre);
-      any = any || in[s];
+    auto mid_vertex = [&](int e) { return g.edges[size_t(half_first[size_t(e)])].v[1]; };
+    std::vector<char> seen(2 * edges.size(), 0);
+    for (int h0 = 0; h0 < int(2 * edges.size()); ++h0) {
+      if (seen[size_t(h0)]) continue;
+      std::vector<int> cycle;
+      for (int h = h0; !seen[size_t(h)]; h = next(h)) {
+        seen[size_t(h)] = 1;
+        cycle.push_back(h);
+      }
+      std::vector<Vec2> poly;
+      for (int h : cycle) {
+        const std::vector<Vec2> p = hpoly(h);
+        poly.insert(poly.end(), p.begin(), p.end() - 1);
+      }
+      double area = 0;
+      Vec2 centre = Vec2::Zero();
+      for (size_t i = 0; i < poly.size(); ++i) {
+        const Vec2 &a = poly[i], &b = poly[(i + 1) % poly.size()];
+        area += 0.5 * cross2(a, b);
+        centre += cross2(a, b) * (a + b) / 6.0;
+      }
+      if (!(area > 0)) continue;  // the outer region
+      // A concave corner: the region is cut along the continuations of both sides through it,
+      // each to the first curve it meets (cut there), and the overlay is made again (one
+      // continuation alone would leave a side running straight through the corner).
+      for (size_t k = 0; k < cycle.size() && !again; ++k) {
+        const int hin = cycle[(k + cycle.size() - 1) % cycle.size()], hout = cycle[k];
+        const Vec2 a = -hdir(hin ^ 1), b = hdir(hout);
+        if (!(cross2(a, b) < 0 && a.dot(b) < cos_deg(kFlatDeg))) continue;
+        again = continue_concave_corner(vpos[size_t(tail(hout))], a, tol, unique) &&
+                continue_concave_corner(vpos[size_t(tail(hout))], -b, tol, unique);
+        if (!again) return "the continuation of a concave corner meets no outline";
+      }
+      if (again) break;
+      centre /= area;
+      if (!inside({poly}, centre)) return "the centroid of a 2D region is outside it";
+      std::vector<char> in(slabs, 0);
+      bool any = false;
+      for (size_t s = 0; s < slabs; ++s) {
+        in[s] = inside(ex.sections[s], centre);
+        any = any || in[s];
+      }
+      if (!any) continue;  // a region between the sections (outside the domain)
+      ++out.num_regions;
+      const size_t n = cycle.size();
+      if (std::getenv("HB_DEBUG")) {
+        std::fprintf(stderr, "stepped region: %zu corners, area %.4f, centre (%.3f %.3f), slabs", n, area, centre.x(), centre.y());
+        for (char c : in) std::fprintf(stderr, " %d", int(c));
+        std::fprintf(stderr, "\n");
+      }
+      if (n < 3) return "a 2D region has " + std::to_string(n) + " corners";
+      for (size_t k = 0; k < n; ++k) {
+        const int hin = cycle[(k + n - 1) % n], hout = cycle[k];
+        const Vec2 a = -hdir(hin ^ 1), b = hdir(hout);
+        if (a.dot(b) > cos_deg(kFlatDeg)) return "a 2D region's side passes another outline's corner without turning";
+      }
+      // The spokes: centre to each side's midpoint, inside the region.
+      CapVertex c;
+      c.p = centre;
+      g.vertices.push_back(c);
+      const int cv = int(g.vertices.size() - 1);
+      std::vector<int> spoke(n);
+      for (size_t k = 0; k < n; ++k) {
+        const Vec2 m = g.vertices[size_t(mid_vertex(cycle[k] / 2))].p;
+        for (size_t i = 0; i < poly.size(); ++i)
+          if (segments_cross(centre, m, poly[i], poly[(i + 1) % poly.size()]))
+            return "the centre of a 2D region does not see the midpoints of its sides";
+        CapEdge e;
+        e.v = {{cv, mid_vertex(cycle[k] / 2)}};
+        e.poly = {centre, m};
+        spoke[k] = int(g.edges.size());
+        g.edges.push_back(e);
+      }
+      // Quad k: corner k, midpoint of side k, centre, midpoint of side k - 1.
+      auto first_half = [&](int h) { return h % 2 ? 2 * half_second[size_t(h / 2)] + 1 : 2 * half_first[size_t(h / 2)]; };
+      auto second_half = [&](int h) { return h % 2 ? 2 * half_first[size_t(h / 2)] + 1 : 2 * half_second[size_t(h / 2)]; };
+      for (size_t k = 0; k < n; ++k) {
+        CapFace f;
+        f.half_edges = {first_half(cycle[k]), 2 * spoke[k] + 1, 2 * spoke[(k + n - 1) % n], second_half(cycle[(k + n - 1) % n])};
+        f.corner = {{0, 1, 2, 3}};
+        g.faces.push_back(f);
+        out.in_slab.push_back(in);
+      }
     }
-    if (!any) continue;  // a region between the sections (outside the domain)
-    ++out.num_regions;
-    const size_t n = cycle.size();
-    if (std::getenv("HB_DEBUG")) {
-      std::fprintf(stderr, "stepped region: %zu corners, area %.4f, centre (%.3f %.3f), slabs", n, area, centre.x(), centre.y());
-      for (char c : in) std::fprintf(stderr, " %d", int(c));
-      std::fprintf(stderr, "\n");
-    }
-    if (n < 3) return "a 2D region has " + std::to_string(n) + " corners";
-    for (size_t k = 0; k < n; ++k) {
-      const int hin = cycle[(k + n - 1) % n], hout = cycle[k];
-      const Vec2 a = -hdir(hin ^ 1), b = hdir(hout);
-      if (a.dot(b) > cos_deg(kFlatDeg)) return "a 2D region's side passes another outline's corner without turning";
-    }
-    // The spokes: centre to each side's midpoint, inside the region.
-    CapVertex c;
-    c.p = centre;
-    g.vertices.push_back(c);
-    const int cv = int(g.vertices.size() - 1);
-    std::vector<int> spoke(n);
-    for (size_t k = 0; k < n; ++k) {
-      const Vec2 m = g.vertices[size_t(mid_vertex(cycle[k] / 2))].p;
-      for (size_t i = 0; i < poly.size(); ++i)
-        if (segments_cross(centre, m, poly[i], poly[(i + 1) % poly.size()]))
-          return "the centre of a 2D region does not see the midpoints of its sides";
-      CapEdge e;
-      e.v = {{cv, mid_vertex(cycle[k] / 2)}};
-      e.poly = {centre, m};
-      spoke[k] = int(g.edges.size());
-      g.edges.push_back(e);
-    }
-    // Quad k: corner k, midpoint of side k, centre, midpoint of side k - 1.
-    auto first_half = [&](int h) { return h % 2 ? 2 * half_second[size_t(h / 2)] + 1 : 2 * half_first[size_t(h / 2)]; };
-    auto second_half = [&](int h) { return h % 2 ? 2 * half_first[size_t(h / 2)] + 1 : 2 * half_second[size_t(h / 2)]; };
-    for (size_t k = 0; k < n; ++k) {
-      CapFace f;
-      f.half_edges = {first_half(cycle[k]), 2 * spoke[k] + 1, 2 * spoke[(k + n - 1) % n], second_half(cycle[(k + n - 1) % n])};
-      f.corner = {{0, 1, 2, 3}};
-      g.faces.push_back(f);
-      out.in_slab.push_back(in);
-    }
+    if (!again) break;
   }
+  CapGraph &g = out.graph;
   if (g.faces.empty()) return "the overlay has no region inside the sections";
   for (const CapEdge &e : g.edges)
     for (int v : e.v) ++g.vertices[size_t(v)].degree;

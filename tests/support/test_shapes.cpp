@@ -187,6 +187,12 @@ void build_shape(const std::string &name) {
     const int box = occ::addBox(-0.5, -0.5, 0, 1, 1, 1);
     const int cyl = occ::addCylinder(0.1, 0.5, 0, 1, 0, 0, 0.5);
     cut(3, box, cyl);
+  } else if (name == "slot_step") {
+    // The notch with a rectangular groove: the box minus a slot 0.4 wide, 0.4 deep, for x in
+    // [0.1, 0.5] (the slot's inner corners are concave in the grooved slab's section).
+    const int box = occ::addBox(-0.5, -0.5, 0, 1, 1, 1);
+    const int slot = occ::addBox(0.1, -0.2, 0.6, 0.5, 0.4, 0.5);
+    cut(3, box, slot);
   } else if (name == "stepped_shaft") {
     // Two coaxial cylinders fused: radius 0.5 for z in [0, 0.5], radius 0.3 for z in [0.5, 1].
     const int big = occ::addCylinder(0, 0, 0, 0, 0, 0.5, 0.5);
@@ -254,7 +260,7 @@ const std::vector<std::string> &shape_names() {
                                                  "pipe",     "box_hole",    "quarter_bend", "bend_rod",
                                                  "plate_holes", "rounded_box", "off_hole", "three_holes", "l_hole",
                                                  "torus", "diamond_ring", "oval_torus", "hollow_torus", "notch",
-                                                 "stepped_shaft"};
+                                                 "slot_step", "stepped_shaft"};
   return names;
 }
 
