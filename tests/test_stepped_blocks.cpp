@@ -89,10 +89,40 @@ static void slot_step_continues_concave_corners(void **) {
   assert_int_equal(check_stepped("slot_step", 0.07, true), 44);
 }
 
+// On every test shape the stepped method itself (no field needed) either refuses, saying
+// why, or gives a valid conforming mesh: never a wrong one. The stepped extrusions among them:
+// the notch, the slot, and the L- and T-prisms seen along an axis across their steps (12 and 16
+// blocks where the polycube, tried first, gives 3 and 4).
+static void stepped_method_meshes_or_refuses_every_shape(void **) {
+  int meshed = 0;
+  for (const std::string &shape : hbtest::shape_names()) {
+    const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape(shape, 0.12), Params(), Progress());
+    try {
+      const BlockMeshResult b = mesh_stepped_blocks(mesh, Params(), Progress());
+      std::vector<char> on_boundary;
+      const std::string conform = check_conformity(b.hexes, b.nodes.size(), on_boundary);
+      double min_sj = 1e300;
+      for (const auto &hex : b.hexes) min_sj = std::min(min_sj, scaled_jacobian(b.nodes, hex));
+      const double volume_error = relative_volume_error(b.nodes, b.hexes, mesh);
+      std::printf("  %-14s %d blocks, %zu hexes, SJ min %.3f, volume error %.1e %s\n", shape.c_str(), b.num_blocks,
+                  b.hexes.size(), min_sj, volume_error, conform.c_str());
+      assert_true(conform.empty());
+      assert_true(min_sj > 0);
+      assert_true(volume_error < 0.01);
+      ++meshed;
+    } catch (const Error &e) {
+      std::printf("  %-14s status %d: %.160s\n", shape.c_str(), int(e.status()), e.what());
+      assert_int_equal(int(e.status()), int(Status::NotImplemented));
+    }
+  }
+  assert_int_equal(meshed, 4);
+}
+
 int main() {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(notch_is_thirteen_blocks),
       cmocka_unit_test(slot_step_continues_concave_corners),
+      cmocka_unit_test(stepped_method_meshes_or_refuses_every_shape),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
