@@ -83,16 +83,17 @@ static void notch_is_thirteen_blocks(void **) {
 // A rectangular slot: the grooved slab's section has two concave corners, each cut along the
 // continuations of its two sides to the box's sides. The polycube meshes this shape first (11
 // blocks), so the stepped method is called itself. The overlay: the slot and the rest cut into
-// five rectangles, 6 regions of 4 quads: 24 blocks in the full slab, 20 in the grooved one.
+// five rectangles, 6 regions of 4 corners, each one block: 6 in the full slab, 5 in the grooved
+// one, the polycube's 11.
 static void slot_step_continues_concave_corners(void **) {
-  assert_int_equal(check_stepped("slot_step", 0.1, true), 44);
-  assert_int_equal(check_stepped("slot_step", 0.07, true), 44);
+  assert_int_equal(check_stepped("slot_step", 0.1, true), 11);
+  assert_int_equal(check_stepped("slot_step", 0.07, true), 11);
 }
 
 // On every test shape the stepped method itself (no field needed) either refuses, saying
 // why, or gives a valid conforming mesh: never a wrong one. The stepped extrusions among them:
-// the notch, the slot, and the L- and T-prisms seen along an axis across their steps (12 and 16
-// blocks where the polycube, tried first, gives 3 and 4).
+// the notch, the slot, and the L- and T-prisms seen along an axis across their steps (3 and 4
+// blocks, as the polycube, tried first, gives them).
 static void stepped_method_meshes_or_refuses_every_shape(void **) {
   int meshed = 0;
   for (const std::string &shape : hbtest::shape_names()) {

@@ -204,7 +204,7 @@ std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, Stepped
             return "two section outlines cross";
     }
 
-  // 4.-5. once more after each concave corner's continuation.
+  // 4.-6. once more after each concave corner's continuation.
   for (int round = 0;; ++round) {
     if (round > 64) return "too many concave corners";
     bool again = false;
@@ -267,7 +267,87 @@ std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, Stepped
       return o[(i + o.size() - 1) % o.size()];
     };
 
-    // 5. Regions (bounded, inside some section), each split around its centre.
+    // 5. Regions (bounded, inside some section).
+    struct Region {
+      std::vector<int> cycle;  // half-edges, counter-clockwise; each tail a corner
+      std::vector<Vec2> poly;
+      Vec2 centre;
+      std::vector<char> in;    // per slab
+    };
+    std::vector<Region> regions;
+    std::vector<char> seen(2 * edges.size(), 0);
+    for (int h0 = 0; h0 < int(2 * edges.size()) && !again; ++h0) {
+      if (seen[size_t(h0)]) continue;
+      Region r;
+      for (int h = h0; !seen[size_t(h)]; h = next(h)) {
+        seen[size_t(h)] = 1;
+        r.cycle.push_back(h);
+      }
+      for (int h : r.cycle) {
+        const std::vector<Vec2> p = hpoly(h);
+        r.poly.insert(r.poly.end(), p.begin(), p.end() - 1);
+      }
+      double area = 0;
+      Vec2 centre = Vec2::Zero();
+      for (size_t i = 0; i < r.poly.size(); ++i) {
+        const Vec2 &a = r.poly[i], &b = r.poly[(i + 1) % r.poly.size()];
+        area += 0.5 * cross2(a, b);
+        centre += cross2(a, b) * (a + b) / 6.0;
+      }
+      if (!(area > 0)) continue;  // the outer region
+      const size_t n = r.cycle.size();
+      // A concave corner: the region is cut along the continuations of both sides through it,
+      // each to the first curve it meets (cut there), and the overlay is made again (one
+      // continuation alone would leave a side running straight through the corner).
+      for (size_t k = 0; k < n && !again; ++k) {
+        const int hin = r.cycle[(k + n - 1) % n], hout = r.cycle[k];
+        const Vec2 a = -hdir(hin ^ 1), b = hdir(hout);
+        if (!(cross2(a, b) < 0 && a.dot(b) < cos_deg(kFlatDeg))) continue;
+        again = continue_concave_corner(vpos[size_t(tail(hout))], a, tol, unique) &&
+                continue_concave_corner(vpos[size_t(tail(hout))], -b, tol, unique);
+        if (!again) return "the continuation of a concave corner meets no outline";
+      }
+      if (again) break;
+      r.centre = centre / area;
+      if (!inside({r.poly}, r.centre)) return "the centroid of a 2D region is outside it";
+      r.in.assign(slabs, 0);
+      bool any = false;
+      for (size_t s = 0; s < slabs; ++s) {
+        r.in[s] = inside(ex.sections[s], r.centre);
+        any = any || r.in[s];
+      }
+      if (!any) continue;  // a region between the sections (outside the domain)
+      if (std::getenv("HB_DEBUG")) {
+        std::fprintf(stderr, "stepped region: %zu corners, area %.4f, centre (%.3f %.3f), slabs", n, area,
+                     r.centre.x(), r.centre.y());
+        for (char c : r.in) std::fprintf(stderr, " %d", int(c));
+        std::fprintf(stderr, "\n");
+      }
+      if (n < 3) return "a 2D region has " + std::to_string(n) + " corners";
+      for (size_t k = 0; k < n; ++k) {
+        const Vec2 a = -hdir(r.cycle[(k + n - 1) % n] ^ 1), b = hdir(r.cycle[k]);
+        if (a.dot(b) > cos_deg(kFlatDeg)) return "a 2D region's side passes another outline's corner without turning";
+      }
+      regions.push_back(std::move(r));
+    }
+    if (again) continue;
+    out.num_regions = int(regions.size());
+
+    // 6. A 4-cornered region is one block; any other is split into quads around its centre,
+    // which splits its sides at their midpoints, and so its neighbours across them: they are
+    // split too (until no block has a side through a midpoint).
+    std::vector<std::vector<int>> edge_regions(edges.size());
+    for (size_t r = 0; r < regions.size(); ++r)
+      for (int h : regions[r].cycle) edge_regions[size_t(h / 2)].push_back(int(r));
+    std::vector<char> split(regions.size());
+    for (size_t r = 0; r < regions.size(); ++r) split[r] = regions[r].cycle.size() != 4;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (size_t r = 0; r < regions.size(); ++r)
+        for (int h : regions[r].cycle)
+          for (int o : edge_regions[size_t(h / 2)])
+            if (!split[r] && split[size_t(o)]) split[r] = changed = true;
+    }
     CapGraph &g = out.graph;
     for (const Vec2 &p : vpos) {
       CapVertex v;
@@ -275,8 +355,20 @@ std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, Stepped
       v.on_outline = v.sharp = true;
       g.vertices.push_back(v);
     }
-    std::vector<int> half_first(edges.size()), half_second(edges.size());  // the halves, v[0] side first
+    // Each edge as one cap edge, or as two halves (v[0] side first) about its midpoint.
+    std::vector<int> half_first(edges.size()), half_second(edges.size(), -1);
     for (size_t e = 0; e < edges.size(); ++e) {
+      bool halve = false;
+      for (int r : edge_regions[e]) halve = halve || split[size_t(r)];
+      if (!halve) {
+        CapEdge whole;
+        whole.v = {{edges[e].v[0], edges[e].v[1]}};
+        whole.poly = edges[e].poly;
+        whole.outline = true;
+        half_first[e] = int(g.edges.size());
+        g.edges.push_back(whole);
+        continue;
+      }
       std::vector<Vec2> a, b;
       split_half(edges[e].poly, a, b);
       CapVertex m;
@@ -296,87 +388,44 @@ std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, Stepped
       g.edges.push_back(eb);
     }
     auto mid_vertex = [&](int e) { return g.edges[size_t(half_first[size_t(e)])].v[1]; };
-    std::vector<char> seen(2 * edges.size(), 0);
-    for (int h0 = 0; h0 < int(2 * edges.size()); ++h0) {
-      if (seen[size_t(h0)]) continue;
-      std::vector<int> cycle;
-      for (int h = h0; !seen[size_t(h)]; h = next(h)) {
-        seen[size_t(h)] = 1;
-        cycle.push_back(h);
-      }
-      std::vector<Vec2> poly;
-      for (int h : cycle) {
-        const std::vector<Vec2> p = hpoly(h);
-        poly.insert(poly.end(), p.begin(), p.end() - 1);
-      }
-      double area = 0;
-      Vec2 centre = Vec2::Zero();
-      for (size_t i = 0; i < poly.size(); ++i) {
-        const Vec2 &a = poly[i], &b = poly[(i + 1) % poly.size()];
-        area += 0.5 * cross2(a, b);
-        centre += cross2(a, b) * (a + b) / 6.0;
-      }
-      if (!(area > 0)) continue;  // the outer region
-      // A concave corner: the region is cut along the continuations of both sides through it,
-      // each to the first curve it meets (cut there), and the overlay is made again (one
-      // continuation alone would leave a side running straight through the corner).
-      for (size_t k = 0; k < cycle.size() && !again; ++k) {
-        const int hin = cycle[(k + cycle.size() - 1) % cycle.size()], hout = cycle[k];
-        const Vec2 a = -hdir(hin ^ 1), b = hdir(hout);
-        if (!(cross2(a, b) < 0 && a.dot(b) < cos_deg(kFlatDeg))) continue;
-        again = continue_concave_corner(vpos[size_t(tail(hout))], a, tol, unique) &&
-                continue_concave_corner(vpos[size_t(tail(hout))], -b, tol, unique);
-        if (!again) return "the continuation of a concave corner meets no outline";
-      }
-      if (again) break;
-      centre /= area;
-      if (!inside({poly}, centre)) return "the centroid of a 2D region is outside it";
-      std::vector<char> in(slabs, 0);
-      bool any = false;
-      for (size_t s = 0; s < slabs; ++s) {
-        in[s] = inside(ex.sections[s], centre);
-        any = any || in[s];
-      }
-      if (!any) continue;  // a region between the sections (outside the domain)
-      ++out.num_regions;
-      const size_t n = cycle.size();
-      if (std::getenv("HB_DEBUG")) {
-        std::fprintf(stderr, "stepped region: %zu corners, area %.4f, centre (%.3f %.3f), slabs", n, area, centre.x(), centre.y());
-        for (char c : in) std::fprintf(stderr, " %d", int(c));
-        std::fprintf(stderr, "\n");
-      }
-      if (n < 3) return "a 2D region has " + std::to_string(n) + " corners";
-      for (size_t k = 0; k < n; ++k) {
-        const int hin = cycle[(k + n - 1) % n], hout = cycle[k];
-        const Vec2 a = -hdir(hin ^ 1), b = hdir(hout);
-        if (a.dot(b) > cos_deg(kFlatDeg)) return "a 2D region's side passes another outline's corner without turning";
+    auto first_half = [&](int h) { return h % 2 ? 2 * half_second[size_t(h / 2)] + 1 : 2 * half_first[size_t(h / 2)]; };
+    auto second_half = [&](int h) { return h % 2 ? 2 * half_first[size_t(h / 2)] + 1 : 2 * half_second[size_t(h / 2)]; };
+    for (size_t ri = 0; ri < regions.size(); ++ri) {
+      const Region &r = regions[ri];
+      const size_t n = r.cycle.size();
+      if (!split[ri]) {
+        CapFace f;
+        for (int h : r.cycle) f.half_edges.push_back(2 * half_first[size_t(h / 2)] + h % 2);
+        f.corner = {{0, 1, 2, 3}};
+        g.faces.push_back(f);
+        out.in_slab.push_back(r.in);
+        continue;
       }
       // The spokes: centre to each side's midpoint, inside the region.
       CapVertex c;
-      c.p = centre;
+      c.p = r.centre;
       g.vertices.push_back(c);
       const int cv = int(g.vertices.size() - 1);
       std::vector<int> spoke(n);
       for (size_t k = 0; k < n; ++k) {
-        const Vec2 m = g.vertices[size_t(mid_vertex(cycle[k] / 2))].p;
-        for (size_t i = 0; i < poly.size(); ++i)
-          if (segments_cross(centre, m, poly[i], poly[(i + 1) % poly.size()]))
+        const Vec2 m = g.vertices[size_t(mid_vertex(r.cycle[k] / 2))].p;
+        for (size_t i = 0; i < r.poly.size(); ++i)
+          if (segments_cross(r.centre, m, r.poly[i], r.poly[(i + 1) % r.poly.size()]))
             return "the centre of a 2D region does not see the midpoints of its sides";
         CapEdge e;
-        e.v = {{cv, mid_vertex(cycle[k] / 2)}};
-        e.poly = {centre, m};
+        e.v = {{cv, mid_vertex(r.cycle[k] / 2)}};
+        e.poly = {r.centre, m};
         spoke[k] = int(g.edges.size());
         g.edges.push_back(e);
       }
       // Quad k: corner k, midpoint of side k, centre, midpoint of side k - 1.
-      auto first_half = [&](int h) { return h % 2 ? 2 * half_second[size_t(h / 2)] + 1 : 2 * half_first[size_t(h / 2)]; };
-      auto second_half = [&](int h) { return h % 2 ? 2 * half_first[size_t(h / 2)] + 1 : 2 * half_second[size_t(h / 2)]; };
       for (size_t k = 0; k < n; ++k) {
         CapFace f;
-        f.half_edges = {first_half(cycle[k]), 2 * spoke[k] + 1, 2 * spoke[(k + n - 1) % n], second_half(cycle[(k + n - 1) % n])};
+        f.half_edges = {first_half(r.cycle[k]), 2 * spoke[k] + 1, 2 * spoke[(k + n - 1) % n],
+                        second_half(r.cycle[(k + n - 1) % n])};
         f.corner = {{0, 1, 2, 3}};
         g.faces.push_back(f);
-        out.in_slab.push_back(in);
+        out.in_slab.push_back(r.in);
       }
     }
     if (!again) break;

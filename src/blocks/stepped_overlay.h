@@ -1,9 +1,11 @@
 // Stepped extrusions, step 2: one 2D block structure for all slabs. Every slab's section
 // outline is imprinted on the others (projected along the axis): the overlay is a planar graph
-// whose regions are each inside or outside every section. Each region with n corners is split
-// into n quads around its centre, joined to the midpoints of its sides; every side is split at
-// its midpoint in both regions it bounds, so the layout conforms. The field plays no part:
-// every region is a polygon whose corners are the outlines' corners and meeting points.
+// whose regions are each inside or outside every section (a concave corner is cut along both
+// its sides' continuations). A region with 4 corners is one block; one with n others is split
+// into n quads around its centre, joined to the midpoints of its sides; a side split at its
+// midpoint is split in both regions it bounds (a 4-cornered neighbour is then split too), so
+// the layout conforms. The field plays no part: every region is a polygon whose corners are
+// the outlines' corners, their meeting points and the continuations' ends.
 #pragma once
 #include <string>
 #include <vector>
@@ -18,7 +20,7 @@ struct SteppedLayout {
   std::vector<std::vector<char>> in_slab;  // per 2D block, per slab: inside that slab's section
   // Per slab, the corners of its section outline (2D points): a node there is sharp in that slab.
   std::vector<std::vector<Vec2>> slab_corners;
-  int num_regions = 0;                  // overlay regions before the midpoint split
+  int num_regions = 0;                  // overlay regions inside the domain
 };
 
 // Empty string on success, else why the overlay has no such layout.
