@@ -3,11 +3,13 @@
 #include <cmath>
 #include <numeric>
 
+#include "blocks/sweep_cap_internal.h"
+
 namespace hb {
 
-namespace {
+using cap_detail::cross2;
 
-double cross2(const Vec2 &a, const Vec2 &b) { return a.x() * b.y() - a.y() * b.x(); }
+namespace {
 
 // First hit of the ray p + t dir (t > 0) on segment ab: t, or a huge value when it misses.
 double ray_segment(const Vec2 &p, const Vec2 &dir, const Vec2 &a, const Vec2 &b) {

@@ -32,6 +32,16 @@ struct OutlineSpot {
   double s = 0;
 };
 
+// Whether q is inside the closed polygon (even-odd rule).
+inline bool inside_polygon(const std::vector<Vec2> &poly, const Vec2 &q) {
+  bool in = false;
+  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+    if ((poly[i].y() > q.y()) != (poly[j].y() > q.y()) &&
+        q.x() < poly[j].x() + (q.y() - poly[j].y()) * (poly[i].x() - poly[j].x()) / (poly[i].y() - poly[j].y()))
+      in = !in;
+  return in;
+}
+
 struct Outline {
   std::vector<std::vector<Vec2>> loops;
   std::vector<std::vector<double>> arc;  // cumulative arc length at each node, size n+1
@@ -49,11 +59,7 @@ struct Outline {
   // Inside the loops (even-odd), or within tol of them.
   bool covers(const Vec2 &q, double tol) const {
     bool in = false;
-    for (const auto &l : loops)
-      for (size_t i = 0, j = l.size() - 1; i < l.size(); j = i++)
-        if ((l[i].y() > q.y()) != (l[j].y() > q.y()) &&
-            q.x() < l[j].x() + (q.y() - l[j].y()) * (l[i].x() - l[j].x()) / (l[i].y() - l[j].y()))
-          in = !in;
+    for (const auto &l : loops) in = in != inside_polygon(l, q);
     OutlineSpot unused;
     return in || nearest(q, unused) < tol;
   }

@@ -32,15 +32,6 @@ Vec2 midpoint(const std::vector<Vec2> &p, Vec2 *tangent = nullptr) {
   return p.back();
 }
 
-bool inside_polygon(const std::vector<Vec2> &poly, const Vec2 &q) {
-  bool in = false;
-  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
-    if ((poly[i].y() > q.y()) != (poly[j].y() > q.y()) &&
-        q.x() < poly[j].x() + (q.y() - poly[j].y()) * (poly[i].x() - poly[j].x()) / (poly[i].y() - poly[j].y()))
-      in = !in;
-  return in;
-}
-
 struct Side {
   size_t face;
   std::vector<Vec2> poly;
