@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "blocks/block_grid.h"
+#include "blocks/blocks_error.h"
 #include "blocks/consistent_frames.h"
 #include "blocks/graph_cell_mesh.h"
 #include "blocks/hex_grid.h"
@@ -17,6 +18,7 @@
 #include "blocks/stepped_blocks.h"
 #include "blocks/sweep_blocks.h"
 #include "blocks/sweep_ring.h"
+#include "blocks/tet_blocks.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
 
@@ -51,10 +53,8 @@ std::vector<Method> sweep_methods(const TetMesh &mesh, const FrameField &field, 
           }};
 }
 
-}  // namespace
-
-BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
-                            const Params &params, const Progress &progress) {
+BlockMeshResult build_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
+                             const Params &params, const Progress &progress) {
   // Singular lines: sweeps first (between two caps, around a closed ring), whose results the
   // cells must not change; then the blocks the graph's cell complex bounds (the cubed sphere);
   // last, stepped extrusions, whose layout does not follow the field (tried after every
@@ -118,6 +118,23 @@ BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const 
   progress.report(0.8, "hex smoothing");
   smooth_and_measure(out, 10, "hex mesh");
   progress.report(1.0, "hex mesh");
+  return out;
+}
+
+}  // namespace
+
+// Every method's result, whichever returned it, is checked here once: its blocks must form a
+// valid structure by their hexes alone (block_topology.h), else it is refused with it.
+BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
+                            const Params &params, const Progress &progress) {
+  BlockMeshResult out = build_blocks(mesh, field, graph, params, progress);
+  try {
+    out.topology = block_topology(out);
+  } catch (const Error &e) {
+    if (e.status() != Status::Blocks) throw;
+    reject_blocks(e.what(), std::move(out));
+  }
+  out.tet_block = tet_blocks(mesh, out);
   return out;
 }
 

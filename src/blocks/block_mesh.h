@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "blocks/block_topology.h"
 #include "core/params.h"
 #include "core/progress.h"
 #include "field/frame_field.h"
@@ -38,10 +39,16 @@ struct BlockMeshResult {
   // Inner singular lines the block structure does not follow: valence-3/valence-5 pairs
   // between two side points of a sweep (see sweep_blocks.cpp); 0 elsewhere.
   int num_ignored_lines = 0;
+  // Derived from the hexes after any method (block_topology.h): merged block faces and edges,
+  // the distinct corners. Checked: a method's structure that fails is refused.
+  BlockTopology topology;
+  std::vector<int32_t> tet_block;  // per input tet, the block that covers it (tet_blocks.h)
 };
 
 // Throws Error: NotImplemented (singular field, disconnected or non simply connected mesh,
-// boundary surface not aligned with a frame axis, folded parametrization), Cancelled, Internal.
+// boundary surface not aligned with a frame axis, folded parametrization), Cancelled, Internal;
+// Blocks (inverted hexes, or a block structure that block_topology refuses) as a BlocksError
+// (blocks_error.h) that carries the structure refused.
 BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
                             const Params &params, const Progress &progress);
 

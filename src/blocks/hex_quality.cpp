@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "blocks/blocks_error.h"
 #include "core/error.h"
 
 namespace hb {
@@ -114,8 +115,9 @@ void smooth_and_measure(BlockMeshResult &out, int iterations, const std::string 
   smooth_hex_mesh(out, iterations, pull);
   hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
   if (!(out.min_scaled_jacobian > 0))
-    fail(Status::Blocks, "mesh_blocks: the " + what + " has inverted hexes (minimum scaled Jacobian " +
-                             std::to_string(out.min_scaled_jacobian) + ")");
+    reject_blocks("mesh_blocks: the " + what + " has inverted hexes (minimum scaled Jacobian " +
+                      std::to_string(out.min_scaled_jacobian) + ")",
+                  out);
 }
 
 }  // namespace hb

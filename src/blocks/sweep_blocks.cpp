@@ -9,6 +9,7 @@
 #include "blocks/sweep_extrusion.h"
 #include "blocks/sweep_harmonic.h"
 #include "blocks/sweep_quads.h"
+#include "blocks/blocks_error.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
 #include "blocks/sweep_projector.h"
@@ -345,8 +346,9 @@ BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph,
   hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
   out.min_scaled_jacobian_unsmoothed = std::min(out.min_scaled_jacobian, quads.min_quality_unsmoothed);
   if (!(out.min_scaled_jacobian > 0))
-    fail(Status::Blocks, "mesh_blocks: the swept hex mesh has inverted hexes (minimum scaled Jacobian " +
-                             std::to_string(out.min_scaled_jacobian) + ")");
+    reject_blocks("mesh_blocks: the swept hex mesh has inverted hexes (minimum scaled Jacobian " +
+                      std::to_string(out.min_scaled_jacobian) + ")",
+                  std::move(out));
   progress.report(1.0, "hex mesh");
   return out;
 }

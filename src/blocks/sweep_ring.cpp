@@ -12,6 +12,7 @@
 #include "blocks/sweep_blocks.h"
 #include "blocks/sweep_harmonic.h"
 #include "blocks/sweep_projector.h"
+#include "blocks/blocks_error.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
 #include "smooth/smooth_field.h"
@@ -128,8 +129,9 @@ BlockMeshResult close_ring(const TetMesh &mesh, const BlockMeshResult &s) {
   hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
   out.min_scaled_jacobian_unsmoothed = std::min(out.min_scaled_jacobian, s.min_scaled_jacobian_unsmoothed);
   if (!(out.min_scaled_jacobian > 0))
-    fail(Status::Blocks, "mesh_blocks: the closed ring has inverted hexes (minimum scaled Jacobian " +
-                             std::to_string(out.min_scaled_jacobian) + ")");
+    reject_blocks("mesh_blocks: the closed ring has inverted hexes (minimum scaled Jacobian " +
+                      std::to_string(out.min_scaled_jacobian) + ")",
+                  std::move(out));
   return out;
 }
 
@@ -262,6 +264,9 @@ BlockMeshResult mesh_ring_blocks(const TetMesh &mesh, const FrameField &field, c
       const double from = 0.05 + 0.95 * double(i) / double(tries), to = 0.05 + 0.95 * double(i + 1) / double(tries);
       return sweep_cut_ring(mesh, field, params, progress, from, to, sections[i]);
     } catch (const Error &e) {
+      // A section whose ring is refused (Status::Blocks) is only a bad cut: the next one may do.
+      // Its rejected structure goes with it; if no section does, the ring is NotImplemented and
+      // the methods after the ring sweep are tried, so no rejected ring ever reaches the user.
       if (e.status() != Status::NotImplemented && e.status() != Status::Blocks) throw;
       reasons += std::string(i ? "; " : "") + "cut open at section " + std::to_string(i + 1) + ": " + e.what();
     }

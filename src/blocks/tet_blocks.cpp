@@ -1,0 +1,65 @@
+// Tet centroids located in the hex mesh through a bucket grid of hex centroids: a point in a
+// hex lies within that hex's circumradius (about its centroid) of the centroid, so the hexes
+// within the largest such radius are the only candidates.
+#include "blocks/tet_blocks.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <limits>
+
+#include "mesh/spatial_grid.h"
+
+namespace hb {
+
+namespace {
+
+// The 6 tets of a hex around its diagonal 0-6 (Gmsh order).
+constexpr int kHexTets[6][4] = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
+
+// How far inside hex h point p lies: the largest, over the hex's tets, of the smallest
+// barycentric coordinate of p (>= 0 inside).
+double inside(const std::vector<Vec3> &x, const std::array<Index, 8> &h, const Vec3 &p) {
+  double best = -std::numeric_limits<double>::infinity();
+  for (const auto &t : kHexTets) {
+    const Vec3 &a = x[size_t(h[size_t(t[0])])];
+    Eigen::Matrix3d m;
+    for (int c = 0; c < 3; ++c) m.col(c) = x[size_t(h[size_t(t[c + 1])])] - a;
+    const double det = m.determinant();
+    if (!(std::abs(det) > 0)) continue;
+    const Vec3 l = m.inverse() * (p - a);
+    best = std::max(best, std::min({1.0 - l.sum(), l.x(), l.y(), l.z()}));
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<int32_t> tet_blocks(const TetMesh &mesh, const BlockMeshResult &r) {
+  if (r.hexes.empty()) return {};
+  std::vector<Vec3> centre(r.hexes.size(), Vec3::Zero());
+  double radius = 0;
+  for (size_t h = 0; h < r.hexes.size(); ++h) {
+    for (Index v : r.hexes[h]) centre[h] += r.nodes[size_t(v)] / 8.0;
+    for (Index v : r.hexes[h]) radius = std::max(radius, (r.nodes[size_t(v)] - centre[h]).norm());
+  }
+  const SpatialGrid grid(centre);
+  std::vector<int32_t> out(mesh.tets.size());
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    Vec3 p = Vec3::Zero();
+    for (Index v : mesh.tets[t]) p += mesh.points[size_t(v)] / 4.0;
+    Index best = -1;
+    double best_in = -std::numeric_limits<double>::infinity();
+    grid.for_each_in_ball(p, radius, [&](Index h, double) {
+      const double in = inside(r.nodes, r.hexes[size_t(h)], p);
+      if (in > best_in || (in == best_in && h < best)) {
+        best_in = in;
+        best = h;
+      }
+    });
+    if (best < 0) best = grid.nearest(p);  // beyond every hex's reach: the nearest centroid
+    out[t] = r.hex_block[size_t(best)];
+  }
+  return out;
+}
+
+}  // namespace hb
