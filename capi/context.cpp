@@ -1,6 +1,8 @@
 // hb_context housekeeping: stage invalidation, progress adapter, error recording.
 #include "capi/context.h"
 
+#include <array>
+
 static_assert(int(hb::Status::Internal) == HB_ERR_INTERNAL, "engine and ABI status values differ");
 static_assert(int(hb::Status::Cancelled) == HB_ERR_CANCELLED, "engine and ABI status values differ");
 static_assert(int(hb::Status::MeshNonManifold) == HB_ERR_MESH_NONMANIFOLD, "engine and ABI status values differ");
@@ -35,6 +37,7 @@ void hb_context::invalidate_from(hb_stage from) {
   if (from <= HB_STAGE_BLOCKS) {
     blocks = hb::BlockMeshResult();
     hex_arrays = HexArrays();
+    rejected = RejectedArrays();
     seconds_blocks = 0.0;
   }
   frames_flat.clear();
@@ -74,18 +77,50 @@ void hb_context::flatten_graph() {
   for (const auto &p : graph.dangling_ends) push3(a.dangling_xyz, p);
 }
 
+namespace {
+
+// The hex mesh in the ABI's layout: node xyz, int64 hexes and block corners, hex blocks.
+void flatten_hexes(const hb::BlockMeshResult &r, std::vector<double> &node_xyz, std::vector<int64_t> &hexes,
+                   std::vector<int32_t> &hex_block, std::vector<int64_t> &block_corners) {
+  node_xyz.reserve(r.nodes.size() * 3);
+  for (const auto &p : r.nodes) node_xyz.insert(node_xyz.end(), {p.x(), p.y(), p.z()});
+  hexes.reserve(r.hexes.size() * 8);
+  for (const auto &h : r.hexes)
+    for (hb::Index v : h) hexes.push_back(int64_t(v));
+  hex_block = r.hex_block;
+  for (const auto &b : r.block_corners)
+    for (hb::Index v : b) block_corners.push_back(int64_t(v));
+}
+
+template <size_t N>
+void flatten_ids(const std::vector<std::array<hb::Index, N>> &in, std::vector<int64_t> &out) {
+  out.reserve(in.size() * N);
+  for (const auto &a : in)
+    for (hb::Index v : a) out.push_back(int64_t(v));
+}
+
+}  // namespace
+
+void hb_context::keep_rejected(const hb::BlockMeshResult &r) {
+  rejected = RejectedArrays();
+  flatten_hexes(r, rejected.node_xyz, rejected.hexes, rejected.hex_block, rejected.block_corners);
+  rejected.num_blocks = r.num_blocks;
+  rejected.present = true;
+}
+
 void hb_context::flatten_blocks() {
   HexArrays &a = hex_arrays;
   a = HexArrays();
-  a.node_xyz.reserve(blocks.nodes.size() * 3);
-  for (const auto &p : blocks.nodes) a.node_xyz.insert(a.node_xyz.end(), {p.x(), p.y(), p.z()});
+  flatten_hexes(blocks, a.node_xyz, a.hexes, a.hex_block, a.block_corners);
   for (hb::HexNodeClass c : blocks.node_class) a.node_class.push_back(int32_t(c));
-  a.hexes.reserve(blocks.hexes.size() * 8);
-  for (const auto &h : blocks.hexes)
-    for (hb::Index v : h) a.hexes.push_back(int64_t(v));
-  a.hex_block = blocks.hex_block;
-  for (const auto &b : blocks.block_corners)
-    for (hb::Index v : b) a.block_corners.push_back(int64_t(v));
+  const hb::BlockTopology &t = blocks.topology;
+  flatten_ids(t.face_corners, a.face_corners);
+  for (const auto &fb : t.face_blocks) a.face_blocks.insert(a.face_blocks.end(), fb.begin(), fb.end());
+  flatten_ids(t.edge_corners, a.edge_corners);
+  a.edge_offsets = t.edge_offsets;
+  a.edge_nodes.assign(t.edge_nodes.begin(), t.edge_nodes.end());
+  a.vertices.assign(t.vertices.begin(), t.vertices.end());
+  a.tet_block = blocks.tet_block;
 
   // The entity each boundary node lies on, from the tet mesh's classified boundary.
   std::vector<hb::EntityDim> dims(blocks.node_class.size(), hb::EntityDim::None);

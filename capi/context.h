@@ -56,8 +56,21 @@ struct hb_context {
     std::vector<int32_t> node_entity;  // CAD tag of the entity of each node's class, or -1
     std::vector<int64_t> hexes;
     std::vector<int64_t> block_corners;  // 8 hex node indices per block
+    // The block structure's cell complex (blocks/block_topology.h) and the tets' blocks.
+    std::vector<int64_t> face_corners, edge_corners, edge_offsets, edge_nodes, vertices;
+    std::vector<int32_t> face_blocks, tet_block;
   } hex_arrays;
   void flatten_blocks();  // also finds node_entity (needs mesh and input)
+  // The structure hb_mesh_blocks refused with HB_ERR_BLOCKS, until the next run of that stage
+  // or an earlier one (present: there is one; its hexes may be empty).
+  struct RejectedArrays {
+    bool present = false;
+    int num_blocks = 0;
+    std::vector<double> node_xyz;
+    std::vector<int64_t> hexes, block_corners;
+    std::vector<int32_t> hex_block;
+  } rejected;
+  void keep_rejected(const hb::BlockMeshResult &r);
 
   // Discards every result of `from` and the stages after it.
   void invalidate_from(hb_stage from);

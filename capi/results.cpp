@@ -7,6 +7,8 @@ namespace {
 
 // Which stage must have completed for a result to exist.
 hb_status need(const hb_context *ctx, hb_stage stage) { return ctx->stage >= stage ? HB_OK : HB_ERR_NO_RESULT; }
+// The rejected structure exists only after hb_mesh_blocks failed with HB_ERR_BLOCKS.
+hb_status rejected(const hb_context *ctx) { return ctx->rejected.present ? HB_OK : HB_ERR_NO_RESULT; }
 
 struct Scalar {
   hb_status status;
@@ -70,6 +72,13 @@ Scalar scalar(const hb_context *ctx, hb_result key) {
     case HB_RESULT_NUM_TURNING_POINTS: return {need(ctx, HB_STAGE_GRAPH), true, double(g.num_turning_points)};
     case HB_RESULT_NUM_IMPROPER_FACES_IN_POINTS:
       return {need(ctx, HB_STAGE_GRAPH), true, double(g.num_improper_faces_in_points)};
+    case HB_RESULT_NUM_BLOCK_FACES:
+      return {need(ctx, HB_STAGE_BLOCKS), true, double(ctx->blocks.topology.face_corners.size())};
+    case HB_RESULT_NUM_BLOCK_EDGES:
+      return {need(ctx, HB_STAGE_BLOCKS), true, double(ctx->blocks.topology.edge_corners.size())};
+    case HB_RESULT_NUM_BLOCK_VERTICES:
+      return {need(ctx, HB_STAGE_BLOCKS), true, double(ctx->blocks.topology.vertices.size())};
+    case HB_RESULT_NUM_REJECTED_BLOCKS: return {rejected(ctx), true, double(ctx->rejected.num_blocks)};
   }
   return {HB_ERR_UNKNOWN_KEY, false, 0};
 }
@@ -90,6 +99,7 @@ ArrayRef ref(hb_status s, Type t, const std::vector<T> &v) {
 
 ArrayRef array(const hb_context *ctx, hb_array key) {
   const auto &c = ctx->graph_arrays;
+  const auto &h = ctx->hex_arrays;
   switch (key) {
     case HB_ARRAY_ENUM_MIN_:
     case HB_ARRAY_ENUM_MAX_:
@@ -116,6 +126,17 @@ ArrayRef array(const hb_context *ctx, hb_array key) {
       return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int32, ctx->hex_arrays.node_entity);
     case HB_ARRAY_BLOCK_CORNERS:
       return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int64, ctx->hex_arrays.block_corners);
+    case HB_ARRAY_BLOCK_FACE_CORNERS: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int64, h.face_corners);
+    case HB_ARRAY_BLOCK_FACE_BLOCKS: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int32, h.face_blocks);
+    case HB_ARRAY_BLOCK_EDGE_CORNERS: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int64, h.edge_corners);
+    case HB_ARRAY_BLOCK_EDGE_OFFSETS: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int64, h.edge_offsets);
+    case HB_ARRAY_BLOCK_EDGE_NODES: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int64, h.edge_nodes);
+    case HB_ARRAY_BLOCK_VERTICES: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int64, h.vertices);
+    case HB_ARRAY_TET_BLOCK: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int32, h.tet_block);
+    case HB_ARRAY_REJECTED_HEX_NODE_XYZ: return ref(rejected(ctx), Type::Double, ctx->rejected.node_xyz);
+    case HB_ARRAY_REJECTED_HEXES: return ref(rejected(ctx), Type::Int64, ctx->rejected.hexes);
+    case HB_ARRAY_REJECTED_HEX_BLOCK: return ref(rejected(ctx), Type::Int32, ctx->rejected.hex_block);
+    case HB_ARRAY_REJECTED_BLOCK_CORNERS: return ref(rejected(ctx), Type::Int64, ctx->rejected.block_corners);
   }
   return {HB_ERR_UNKNOWN_KEY, Type::Double, nullptr, 0};
 }

@@ -1,7 +1,9 @@
 // The four pipeline stages. Each checks the order, discards its own and later results, runs
 // the engine, and on any failure leaves the earlier stages' results as they were.
+#include <memory>
 #include <string>
 
+#include "blocks/blocks_error.h"
 #include "capi/context.h"
 #include "core/timer.h"
 
@@ -60,14 +62,29 @@ HB_API hb_status hb_extract_graph(hb_context *ctx) {
 }
 
 HB_API hb_status hb_mesh_blocks(hb_context *ctx) {
-  return run_stage(ctx, HB_STAGE_BLOCKS, "hb_mesh_blocks", [&] {
+  // A structure refused with HB_ERR_BLOCKS comes with the error; it is kept once the stage
+  // has dropped its partial results (which would drop it too), the stage left where it was.
+  std::shared_ptr<const hb::BlockMeshResult> rejected;
+  const hb_status status = run_stage(ctx, HB_STAGE_BLOCKS, "hb_mesh_blocks", [&] {
     hb::Timer timer;
-    // The singularity-free slice; other fields fail with HB_ERR_NOT_IMPLEMENTED and a message.
-    ctx->blocks = hb::mesh_blocks(*ctx->mesh, ctx->smooth.frames, ctx->graph, ctx->params,
-                                  ctx->progress(HB_STAGE_BLOCKS));
+    try {
+      ctx->blocks = hb::mesh_blocks(*ctx->mesh, ctx->smooth.frames, ctx->graph, ctx->params,
+                                    ctx->progress(HB_STAGE_BLOCKS));
+    } catch (const hb::BlocksError &e) {
+      rejected = e.rejected();
+      throw;
+    }
     ctx->flatten_blocks();
     ctx->seconds_blocks = timer.seconds();
   });
+  if (status == HB_ERR_BLOCKS && rejected) {
+    try {
+      ctx->keep_rejected(*rejected);
+    } catch (...) {
+      ctx->rejected = hb_context::RejectedArrays();  // out of memory: the error stands, nothing to inspect
+    }
+  }
+  return status;
 }
 
 }  // extern "C"

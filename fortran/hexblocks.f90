@@ -125,6 +125,10 @@ module hexblocks
   integer(c_int), parameter :: HB_RESULT_NUM_IGNORED_LINES = 33
   integer(c_int), parameter :: HB_RESULT_NUM_TURNING_POINTS = 34
   integer(c_int), parameter :: HB_RESULT_NUM_IMPROPER_FACES_IN_POINTS = 35
+  integer(c_int), parameter :: HB_RESULT_NUM_BLOCK_FACES = 36
+  integer(c_int), parameter :: HB_RESULT_NUM_BLOCK_EDGES = 37
+  integer(c_int), parameter :: HB_RESULT_NUM_BLOCK_VERTICES = 38
+  integer(c_int), parameter :: HB_RESULT_NUM_REJECTED_BLOCKS = 39
 
   ! ------------------------------------------------------------------ hb_array
   integer(c_int), parameter :: HB_ARRAY_NODE_KIND = 1
@@ -147,6 +151,17 @@ module hexblocks
   integer(c_int), parameter :: HB_ARRAY_DANGLING_XYZ = 18
   integer(c_int), parameter :: HB_ARRAY_HEX_NODE_ENTITY = 19
   integer(c_int), parameter :: HB_ARRAY_BLOCK_CORNERS = 20
+  integer(c_int), parameter :: HB_ARRAY_BLOCK_FACE_CORNERS = 21
+  integer(c_int), parameter :: HB_ARRAY_BLOCK_FACE_BLOCKS = 22
+  integer(c_int), parameter :: HB_ARRAY_BLOCK_EDGE_CORNERS = 23
+  integer(c_int), parameter :: HB_ARRAY_BLOCK_EDGE_OFFSETS = 24
+  integer(c_int), parameter :: HB_ARRAY_BLOCK_EDGE_NODES = 25
+  integer(c_int), parameter :: HB_ARRAY_BLOCK_VERTICES = 26
+  integer(c_int), parameter :: HB_ARRAY_TET_BLOCK = 27
+  integer(c_int), parameter :: HB_ARRAY_REJECTED_HEX_NODE_XYZ = 28
+  integer(c_int), parameter :: HB_ARRAY_REJECTED_HEXES = 29
+  integer(c_int), parameter :: HB_ARRAY_REJECTED_HEX_BLOCK = 30
+  integer(c_int), parameter :: HB_ARRAY_REJECTED_BLOCK_CORNERS = 31
 
   ! ------------------------------------------------------------------ hb_point_kind
   integer(c_int), parameter :: HB_POINT_INNER = 0

@@ -70,6 +70,10 @@ typedef struct key_info {
   hb_stage stage;
 } key_info;
 
+/* The rejected structure's keys: no stage that succeeds makes them exist (only a failure of
+ * hb_mesh_blocks with HB_ERR_BLOCKS). */
+#define REJECTED_ONLY ((hb_stage)(HB_STAGE_BLOCKS + 1))
+
 static const key_info kResults[] = {
     {HB_RESULT_NUM_NODES, 1, HB_STAGE_MESH},
     {HB_RESULT_NUM_TETS, 1, HB_STAGE_MESH},
@@ -106,10 +110,14 @@ static const key_info kResults[] = {
     {HB_RESULT_NUM_IGNORED_LINES, 1, HB_STAGE_BLOCKS},
     {HB_RESULT_NUM_TURNING_POINTS, 1, HB_STAGE_GRAPH},
     {HB_RESULT_NUM_IMPROPER_FACES_IN_POINTS, 1, HB_STAGE_GRAPH},
+    {HB_RESULT_NUM_BLOCK_FACES, 1, HB_STAGE_BLOCKS},
+    {HB_RESULT_NUM_BLOCK_EDGES, 1, HB_STAGE_BLOCKS},
+    {HB_RESULT_NUM_BLOCK_VERTICES, 1, HB_STAGE_BLOCKS},
+    {HB_RESULT_NUM_REJECTED_BLOCKS, 1, REJECTED_ONLY},
 };
 /* The first keys past the last ones the header defines. */
-#define FIRST_UNUSED_RESULT 36
-#define FIRST_UNUSED_ARRAY 21
+#define FIRST_UNUSED_RESULT 40
+#define FIRST_UNUSED_ARRAY 32
 #define NUM_RESULTS ((int)(sizeof kResults / sizeof kResults[0]))
 
 enum { T_DOUBLE, T_INT32, T_INT64 };
@@ -134,6 +142,17 @@ static const key_info kArrays[] = {
     {HB_ARRAY_DANGLING_XYZ, T_DOUBLE, HB_STAGE_GRAPH},
     {HB_ARRAY_HEX_NODE_ENTITY, T_INT32, HB_STAGE_BLOCKS},
     {HB_ARRAY_BLOCK_CORNERS, T_INT64, HB_STAGE_BLOCKS},
+    {HB_ARRAY_BLOCK_FACE_CORNERS, T_INT64, HB_STAGE_BLOCKS},
+    {HB_ARRAY_BLOCK_FACE_BLOCKS, T_INT32, HB_STAGE_BLOCKS},
+    {HB_ARRAY_BLOCK_EDGE_CORNERS, T_INT64, HB_STAGE_BLOCKS},
+    {HB_ARRAY_BLOCK_EDGE_OFFSETS, T_INT64, HB_STAGE_BLOCKS},
+    {HB_ARRAY_BLOCK_EDGE_NODES, T_INT64, HB_STAGE_BLOCKS},
+    {HB_ARRAY_BLOCK_VERTICES, T_INT64, HB_STAGE_BLOCKS},
+    {HB_ARRAY_TET_BLOCK, T_INT32, HB_STAGE_BLOCKS},
+    {HB_ARRAY_REJECTED_HEX_NODE_XYZ, T_DOUBLE, REJECTED_ONLY},
+    {HB_ARRAY_REJECTED_HEXES, T_INT64, REJECTED_ONLY},
+    {HB_ARRAY_REJECTED_HEX_BLOCK, T_INT32, REJECTED_ONLY},
+    {HB_ARRAY_REJECTED_BLOCK_CORNERS, T_INT64, REJECTED_ONLY},
 };
 #define NUM_ARRAYS ((int)(sizeof kArrays / sizeof kArrays[0]))
 
@@ -1056,7 +1075,47 @@ static void check_graph(const hb_context *ctx, int64_t num_tets) {
                 (long)result_int(ctx, HB_RESULT_NUM_SINGULAR_FACES), (long)ns, (long)P, (long)L, (long)inner);
 }
 
-static void check_blocks(const hb_context *ctx) {
+/* The block complex through the ABI: sizes as the counts say, ids in range, edge chains from
+ * their first corner to their second, every tet in a block; the grid box is a ball, so
+ * V - E + F - B = 1 (the Euler characteristic of a ball, whatever the blocks). */
+static void check_block_topology(const hb_context *ctx, int64_t num_hex_nodes, int64_t num_tets) {
+  const int64_t *fc, *ec, *eo, *en, *vx;
+  const int32_t *fb, *tb;
+  int64_t nfc, nfb, nec, neo, nen, nvx, ntb, i;
+  const int64_t nb = result_int(ctx, HB_RESULT_NUM_BLOCKS), nf = result_int(ctx, HB_RESULT_NUM_BLOCK_FACES),
+                ne = result_int(ctx, HB_RESULT_NUM_BLOCK_EDGES), nv = result_int(ctx, HB_RESULT_NUM_BLOCK_VERTICES);
+  assert_int_equal(hb_get_array_int64(ctx, HB_ARRAY_BLOCK_FACE_CORNERS, &fc, &nfc), HB_OK);
+  assert_int_equal(hb_get_array_int32(ctx, HB_ARRAY_BLOCK_FACE_BLOCKS, &fb, &nfb), HB_OK);
+  assert_int_equal(hb_get_array_int64(ctx, HB_ARRAY_BLOCK_EDGE_CORNERS, &ec, &nec), HB_OK);
+  assert_int_equal(hb_get_array_int64(ctx, HB_ARRAY_BLOCK_EDGE_OFFSETS, &eo, &neo), HB_OK);
+  assert_int_equal(hb_get_array_int64(ctx, HB_ARRAY_BLOCK_EDGE_NODES, &en, &nen), HB_OK);
+  assert_int_equal(hb_get_array_int64(ctx, HB_ARRAY_BLOCK_VERTICES, &vx, &nvx), HB_OK);
+  assert_int_equal(hb_get_array_int32(ctx, HB_ARRAY_TET_BLOCK, &tb, &ntb), HB_OK);
+  assert_int_equal(nfc, 4 * nf);
+  assert_int_equal(nfb, 2 * nf);
+  assert_int_equal(nec, 2 * ne);
+  assert_int_equal(neo, ne + 1);
+  assert_int_equal(nvx, nv);
+  assert_int_equal(ntb, num_tets);
+  assert_int_equal(nv - ne + nf - nb, 1);
+  for (i = 0; i < nfc; ++i) assert_in_range(fc[i], 0, num_hex_nodes - 1);
+  for (i = 0; i < nf; ++i) {
+    assert_in_range(fb[2 * i], 0, nb - 1);
+    assert_true(fb[2 * i + 1] == -1 || (fb[2 * i + 1] > fb[2 * i] && fb[2 * i + 1] < nb));
+  }
+  assert_int_equal(eo[0], 0);
+  assert_int_equal(eo[ne], nen);
+  for (i = 0; i < ne; ++i) {
+    assert_true(eo[i + 1] - eo[i] >= 2);
+    assert_int_equal(en[eo[i]], ec[2 * i]);
+    assert_int_equal(en[eo[i + 1] - 1], ec[2 * i + 1]);
+  }
+  for (i = 0; i < nvx; ++i) assert_true(vx[i] >= 0 && vx[i] < num_hex_nodes && (i == 0 || vx[i] > vx[i - 1]));
+  for (i = 0; i < ntb; ++i) assert_in_range(tb[i], 0, nb - 1);
+  print_message("block complex: %ld vertices, %ld edges, %ld faces, %ld blocks\n", (long)nv, (long)ne, (long)nf, (long)nb);
+}
+
+static void check_blocks(const hb_context *ctx, int64_t num_tets) {
   const double *xyz;
   const int32_t *cls, *block;
   const int64_t *hexes;
@@ -1109,6 +1168,7 @@ static void check_blocks(const hb_context *ctx) {
       assert_true(found);
     }
   }
+  check_block_topology(ctx, m, num_tets);
   jmin = result_double(ctx, HB_RESULT_HEX_MIN_SCALED_JACOBIAN);
   jmean = result_double(ctx, HB_RESULT_HEX_MEAN_SCALED_JACOBIAN);
   assert_true(jmin > 0 && jmin <= jmean + 1e-12 && jmean <= 1 + 1e-12);
@@ -1152,7 +1212,7 @@ static void test_graph_and_blocks(void **state) {
       print_message("hb_mesh_blocks: implemented, HB_OK\n");
       assert_int_equal(stage_of(ctx), HB_STAGE_BLOCKS);
       check_result_availability(ctx, HB_STAGE_BLOCKS);
-      check_blocks(ctx);
+      check_blocks(ctx, g.num_tets);
     }
     /* re-running the smoothing discards the graph (and blocks) */
     assert_int_equal(hb_smooth(ctx), HB_OK);

@@ -231,6 +231,12 @@ typedef enum hb_result {
   HB_RESULT_NUM_TURNING_POINTS = 34,  /* int   graph: inner points where a line changes valence */
   HB_RESULT_NUM_IMPROPER_FACES_IN_POINTS = 35, /* int graph: improper faces inside singular
                                          points (counted apart from HB_RESULT_NUM_IMPROPER_FACES) */
+  HB_RESULT_NUM_BLOCK_FACES = 36,     /* int   blocks: distinct block faces (a face between two
+                                         blocks counted once), HB_ARRAY_BLOCK_FACE_CORNERS */
+  HB_RESULT_NUM_BLOCK_EDGES = 37,     /* int   blocks: distinct block edges, HB_ARRAY_BLOCK_EDGE_CORNERS */
+  HB_RESULT_NUM_BLOCK_VERTICES = 38,  /* int   blocks: distinct block corners, HB_ARRAY_BLOCK_VERTICES */
+  HB_RESULT_NUM_REJECTED_BLOCKS = 39, /* int   the blocks of the rejected structure (see
+                                         HB_ARRAY_REJECTED_HEXES); HB_ERR_NO_RESULT when there is none */
   HB_RESULT_ENUM_MIN_ = INT32_MIN,    /* not keys: see HB_STATUS_ENUM_MIN_ */
   HB_RESULT_ENUM_MAX_ = INT32_MAX
 } hb_result;
@@ -273,6 +279,35 @@ typedef enum hb_array {
   HB_ARRAY_BLOCK_CORNERS = 20,    /* int64 [8b]: per block (HB_RESULT_NUM_BLOCKS of them, ids as in
                                      HB_ARRAY_HEX_BLOCK), its 8 corners as hex node indices in the
                                      Gmsh order of a hex, oriented like the block's hexes (blocks) */
+  /* The block structure as a cell complex, derived from the hexes (whatever method built them)
+   * and checked: every block a structured grid of hexes and a topological cube, every block face
+   * on the boundary or the whole face of exactly one other block (no T-junction); a structure
+   * that fails is refused with HB_ERR_BLOCKS. Corner and node ids are hex node indices. */
+  HB_ARRAY_BLOCK_FACE_CORNERS = 21,/* int64 [4f]: per block face (HB_RESULT_NUM_BLOCK_FACES of them),
+                                     its 4 corners in cyclic order, counter-clockwise seen from
+                                     outside its first block (HB_ARRAY_BLOCK_FACE_BLOCKS) (blocks) */
+  HB_ARRAY_BLOCK_FACE_BLOCKS = 22, /* int32 [2f]: the two blocks of each block face, the smaller id
+                                     first; the second is -1 for a face on the boundary (blocks) */
+  HB_ARRAY_BLOCK_EDGE_CORNERS = 23,/* int64 [2e]: per block edge (HB_RESULT_NUM_BLOCK_EDGES), its two
+                                     end corners. Two edges may join the same two corners (around a
+                                     ring): edges are told apart by their node chains (blocks) */
+  HB_ARRAY_BLOCK_EDGE_OFFSETS = 24,/* int64 [e+1]: edge e runs along the hex nodes
+                                     HB_ARRAY_BLOCK_EDGE_NODES[offsets[e] .. offsets[e+1]-1] (blocks) */
+  HB_ARRAY_BLOCK_EDGE_NODES = 25,  /* int64 [offsets[e]]: the hex nodes along each edge, from its first
+                                     corner to its second, both included (blocks) */
+  HB_ARRAY_BLOCK_VERTICES = 26,    /* int64 [v]: the distinct block corners, ascending (blocks) */
+  HB_ARRAY_TET_BLOCK = 27,         /* int32 [num tets]: per input tet, the block that covers it: the
+                                     block of the hex holding the tet's centroid, else of the hex it
+                                     lies least far outside of (near a curved boundary) (blocks) */
+  /* The rejected structure: when hb_mesh_blocks fails with HB_ERR_BLOCKS (inverted hexes, or a
+   * block structure the check above refuses), the hexes it refused, for inspection. The stage
+   * does not advance (the arrays above stay HB_ERR_NO_RESULT); these hold until the next call
+   * that runs hb_mesh_blocks or an earlier stage, hb_set_mesh or hb_destroy, and give
+   * HB_ERR_NO_RESULT at any other time (after a success, or after another failure). */
+  HB_ARRAY_REJECTED_HEX_NODE_XYZ = 28, /* double [3m] */
+  HB_ARRAY_REJECTED_HEXES = 29,    /* int64 [8h]: Gmsh node order (may hold inverted hexes) */
+  HB_ARRAY_REJECTED_HEX_BLOCK = 30,/* int32 [h]: block id of each hex */
+  HB_ARRAY_REJECTED_BLOCK_CORNERS = 31, /* int64 [8b]: as HB_ARRAY_BLOCK_CORNERS */
   HB_ARRAY_ENUM_MIN_ = INT32_MIN, /* not keys: see HB_STATUS_ENUM_MIN_ */
   HB_ARRAY_ENUM_MAX_ = INT32_MAX
 } hb_array;
