@@ -108,6 +108,9 @@ int run(int argc, char **argv) {
     return fail(1, e.what());
   }
   summary.written = &written;
+  if (!written.rejected_vtk.empty())
+    std::fprintf(stderr, "%s: the rejected block structure (%lld blocks) is in %s\n", kProgram,
+                 (long long)written.rejected_blocks, written.rejected_vtk.c_str());
 
   if (opt.png) {
     // The hexes if any, else the tets; the singular lines as segments gmsh can read.

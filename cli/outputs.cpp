@@ -39,6 +39,47 @@ std::vector<int32_t> block_volumes(const TetInput &m, const double *hxyz, const 
   return out;
 }
 
+// Hexes with their scaled Jacobian (computed here), block ids and node classes, as VTK.
+void write_hex_vtk(const std::string &path, const Engine::Array<double> &hx, const Engine::Array<int64_t> &hexes,
+                   const int32_t *block, const int32_t *node_class) {
+  const int64_t nh = hexes.count / 8;
+  std::vector<double> sj(static_cast<size_t>(nh));
+  for (int64_t h = 0; h < nh; ++h) sj[size_t(h)] = hex_scaled_jacobian(hx.data, hexes.data + 8 * h);
+  write_vtk_hex(path, hx.data, hx.count / 3, hexes.data, nh, sj, block, node_class);
+}
+
+// The refused structure, if the library kept one: its hexes (inverted ones show a scaled
+// Jacobian <= 0) with their block ids.
+void write_rejected(const Engine &e, const std::string &prefix, Written &w) {
+  const auto hx = e.array_double(HB_ARRAY_REJECTED_HEX_NODE_XYZ);
+  const auto hexes = e.array_int64(HB_ARRAY_REJECTED_HEXES);
+  if (!hx || !hexes || hexes.count % 8 != 0 || hx.count % 3 != 0) return;
+  const auto blk = e.array_int32(HB_ARRAY_REJECTED_HEX_BLOCK);
+  w.rejected_vtk = prefix + "_rejected.vtk";
+  write_hex_vtk(w.rejected_vtk, hx, hexes, blk.count == hexes.count / 8 ? blk.data : nullptr, nullptr);
+  w.rejected_blocks = e.result_int(HB_RESULT_NUM_REJECTED_BLOCKS).value_or(0);
+  w.files.push_back(w.rejected_vtk);
+}
+
+// The block faces and edges, when the library gives them.
+void write_blocks(const Engine &e, const Engine::Array<double> &hx, const std::string &prefix, Written &w) {
+  const auto fc = e.array_int64(HB_ARRAY_BLOCK_FACE_CORNERS);
+  const auto fb = e.array_int32(HB_ARRAY_BLOCK_FACE_BLOCKS);
+  const auto eo = e.array_int64(HB_ARRAY_BLOCK_EDGE_OFFSETS);
+  const auto en = e.array_int64(HB_ARRAY_BLOCK_EDGE_NODES);
+  if (!fc || fb.count * 2 != fc.count || !eo || en.count != eo.data[eo.count - 1]) return;
+  BlockArrays b;
+  b.face_corners = fc.data;
+  b.face_blocks = fb.data;
+  b.num_faces = fc.count / 4;
+  b.edge_offsets = eo.data;
+  b.edge_nodes = en.data;
+  b.num_edges = eo.count - 1;
+  w.blocks_vtk = prefix + "_blocks.vtk";
+  write_vtk_blocks(w.blocks_vtk, hx.data, hx.count / 3, b);
+  w.files.push_back(w.blocks_vtk);
+}
+
 }  // namespace
 
 GraphArrays graph_arrays(const Engine &e) {
@@ -120,8 +161,10 @@ Written write_outputs(const Engine &e, const TetInput &m, const Options &o, cons
       w.hex_vtk = prefix + "_hex.vtk";
       write_vtk_hex(w.hex_vtk, hx.data, nn, hexes.data, nh, sj, block, ncl.count == nn ? ncl.data : nullptr);
       w.files.push_back(w.hex_vtk);
+      write_blocks(e, hx, prefix, w);
     }
   }
+  write_rejected(e, prefix, w);
 
   if (!o.vtk) return w;
   // The tets, with the frames and node kinds that exist.

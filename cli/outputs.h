@@ -23,12 +23,17 @@ struct Written {
   std::vector<std::string> files;       // in the order written
   std::optional<HexStats> hex;          // when hexes exist
   std::string msh_file, field_vtk, graph_vtk, hex_vtk;
+  std::string blocks_vtk;    // the block faces and edges (with --vtk)
+  std::string rejected_vtk;  // the hexes of a block structure the library refused (HB_ERR_BLOCKS)
+  int64_t rejected_blocks = 0;
 };
 
 // The singularity graph's arrays as the library holds them (empty before the graph stage).
 GraphArrays graph_arrays(const Engine &e);
 
-// Writes what exists for the options; throws std::runtime_error on an I/O failure.
+// Writes what exists for the options; throws std::runtime_error on an I/O failure. A block
+// structure the library refused is written (PREFIX_rejected.vtk) whatever the options: it is
+// what there is to look at when the blocks stage fails.
 Written write_outputs(const Engine &e, const TetInput &m, const Options &o, const std::string &prefix);
 
 }  // namespace hbcli

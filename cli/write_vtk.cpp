@@ -169,4 +169,38 @@ void write_vtk_hex(const std::string &path, const double *xyz, int64_t n, const 
   out.close();
 }
 
+void write_vtk_blocks(const std::string &path, const double *xyz, int64_t n, const BlockArrays &b) {
+  File out(path);
+  FILE *f = out.f;
+  header(f, "hexblocks block structure", "POLYDATA");
+  points(f, xyz, n);
+  const int64_t ns = b.num_edges > 0 ? b.edge_offsets[b.num_edges] - b.num_edges : 0;  // segments
+  if (b.num_faces > 0) {
+    std::fprintf(f, "POLYGONS %lld %lld\n", (long long)b.num_faces, (long long)(5 * b.num_faces));
+    for (int64_t i = 0; i < b.num_faces; ++i) {
+      const int64_t *c = b.face_corners + 4 * i;
+      std::fprintf(f, "4 %lld %lld %lld %lld\n", (long long)c[0], (long long)c[1], (long long)c[2], (long long)c[3]);
+    }
+  }
+  if (ns > 0) {
+    std::fprintf(f, "LINES %lld %lld\n", (long long)ns, (long long)(3 * ns));
+    for (int64_t e = 0; e < b.num_edges; ++e)
+      for (int64_t i = b.edge_offsets[e]; i + 1 < b.edge_offsets[e + 1]; ++i)
+        std::fprintf(f, "2 %lld %lld\n", (long long)b.edge_nodes[i], (long long)b.edge_nodes[i + 1]);
+  }
+  if (b.num_faces + ns > 0) {
+    // Cell order of legacy POLYDATA: polygons before lines (no vertices here).
+    std::fprintf(f, "CELL_DATA %lld\n", (long long)(b.num_faces + ns));
+    for (int a = 0; a < 3; ++a) {
+      static const char *const names[3] = {"block", "other_block", "edge"};
+      std::fprintf(f, "SCALARS %s int 1\nLOOKUP_TABLE default\n", names[a]);
+      for (int64_t i = 0; i < b.num_faces; ++i) std::fprintf(f, "%d\n", a < 2 ? b.face_blocks[2 * i + a] : -1);
+      for (int64_t e = 0; e < b.num_edges; ++e)
+        for (int64_t i = b.edge_offsets[e]; i + 1 < b.edge_offsets[e + 1]; ++i)
+          std::fprintf(f, "%lld\n", a < 2 ? -1LL : (long long)e);
+    }
+  }
+  out.close();
+}
+
 }  // namespace hbcli

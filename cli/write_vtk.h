@@ -35,6 +35,20 @@ void write_vtk_hex(const std::string &path, const double *xyz, int64_t num_nodes
                    int64_t num_hexes, const std::vector<double> &scaled_jacobian, const int32_t *block,
                    const int32_t *node_class);
 
+// The block structure over the hex nodes (POLYDATA): each block face as a quad through its 4
+// corners (POLYGONS), each block edge as the segments of its chain of hex nodes (LINES, in
+// that order after the quads); cell data "block" and "other_block" (a face's two blocks, -1
+// for the boundary; -1 on segments) and "edge" (the block edge of a segment, -1 on faces).
+struct BlockArrays {
+  const int64_t *face_corners = nullptr;  // 4f
+  const int32_t *face_blocks = nullptr;   // 2f
+  int64_t num_faces = 0;
+  const int64_t *edge_offsets = nullptr;  // e+1
+  const int64_t *edge_nodes = nullptr;    // edge_offsets[e]
+  int64_t num_edges = 0;
+};
+void write_vtk_blocks(const std::string &path, const double *xyz, int64_t num_nodes, const BlockArrays &b);
+
 // Rotation matrix (row-major) of a unit quaternion (w, x, y, z); normalises first.
 void quaternion_to_matrix(const double *q, double r[9]);
 

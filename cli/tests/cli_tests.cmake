@@ -66,6 +66,11 @@ foreach(_i 1 2)
     DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=TetGen could not tetrahedralize the surface .does it intersect itself..: TetGen crashed on it")
   set_tests_properties(cli_fuzz_tetgen_crash_${_i} PROPERTIES LABELS no_asan)
 endforeach()
+# The block structure file: the L is 3 blocks, 16 block faces (3 squares on top and below,
+# 10 sides), 2 of them inner.
+hb_cli_test(cli_lshape_blocks_vtk ARGS "${CMAKE_SOURCE_DIR}/examples/lshape.geo@@--vtk@@--quiet@@-o@@lshape" RC 0
+  DEFS "-DEXPECT_FILES=lshape_blocks.vtk@@lshape_hex.vtk" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_blocks_vtk.py"
+       "-DPY_ARGS=lshape_blocks.vtk@@3@@16@@2")
 hb_cli_test(cli_geo_box_json ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--json@@--quiet@@--stage@@field" RC "0@@3"
   DEFS "-DEXPECT_FILES=box.json" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py" "-DPY_ARGS=box.json")
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,36 @@ int main(int argc, char **argv) {
   const std::vector<double> sj = {1.0, sj2};
   const std::vector<int32_t> block = {3, 7};
   hbcli::write_vtk_hex(dir + "/writers_check_hex.vtk", xyz.data(), 12, hexes.data(), 2, sj, block.data(), nullptr);
+
+  {
+    // Three block faces (the shared one, one end of each block) and one block edge of two
+    // segments along y = z = 0: Gmsh reads the faces back as 3 quads (its reader stops at the
+    // LINES section, checked in the text with the cell data: the faces' blocks, then -1 for
+    // the segments).
+    const std::vector<int64_t> corners = {1, 2, 6, 5, 0, 4, 7, 3, 8, 9, 11, 10}, offsets = {0, 3}, chain = {0, 1, 8};
+    const std::vector<int32_t> face_blocks = {0, 1, 0, -1, 1, -1};
+    hbcli::BlockArrays b;
+    b.face_corners = corners.data();
+    b.face_blocks = face_blocks.data();
+    b.num_faces = 3;
+    b.edge_offsets = offsets.data();
+    b.edge_nodes = chain.data();
+    b.num_edges = 1;
+    const std::string vtk = dir + "/writers_check_blocks.vtk";
+    hbcli::write_vtk_blocks(vtk, xyz.data(), 12, b);
+    gmsh::initialize(0, nullptr, false);
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::open(vtk);
+    std::vector<std::size_t> quads, quad_nodes;
+    gmsh::model::mesh::getElementsByType(3, quads, quad_nodes);
+    CHECK(quads.size() == 3);
+    gmsh::finalize();
+    std::ifstream in(vtk);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK(text.find("LINES 2 6\n2 0 1\n2 1 8\n") != std::string::npos);
+    CHECK(text.find("SCALARS other_block int 1\nLOOKUP_TABLE default\n1\n-1\n-1\n-1\n-1\n") != std::string::npos);
+    CHECK(text.find("SCALARS edge int 1\nLOOKUP_TABLE default\n-1\n-1\n-1\n0\n0\n") != std::string::npos);
+  }
 
   double r[9];
   const double q[4] = {std::cos(M_PI / 4), 0, 0, std::sin(M_PI / 4)};  // 90 degrees about z
