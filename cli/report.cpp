@@ -115,6 +115,12 @@ std::string report_json(const Engine &e, const Options &o, const RunSummary &r) 
   j.key("blocks").begin_object();
   j.field("num_blocks", e.result_int(HB_RESULT_NUM_BLOCKS));
   j.field("num_hexes", e.result_int(HB_RESULT_NUM_HEXES));
+  // The block complex (faces between two blocks once), and the blocks of a refused structure.
+  j.field("num_block_faces", e.result_int(HB_RESULT_NUM_BLOCK_FACES));
+  j.field("num_block_edges", e.result_int(HB_RESULT_NUM_BLOCK_EDGES));
+  j.field("num_block_vertices", e.result_int(HB_RESULT_NUM_BLOCK_VERTICES));
+  j.field("rejected_blocks", e.result_int(HB_RESULT_NUM_REJECTED_BLOCKS));
+  if (r.written && !r.written->rejected_vtk.empty()) j.field("rejected_file", r.written->rejected_vtk);
   j.field("library_min_scaled_jacobian", e.result_double(HB_RESULT_HEX_MIN_SCALED_JACOBIAN));
   j.field("library_mean_scaled_jacobian", e.result_double(HB_RESULT_HEX_MEAN_SCALED_JACOBIAN));
   if (r.written && r.written->hex) {

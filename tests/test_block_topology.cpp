@@ -15,7 +15,9 @@
 #include "blocks/block_topology.h"
 #include "blocks/blocks_error.h"
 #include "blocks/hex_quality.h"
+#include "blocks/tet_blocks.h"
 #include "core/error.h"
+#include "core/timer.h"
 #include "hex_checks.h"
 #include "pipeline_run.h"
 #include "test_shapes.h"
@@ -213,10 +215,18 @@ static void check_shape(const char *shape, double h, const Expected &x) {
     worst = std::max(worst, off / hex_vol[size_t(k)]);
     worst_of_bound = std::max(worst_of_bound, off / (0.5 * h * area[size_t(k)]));
   }
+  // What the check and the location cost, next to the whole of mesh_blocks (run again here).
+  Timer timer;
+  const BlockTopology again = block_topology(b);
+  const double topo_s = timer.seconds();
+  timer = Timer();
+  assert_true(tet_blocks(r.mesh, b) == b.tet_block);  // deterministic
+  const double locate_s = timer.seconds();
+  assert_true(again.face_corners == t.face_corners && again.edge_nodes == t.edge_nodes);
   std::printf("  %-8s h %.3f  blocks %d  V %zu E %zu F %zu (inner %d)  V-E+F-B %d  tets %zu, block volume of its tets "
-              "off by %.2f%% at most (%.2f of A h / 2)\n",
+              "off by %.2f%% at most (%.2f of A h / 2)  hexes %zu: topology %.3fs, tet blocks %.3fs\n",
               shape, h, b.num_blocks, t.vertices.size(), t.edge_corners.size(), t.face_corners.size(), t.num_inner_faces(),
-              euler(t, b.num_blocks), r.mesh.tets.size(), 100 * worst, worst_of_bound);
+              euler(t, b.num_blocks), r.mesh.tets.size(), 100 * worst, worst_of_bound, b.hexes.size(), topo_s, locate_s);
   assert_int_equal(b.num_blocks, x.blocks);
   assert_int_equal(t.vertices.size(), x.vertices);
   assert_int_equal(t.edge_corners.size(), x.edges);

@@ -1,8 +1,8 @@
 """Checks a report of the hexblocks tool: it parses, and names tets (num_tets > 0).
-Usage: check_json.py REPORT.json [field|hexes|remeshed ...]   ('field': the field stage ran, or
+Usage: check_json.py REPORT.json [field|hexes|ball|remeshed ...]   ('field': the field stage ran, or
 was reported as not implemented; 'hexes': the whole pipeline ran and wrote a valid hex mesh;
 'remeshed': a CAD file too coarse for a frame field was meshed at about 5000 tets, with a
-warning)."""
+warning; 'ball': the input is a ball, so its block complex has V - E + F - B = 1)."""
 import json
 import sys
 
@@ -28,6 +28,13 @@ if "hexes" in modes:
     assert blocks["num_hexes"] > 0 and blocks["num_blocks"] > 0, blocks
     assert blocks["inverted_hexes"] == 0 and blocks["min_scaled_jacobian"] > 0, blocks
     assert blocks["volume_error"] < 0.01, blocks
+    assert blocks["rejected_blocks"] is None, blocks
     print("hexes ok:", blocks["num_hexes"], "hexes in", blocks["num_blocks"], "blocks, min SJ",
           blocks["min_scaled_jacobian"])
+if "ball" in modes:
+    # The block complex of a ball: V - E + F - B = 1 (Euler characteristic), whatever the blocks.
+    blocks = report["blocks"]
+    v, e, f, b = (blocks[k] for k in ("num_block_vertices", "num_block_edges", "num_block_faces", "num_blocks"))
+    assert v >= 8 and e >= 12 and f >= 6 and v - e + f - b == 1, blocks
+    print("ball ok: V %d E %d F %d B %d" % (v, e, f, b))
 print("report ok:", report["num_tets"], "tets, stopped after", report["stopped_after"])

@@ -40,14 +40,14 @@ hb_cli_test(cli_stl_cube_field ARGS "${_cli_data}/cube.stl@@--stage@@field@@--js
 foreach(_fmt poly smesh)
   hb_cli_test(cli_${_fmt}_cube_hexes ARGS "${_cli_data}/cube.${_fmt}@@--json@@--quiet@@--threads@@1@@-o@@cube_${_fmt}" RC 0
     DEFS "-DEXPECT_FILES=cube_${_fmt}.json@@cube_${_fmt}.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py"
-         "-DPY_ARGS=cube_${_fmt}.json@@hexes")
+         "-DPY_ARGS=cube_${_fmt}.json@@hexes@@ball")
   # TetGen is loaded with RTLD_DEEPBIND, which AddressSanitizer refuses: not in the ASan run.
   set_tests_properties(cli_${_fmt}_cube_hexes PROPERTIES LABELS no_asan)
 endforeach()
 # A CAD file whose own sizes give 10 tets is meshed at about 5000 instead, says so, and meshes.
 hb_cli_test(cli_coarse_cad_remeshed ARGS "${_cli_data}/coarse_prism.geo@@--json@@--quiet@@-o@@coarse" RC 0
   DEFS "-DEXPECT_FILES=coarse.json@@coarse.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py"
-       "-DPY_ARGS=coarse.json@@remeshed@@hexes")
+       "-DPY_ARGS=coarse.json@@remeshed@@hexes@@ball")
 # Inputs found by the reader fuzz targets (tests/fuzz/, docs/reliability.md): each must end in
 # one line and exit status 1, never a crash.
 hb_cli_test(cli_fuzz_poly_index_overflow ARGS "${_cli_data}/fuzz_poly_index_overflow.poly" RC 1
