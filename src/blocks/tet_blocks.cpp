@@ -1,10 +1,11 @@
 // Tet centroids located in the hex mesh through a bucket grid of hex centroids: a point in a
-// hex lies within that hex's circumradius (about its centroid) of the centroid, so the hexes
-// within the largest such radius are the only candidates.
+// hex lies within that hex's circumradius (about its centroid) of the centroid, so only the
+// hexes whose reach covers the point are tried (found within the largest reach).
 #include "blocks/tet_blocks.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "mesh/spatial_grid.h"
@@ -37,10 +38,12 @@ double inside(const std::vector<Vec3> &x, const std::array<Index, 8> &h, const V
 std::vector<int32_t> tet_blocks(const TetMesh &mesh, const BlockMeshResult &r) {
   if (r.hexes.empty()) return {};
   std::vector<Vec3> centre(r.hexes.size(), Vec3::Zero());
+  std::vector<double> reach2(r.hexes.size(), 0.0);  // squared circumradius about the centroid
   double radius = 0;
   for (size_t h = 0; h < r.hexes.size(); ++h) {
     for (Index v : r.hexes[h]) centre[h] += r.nodes[size_t(v)] / 8.0;
-    for (Index v : r.hexes[h]) radius = std::max(radius, (r.nodes[size_t(v)] - centre[h]).norm());
+    for (Index v : r.hexes[h]) reach2[h] = std::max(reach2[h], (r.nodes[size_t(v)] - centre[h]).squaredNorm());
+    radius = std::max(radius, std::sqrt(reach2[h]));
   }
   const SpatialGrid grid(centre);
   std::vector<int32_t> out(mesh.tets.size());
@@ -49,7 +52,8 @@ std::vector<int32_t> tet_blocks(const TetMesh &mesh, const BlockMeshResult &r) {
     for (Index v : mesh.tets[t]) p += mesh.points[size_t(v)] / 4.0;
     Index best = -1;
     double best_in = -std::numeric_limits<double>::infinity();
-    grid.for_each_in_ball(p, radius, [&](Index h, double) {
+    grid.for_each_in_ball(p, radius, [&](Index h, double d2) {
+      if (d2 > reach2[size_t(h)]) return;  // beyond this hex's own reach: it cannot hold p
       const double in = inside(r.nodes, r.hexes[size_t(h)], p);
       if (in > best_in || (in == best_in && h < best)) {
         best_in = in;
