@@ -37,6 +37,12 @@ foreach(_src ${HB_CXX_TESTS})
   set_tests_properties(${_name} PROPERTIES ENVIRONMENT "HB_SHARED_DIR=${HB_SHARED_DIR};OMP_NUM_THREADS=2")
 endforeach()
 
+# test_abi_rejected meshes a CAD shape with the support code but runs it through the public
+# ABI, so it also links the shared library (whose engine copy is hidden behind hb_* symbols).
+if(TARGET test_abi_rejected)
+  target_link_libraries(test_abi_rejected PRIVATE hexblocks)
+endif()
+
 # Extra, hand-registered tests (symbols, installed header, ...) live in cmake snippets here.
 file(GLOB HB_TEST_SNIPPETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
 foreach(_snippet ${HB_TEST_SNIPPETS})
