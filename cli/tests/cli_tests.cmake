@@ -71,6 +71,10 @@ endforeach()
 hb_cli_test(cli_lshape_blocks_vtk ARGS "${CMAKE_SOURCE_DIR}/examples/lshape.geo@@--vtk@@--quiet@@-o@@lshape" RC 0
   DEFS "-DEXPECT_FILES=lshape_blocks.vtk@@lshape_hex.vtk" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_blocks_vtk.py"
        "-DPY_ARGS=lshape_blocks.vtk@@3@@16@@2")
+# A refused block structure (its swept hexes invert) is written for inspection, and said so.
+hb_cli_test(cli_rejected_blocks_vtk ARGS "${_cli_data}/quarter_bend_coarse.geo@@--size@@0.25@@--quiet@@-o@@bend" RC 1
+  DEFS "-DEXPECT_FILES=bend_rejected.vtk" "-DSTDERR_LINES=2"
+       "-DSTDERR_MATCH=stage blocks failed: .*inverted hexes.*the rejected block structure .4 blocks. is in bend_rejected.vtk")
 hb_cli_test(cli_geo_box_json ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--json@@--quiet@@--stage@@field" RC "0@@3"
   DEFS "-DEXPECT_FILES=box.json" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py" "-DPY_ARGS=box.json")
 
