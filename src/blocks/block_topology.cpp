@@ -92,10 +92,10 @@ class GridWalker {
   // next hex's node joined by a hex edge to the shared one.
   bool step(int b, Index h, const Cell &cur, int d, Index &next_h, Cell &next) const {
     const std::array<int, 4> up = side(d, 1);
-    next_h = quads_.across(sorted_quad(cur, up), h);
+    const Quad shared = sorted_quad(cur, up);
+    next_h = quads_.across(shared, h);
     if (next_h < 0 || r_.hex_block[size_t(next_h)] != b) return false;
     const Cell &g = r_.hexes[size_t(next_h)];
-    const Quad shared = sorted_quad(cur, up);
     for (int p : up) {
       int x[3] = {kCorner[p][0], kCorner[p][1], kCorner[p][2]};
       x[d] = 0;
