@@ -40,14 +40,14 @@ hb_cli_test(cli_stl_cube_field ARGS "${_cli_data}/cube.stl@@--stage@@field@@--js
 foreach(_fmt poly smesh)
   hb_cli_test(cli_${_fmt}_cube_hexes ARGS "${_cli_data}/cube.${_fmt}@@--json@@--quiet@@--threads@@1@@-o@@cube_${_fmt}" RC 0
     DEFS "-DEXPECT_FILES=cube_${_fmt}.json@@cube_${_fmt}.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py"
-         "-DPY_ARGS=cube_${_fmt}.json@@hexes")
+         "-DPY_ARGS=cube_${_fmt}.json@@hexes@@ball")
   # TetGen is loaded with RTLD_DEEPBIND, which AddressSanitizer refuses: not in the ASan run.
   set_tests_properties(cli_${_fmt}_cube_hexes PROPERTIES LABELS no_asan)
 endforeach()
 # A CAD file whose own sizes give 10 tets is meshed at about 5000 instead, says so, and meshes.
 hb_cli_test(cli_coarse_cad_remeshed ARGS "${_cli_data}/coarse_prism.geo@@--json@@--quiet@@-o@@coarse" RC 0
   DEFS "-DEXPECT_FILES=coarse.json@@coarse.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py"
-       "-DPY_ARGS=coarse.json@@remeshed@@hexes")
+       "-DPY_ARGS=coarse.json@@remeshed@@hexes@@ball")
 # Inputs found by the reader fuzz targets (tests/fuzz/, docs/reliability.md): each must end in
 # one line and exit status 1, never a crash.
 hb_cli_test(cli_fuzz_poly_index_overflow ARGS "${_cli_data}/fuzz_poly_index_overflow.poly" RC 1
@@ -66,6 +66,15 @@ foreach(_i 1 2)
     DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=TetGen could not tetrahedralize the surface .does it intersect itself..: TetGen crashed on it")
   set_tests_properties(cli_fuzz_tetgen_crash_${_i} PROPERTIES LABELS no_asan)
 endforeach()
+# The block structure file: the L is 3 blocks, 16 block faces (3 squares on top and below,
+# 10 sides), 2 of them inner.
+hb_cli_test(cli_lshape_blocks_vtk ARGS "${CMAKE_SOURCE_DIR}/examples/lshape.geo@@--vtk@@--quiet@@-o@@lshape" RC 0
+  DEFS "-DEXPECT_FILES=lshape_blocks.vtk@@lshape_hex.vtk" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_blocks_vtk.py"
+       "-DPY_ARGS=lshape_blocks.vtk@@3@@16@@2")
+# A refused block structure (its swept hexes invert) is written for inspection, and said so.
+hb_cli_test(cli_rejected_blocks_vtk ARGS "${_cli_data}/quarter_bend_coarse.geo@@--size@@0.25@@--quiet@@-o@@bend" RC 1
+  DEFS "-DEXPECT_FILES=bend_rejected.vtk" "-DSTDERR_LINES=2"
+       "-DSTDERR_MATCH=stage blocks failed: .*inverted hexes.*the rejected block structure .4 blocks. is in bend_rejected.vtk")
 hb_cli_test(cli_geo_box_json ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--json@@--quiet@@--stage@@field" RC "0@@3"
   DEFS "-DEXPECT_FILES=box.json" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py" "-DPY_ARGS=box.json")
 
