@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <numeric>
 
+#include "blocks/outline_ray.h"
 #include "blocks/sweep_cap_internal.h"
 
 namespace hb {
@@ -99,21 +100,10 @@ std::string loop_curves(const std::vector<Vec2> &p, const std::vector<char> &fea
 // The segment from p along unit direction dir to the nearest curve it meets (beyond tol),
 // added to curves, the curve met cut there. False when it meets none.
 bool continue_concave_corner(const Vec2 &p, const Vec2 &dir, double tol, std::vector<std::vector<Vec2>> &curves) {
-  double best = 1e300;
-  size_t best_curve = 0, best_seg = 0;
-  for (size_t c = 0; c < curves.size(); ++c)
-    for (size_t i = 0; i + 1 < curves[c].size(); ++i) {
-      const Vec2 &a = curves[c][i], ab = curves[c][i + 1] - curves[c][i];
-      const double den = cross2(dir, ab);
-      if (std::abs(den) < 1e-14) continue;
-      const double t = cross2(a - p, ab) / den, u = cross2(a - p, dir) / den;  // p + t dir = a + u ab
-      if (t > tol && u >= 0 && u <= 1 && t < best) {
-        best = t;
-        best_curve = c;
-        best_seg = i;
-      }
-    }
-  if (best > 1e299) return false;
+  const RayHit first = first_outline_hit(curves, false, p, dir, tol);
+  if (!first.found()) return false;
+  const double best = first.t;
+  const size_t best_curve = first.line, best_seg = first.seg;
   const Vec2 hit = p + best * dir;
   std::vector<Vec2> &c = curves[best_curve];
   Vec2 end = hit;

@@ -1,6 +1,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "blocks/outline_ray.h"
 #include "blocks/sweep_cap_internal.h"
 
 namespace hb {
@@ -91,16 +92,9 @@ void restore_lost_separatrices(const std::vector<CapVertex> &vertices, const Out
     if (g.done) continue;
     const Vec2 p = vertices[g.vertex].p;
     const Vec2 dir(std::cos(g.start + 0.5 * g.width), std::sin(g.start + 0.5 * g.width));
-    double tmin = 1e300;
-    for (const auto &loop : outline.loops)
-      for (size_t i = 0; i < loop.size(); ++i) {
-        const Vec2 a = loop[i], ab = loop[(i + 1) % loop.size()] - a;
-        const double den = cross2(dir, ab);
-        if (std::abs(den) < 1e-15) continue;
-        const double t = cross2(a - p, ab) / den, u = cross2(a - p, dir) / den;
-        if (t > 0 && u >= 0 && u <= 1) tmin = std::min(tmin, t);
-      }
-    if (tmin > 1e299) continue;
+    const RayHit hit = first_outline_hit(outline.loops, true, p, dir, 0.0);
+    if (!hit.found()) continue;
+    const double tmin = hit.t;
     Run r;
     for (int k = 0; k <= 8; ++k) r.poly.push_back(p + (tmin * k / 8.0) * dir);
     r.vertex[0] = int(g.vertex);
@@ -117,17 +111,9 @@ void continue_concave_corners(const Outline &outline, const std::vector<OutlineS
     const Vec2 in = (loop[i] - loop[(i + n - 1) % n]).normalized(), out_dir = (loop[(i + 1) % n] - loop[i]).normalized();
     if (cross2(in, out_dir) > -std::sin(45.0 * kPi / 180.0)) continue;  // not a right turn: convex
     for (const Vec2 &dir : {in, Vec2(-out_dir)}) {
-      double tmin = 1e300;
-      const double eps = 1e-9 * length_scale;
-      for (const auto &l : outline.loops)
-        for (size_t j = 0; j < l.size(); ++j) {
-          const Vec2 a = l[j], ab = l[(j + 1) % l.size()] - a;
-          const double den = cross2(dir, ab);
-          if (std::abs(den) < 1e-15) continue;
-          const double t = cross2(a - loop[i], ab) / den, u = cross2(a - loop[i], dir) / den;
-          if (t > eps && u >= 0 && u <= 1) tmin = std::min(tmin, t);
-        }
-      if (tmin > 1e299) continue;
+      const RayHit hit = first_outline_hit(outline.loops, true, loop[i], dir, 1e-9 * length_scale);
+      if (!hit.found()) continue;
+      const double tmin = hit.t;
       Run r;
       for (int k = 0; k <= 16; ++k) r.poly.push_back(loop[i] + (tmin * k / 16.0) * dir);
       r.spot[0] = c;

@@ -3,29 +3,12 @@
 #include <cmath>
 #include <numeric>
 
+#include "blocks/outline_ray.h"
 #include "blocks/sweep_cap_internal.h"
 
 namespace hb {
 
 using cap_detail::cross2;
-
-namespace {
-
-// First hit of the ray p + t dir (t > 0) on segment ab: t, or a huge value when it misses.
-double ray_segment(const Vec2 &p, const Vec2 &dir, const Vec2 &a, const Vec2 &b) {
-  const Vec2 ab = b - a;
-  const double den = cross2(dir, ab);
-  if (std::abs(den) < 1e-300) return 1e300;
-  const double t = cross2(a - p, ab) / den, u = cross2(a - p, dir) / den;
-  return (t > 0 && u >= 0 && u <= 1) ? t : 1e300;
-}
-
-struct Hit {
-  double t = 1e300;
-  int loop = -1;  // -1 with t finite: an obstacle
-};
-
-}  // namespace
 
 double loop_signed_area(const std::vector<Vec2> &loop) {
   double a = 0;
@@ -82,17 +65,14 @@ std::string cut_isolated_holes(const std::vector<std::vector<Vec2>> &loops, cons
       const Vec2 from = (1 - f) * p[i0] + f * p[i1];
       const Vec2 dir = ((1 - f) * normal[i0] + f * normal[i1]).normalized();
       const double min_t = 1e-9 * perimeter;  // not the segments the cut starts on
-      Hit hit;
-      for (size_t m = 0; m < nl; ++m)
-        for (size_t j = 0; j < loops[m].size(); ++j) {
-          const double t = ray_segment(from, dir, loops[m][j], loops[m][(j + 1) % loops[m].size()]);
-          if (t > min_t && t < hit.t) hit = {t, int(m)};
-        }
-      for (const auto &o : obstacles)
-        for (size_t j = 0; j + 1 < o.size(); ++j) {
-          const double t = ray_segment(from, dir, o[j], o[j + 1]);
-          if (t > min_t && t < hit.t) hit = {t, -1};
-        }
+      struct {
+        double t;
+        int loop;  // -1 with t finite: an obstacle
+      } hit{1e300, -1};
+      const RayHit on_loop = first_outline_hit(loops, true, from, dir, min_t);
+      const RayHit on_obstacle = first_outline_hit(obstacles, false, from, dir, min_t);
+      if (on_loop.found()) hit = {on_loop.t, int(on_loop.line)};
+      if (on_obstacle.t < hit.t) hit = {on_obstacle.t, -1};
       const std::string at = "(" + std::to_string(from.x()) + ", " + std::to_string(from.y()) + ")";
       if (hit.t > 1e299) return "a cut from the hole at " + at + " leaves the cap";
       if (hit.loop < 0) return "a cut from the hole at " + at + " meets a separatrix";
