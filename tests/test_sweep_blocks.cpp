@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <vector>
@@ -125,6 +126,13 @@ static void check_prism(const char *shape, double h, int expected_blocks, double
   assert_true(blocks.empty());
 }
 
+// The same structure at every size: the block count at each of `sizes` (h and h/2 at least),
+// with the independent checks of check_prism at each.
+static void check_same_structure(const char *shape, std::initializer_list<double> sizes, int expected_blocks,
+                                 double min_mean_sj = 0.9) {
+  for (double h : sizes) check_prism(shape, h, expected_blocks, min_mean_sj);
+}
+
 static void cylinder_is_five_block_o_grid(void **) {
   check_prism("cylinder", 0.12, 5);
   check_prism("cylinder", 0.08, 5);
@@ -153,10 +161,10 @@ static void stepped_shaft_is_not_implemented(void **) {
 
 // A box with a cylindrical through-hole: a multiply connected cross-section. Its field has 4
 // valence-5 singular lines around the hole; their separatrices cut the cap into 12 blocks.
-static void box_hole_is_twelve_blocks(void **) {
-  check_prism("box_hole", 0.12, 12);
-  check_prism("box_hole", 0.08, 12);
-}
+// Each cap loses some of the separatrices to the hole (from h = 0.1 on); restored across the
+// hole to the opposite point they made a 20-block fallback at 0.05, restored to the hole it is
+// 12 at every size.
+static void box_hole_is_twelve_blocks(void **) { check_same_structure("box_hole", {0.12, 0.1, 0.05}, 12); }
 
 // The pipe's field has no singular line, and turns around the hole: no polycube. It is a
 // sweep of a ring with no separatrix, which four cuts along the hole's normals split into four
@@ -224,38 +232,32 @@ static void extrusions_are_detected(void **) {
 // concave corner's continuations. A separatrix traced twice at a shallow angle (to two outline
 // points 0.01 apart) is one; two points that already share a separatrix are not paired again
 // when each lost its own to the hole.
-static void l_with_hole_is_sixteen_blocks(void **) {
-  check_prism("l_hole", 0.1, 16);
-  check_prism("l_hole", 0.07, 16);
-}
+// At 0.05 the separatrix lost at one point was restored straight across the hole (refused).
+static void l_with_hole_is_sixteen_blocks(void **) { check_same_structure("l_hole", {0.1, 0.07, 0.05}, 16); }
 
 // Sections whose field lines fit no sweep and whose own layout (corners, hole cuts) has blocks
 // with 3, 5 or 6 corners: the layout is split at its blocks' side midpoints. A hexagonal prism
 // (its field puts valence-5 lines by two of its 120-degree edges, whose separatrices fan into
 // them) becomes 6 blocks around a valence-6 centre; the hex nut's 4 hole cuts leave 4 blocks
-// of 5 and 6 corners: 20 blocks.
+// of 5 and 6 corners: 20 blocks. Not yet the same at every size: from h = 0.07 on the nut's six
+// valence-5 lines around the hole fit the sweep (their separatrices lost at the hole restored
+// round it), 18 blocks (SJ min 0.87, mean 0.97); at 0.1 and 0.08 one point misses two
+// separatrices, and the section's own layout is split.
 static void hexagonal_sections_are_split_at_midpoints(void **) {
-  check_prism("hex_prism", 0.1, 6);
-  check_prism("hex_prism", 0.07, 6);
+  check_same_structure("hex_prism", {0.1, 0.07}, 6);
   // The nut's split blocks are skewed by the cuts: mean 0.85-0.87, min 0.74-0.76.
-  check_prism("hex_nut", 0.1, 20, 0.8);
-  check_prism("hex_nut", 0.07, 20, 0.8);
+  check_same_structure("hex_nut", {0.1, 0.08}, 20, 0.8);
+  check_same_structure("hex_nut", {0.07, 0.05}, 18);
 }
 
 // A plate with two holes: the separatrices of its eight valence-5 lines cross one another (a
 // crossing is a block corner where four blocks meet) and some are lost in tracing (restored
-// between the two points that miss them). No count is known in advance: the structure must be
-// valid and the same at three sizes.
+// between the two points that miss them, round the hole where the chord between them crosses
+// it; the chord itself, used before, left a 12-cornered block at 0.05). 21 blocks at every size.
 static void plate_with_two_holes_keeps_its_structure(void **) {
-  const Run coarse = run_pipeline(hbtest::mesh_shape("plate_holes", 0.1));
-  if (coarse.status != Status::Ok) std::printf("  plate_holes: %s\n", coarse.message.c_str());
-  assert_int_equal(int(coarse.status), int(Status::Ok));
-  assert_true(coarse.blocks.num_blocks > 8);  // at least the 8 around the two holes
-  check_prism("plate_holes", 0.1, coarse.blocks.num_blocks);
-  check_prism("plate_holes", 0.08, coarse.blocks.num_blocks);
   // At 0.06 a separatrix runs within 1e-3 of a hole: the side nodes of that sliver stay where
   // the sweep put them rather than fold their hexes onto the facets.
-  check_prism("plate_holes", 0.06, coarse.blocks.num_blocks);
+  check_same_structure("plate_holes", {0.1, 0.08, 0.06, 0.05}, 21);
 }
 
 // Closed rings (sweep_ring): no cap; cut open along one section into a sweep whose two caps lie

@@ -7,6 +7,60 @@
 namespace hb {
 namespace cap_detail {
 
+namespace {
+
+// Whether polyline p stays in the cap: none of its segments crosses the outline.
+bool stays_inside(const Outline &outline, const std::vector<Vec2> &p) {
+  for (size_t k = 0; k + 1 < p.size(); ++k) {
+    const double l = (p[k + 1] - p[k]).norm();
+    if (l > 0 && first_outline_hit(outline.loops, true, p[k], (p[k + 1] - p[k]) / l, 0.0).t < l) return false;
+  }
+  return true;
+}
+
+// The path of a separatrix lost between singular points p and q: the straight segment, or,
+// where it crosses the outline (two points beside a hole, whose separatrix bends round it),
+// the curve that keeps the points' distances from the loop they are both nearest to
+// (interpolated) along the shorter arc between their nearest spots on it. Empty when neither
+// stays in the cap.
+std::vector<Vec2> lost_separatrix_path(const Outline &outline, const Vec2 &p, const Vec2 &q) {
+  std::vector<Vec2> path;
+  for (int k = 0; k <= 8; ++k) path.push_back(p + (k / 8.0) * (q - p));
+  if (stays_inside(outline, path)) return path;
+  OutlineSpot sp, sq;
+  const double dp = outline.nearest(p, sp), dq = outline.nearest(q, sq);
+  if (sp.loop != sq.loop) return {};
+  const auto &loop = outline.loops[size_t(sp.loop)];
+  const auto &arc = outline.arc[size_t(sp.loop)];
+  const size_t n = loop.size();
+  const double total = arc.back(), a = outline.arclength(sp);
+  const double delta = std::remainder(outline.arclength(sq) - a, total);
+  // Unit normal into the cap (on the outline's left) at node i: the mean of its segments'.
+  auto node_normal = [&](size_t i) {
+    const Vec2 t = (loop[(i + 1) % n] - loop[(i + n - 1) % n]).normalized();
+    return Vec2(-t.y(), t.x());
+  };
+  const int samples = 16;
+  path.clear();
+  for (int k = 0; k <= samples; ++k) {
+    const double f = double(k) / samples;
+    double s = std::fmod(a + f * delta + 2 * total, total);
+    size_t i = size_t(std::upper_bound(arc.begin(), arc.end(), s) - arc.begin());
+    i = std::min(n, std::max<size_t>(i, 1)) - 1;
+    const double seg = arc[i + 1] - arc[i], u = seg > 0 ? std::clamp((s - arc[i]) / seg, 0.0, 1.0) : 0.0;
+    const Vec2 on_loop = (1 - u) * loop[i] + u * loop[(i + 1) % n];
+    const Vec2 normal = ((1 - u) * node_normal(i) + u * node_normal((i + 1) % n)).normalized();
+    path.push_back(on_loop + ((1 - f) * dp + f * dq) * normal);
+  }
+  // Exact ends: what the offset misses of p and q (a nearest spot at a polygon node) is spread
+  // along the path.
+  const Vec2 miss_p = p - path.front(), miss_q = q - path.back();
+  for (int k = 0; k <= samples; ++k) path[size_t(k)] += (1 - double(k) / samples) * miss_p + (double(k) / samples) * miss_q;
+  return stays_inside(outline, path) ? path : std::vector<Vec2>();
+}
+
+}  // namespace
+
 void restore_lost_separatrices(const std::vector<CapVertex> &vertices, const Outline &outline, double reconnect,
                                int cap, std::vector<Run> &runs) {
   struct Gap {
@@ -73,17 +127,25 @@ void restore_lost_separatrices(const std::vector<CapVertex> &vertices, const Out
     if (g.done) continue;
     const Vec2 p = vertices[g.vertex].p;
     Gap *best = nullptr;
+    std::vector<Vec2> best_path;
     for (Gap &h : gaps) {
       if (&h == &g || h.done || joined(g.vertex, h.vertex)) continue;
       const Vec2 q = vertices[h.vertex].p;
-      if (!points_into(g, std::atan2(q.y() - p.y(), q.x() - p.x())) || !points_into(h, std::atan2(p.y() - q.y(), p.x() - q.x())))
+      if (best && (q - p).norm() >= (vertices[best->vertex].p - p).norm()) continue;
+      // Inside the cap: two points across a hole (each lost the one to the hole, their gaps
+      // facing across it) are not joined through it, nor round it (the path leaves them
+      // outside their gaps).
+      std::vector<Vec2> path = lost_separatrix_path(outline, p, q);
+      if (path.empty()) continue;
+      const Vec2 out_p = path[2] - p, out_q = path[path.size() - 3] - q;
+      if (!points_into(g, std::atan2(out_p.y(), out_p.x())) || !points_into(h, std::atan2(out_q.y(), out_q.x())))
         continue;
-      if (!best || (q - p).norm() < (vertices[best->vertex].p - p).norm()) best = &h;
+      best = &h;
+      best_path = std::move(path);
     }
     if (!best) continue;
     Run r;
-    const Vec2 q = vertices[best->vertex].p;
-    for (int k = 0; k <= 8; ++k) r.poly.push_back(p + (k / 8.0) * (q - p));
+    r.poly = std::move(best_path);
     r.vertex = {{int(g.vertex), int(best->vertex)}};
     g.done = best->done = true;
     restored(std::move(r));

@@ -103,7 +103,8 @@ inline bool segments_cross(const Vec2 &a, const Vec2 &b, const Vec2 &c, const Ve
 // point has exactly one direction fewer than its valence and the widest gap between its
 // directions is about two sectors, the missing one is restored as a straight segment: to
 // another singular point missing one whose gap faces back (the separatrix joining two points,
-// traced from neither), else along the gap's bisector to the outline.
+// traced from neither; round the hole the two sit beside where the chord would cross it, never
+// through it), else along the gap's bisector to the outline.
 void restore_lost_separatrices(const std::vector<CapVertex> &vertices, const Outline &outline, double reconnect,
                                int cap, std::vector<Run> &runs);
 
