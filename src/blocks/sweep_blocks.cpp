@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "blocks/hex_quality.h"
@@ -367,10 +369,14 @@ BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &g
     bool has_lines = false;
     for (const GraphLine &l : graph.lines) has_lines = has_lines || l.kind == LineKind::Inner;
     if (e.status() != Status::NotImplemented || !has_lines) throw;
+    // HB_DEBUG: both reasons (the first is not reported when the sweep with no line works, the
+    // second never), to see why a structure changes with the size.
+    if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "sweep following the lines refused: %s\n", e.what());
     try {
       return sweep_blocks(mesh, graph, params, progress, true);
     } catch (const Error &f) {
       if (f.status() != Status::NotImplemented) throw;
+      if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "sweep with no line refused: %s\n", f.what());
       throw e;
     }
   }
