@@ -1,10 +1,65 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "blocks/outline_ray.h"
 #include "blocks/sweep_cap_internal.h"
 
 namespace hb {
 namespace cap_detail {
+
+namespace {
+
+// Whether polyline p stays in the cap: none of its segments crosses the outline.
+bool stays_inside(const Outline &outline, const std::vector<Vec2> &p) {
+  for (size_t k = 0; k + 1 < p.size(); ++k) {
+    const double l = (p[k + 1] - p[k]).norm();
+    if (l > 0 && first_outline_hit(outline.loops, true, p[k], (p[k + 1] - p[k]) / l, 0.0).t < l) return false;
+  }
+  return true;
+}
+
+// The path of a separatrix lost between singular points p and q: the straight segment, or,
+// where it crosses the outline (two points beside a hole, whose separatrix bends round it),
+// the curve that keeps the points' distances from the loop they are both nearest to
+// (interpolated) along the shorter arc between their nearest spots on it. Empty when neither
+// stays in the cap.
+std::vector<Vec2> lost_separatrix_path(const Outline &outline, const Vec2 &p, const Vec2 &q) {
+  std::vector<Vec2> path;
+  for (int k = 0; k <= 8; ++k) path.push_back(p + (k / 8.0) * (q - p));
+  if (stays_inside(outline, path)) return path;
+  OutlineSpot sp, sq;
+  const double dp = outline.nearest(p, sp), dq = outline.nearest(q, sq);
+  if (sp.loop != sq.loop) return {};
+  const auto &loop = outline.loops[size_t(sp.loop)];
+  const auto &arc = outline.arc[size_t(sp.loop)];
+  const size_t n = loop.size();
+  const double total = arc.back(), a = outline.arclength(sp);
+  const double delta = std::remainder(outline.arclength(sq) - a, total);
+  // Unit normal into the cap (on the outline's left) at node i: the mean of its segments'.
+  auto node_normal = [&](size_t i) {
+    const Vec2 t = (loop[(i + 1) % n] - loop[(i + n - 1) % n]).normalized();
+    return Vec2(-t.y(), t.x());
+  };
+  const int samples = 16;
+  path.clear();
+  for (int k = 0; k <= samples; ++k) {
+    const double f = double(k) / samples;
+    double s = std::fmod(a + f * delta + 2 * total, total);
+    size_t i = size_t(std::upper_bound(arc.begin(), arc.end(), s) - arc.begin());
+    i = std::min(n, std::max<size_t>(i, 1)) - 1;
+    const double seg = arc[i + 1] - arc[i], u = seg > 0 ? std::clamp((s - arc[i]) / seg, 0.0, 1.0) : 0.0;
+    const Vec2 on_loop = (1 - u) * loop[i] + u * loop[(i + 1) % n];
+    const Vec2 normal = ((1 - u) * node_normal(i) + u * node_normal((i + 1) % n)).normalized();
+    path.push_back(on_loop + ((1 - f) * dp + f * dq) * normal);
+  }
+  // Exact ends: what the offset misses of p and q (a nearest spot at a polygon node) is spread
+  // along the path.
+  const Vec2 miss_p = p - path.front(), miss_q = q - path.back();
+  for (int k = 0; k <= samples; ++k) path[size_t(k)] += (1 - double(k) / samples) * miss_p + (double(k) / samples) * miss_q;
+  return stays_inside(outline, path) ? path : std::vector<Vec2>();
+}
+
+}  // namespace
 
 void restore_lost_separatrices(const std::vector<CapVertex> &vertices, const Outline &outline, double reconnect,
                                int cap, std::vector<Run> &runs) {
@@ -72,17 +127,25 @@ void restore_lost_separatrices(const std::vector<CapVertex> &vertices, const Out
     if (g.done) continue;
     const Vec2 p = vertices[g.vertex].p;
     Gap *best = nullptr;
+    std::vector<Vec2> best_path;
     for (Gap &h : gaps) {
       if (&h == &g || h.done || joined(g.vertex, h.vertex)) continue;
       const Vec2 q = vertices[h.vertex].p;
-      if (!points_into(g, std::atan2(q.y() - p.y(), q.x() - p.x())) || !points_into(h, std::atan2(p.y() - q.y(), p.x() - q.x())))
+      if (best && (q - p).norm() >= (vertices[best->vertex].p - p).norm()) continue;
+      // Inside the cap: two points across a hole (each lost the one to the hole, their gaps
+      // facing across it) are not joined through it, nor round it (the path leaves them
+      // outside their gaps).
+      std::vector<Vec2> path = lost_separatrix_path(outline, p, q);
+      if (path.empty()) continue;
+      const Vec2 out_p = path[2] - p, out_q = path[path.size() - 3] - q;
+      if (!points_into(g, std::atan2(out_p.y(), out_p.x())) || !points_into(h, std::atan2(out_q.y(), out_q.x())))
         continue;
-      if (!best || (q - p).norm() < (vertices[best->vertex].p - p).norm()) best = &h;
+      best = &h;
+      best_path = std::move(path);
     }
     if (!best) continue;
     Run r;
-    const Vec2 q = vertices[best->vertex].p;
-    for (int k = 0; k <= 8; ++k) r.poly.push_back(p + (k / 8.0) * (q - p));
+    r.poly = std::move(best_path);
     r.vertex = {{int(g.vertex), int(best->vertex)}};
     g.done = best->done = true;
     restored(std::move(r));
@@ -91,16 +154,9 @@ void restore_lost_separatrices(const std::vector<CapVertex> &vertices, const Out
     if (g.done) continue;
     const Vec2 p = vertices[g.vertex].p;
     const Vec2 dir(std::cos(g.start + 0.5 * g.width), std::sin(g.start + 0.5 * g.width));
-    double tmin = 1e300;
-    for (const auto &loop : outline.loops)
-      for (size_t i = 0; i < loop.size(); ++i) {
-        const Vec2 a = loop[i], ab = loop[(i + 1) % loop.size()] - a;
-        const double den = cross2(dir, ab);
-        if (std::abs(den) < 1e-15) continue;
-        const double t = cross2(a - p, ab) / den, u = cross2(a - p, dir) / den;
-        if (t > 0 && u >= 0 && u <= 1) tmin = std::min(tmin, t);
-      }
-    if (tmin > 1e299) continue;
+    const RayHit hit = first_outline_hit(outline.loops, true, p, dir, 0.0);
+    if (!hit.found()) continue;
+    const double tmin = hit.t;
     Run r;
     for (int k = 0; k <= 8; ++k) r.poly.push_back(p + (tmin * k / 8.0) * dir);
     r.vertex[0] = int(g.vertex);
@@ -117,17 +173,9 @@ void continue_concave_corners(const Outline &outline, const std::vector<OutlineS
     const Vec2 in = (loop[i] - loop[(i + n - 1) % n]).normalized(), out_dir = (loop[(i + 1) % n] - loop[i]).normalized();
     if (cross2(in, out_dir) > -std::sin(45.0 * kPi / 180.0)) continue;  // not a right turn: convex
     for (const Vec2 &dir : {in, Vec2(-out_dir)}) {
-      double tmin = 1e300;
-      const double eps = 1e-9 * length_scale;
-      for (const auto &l : outline.loops)
-        for (size_t j = 0; j < l.size(); ++j) {
-          const Vec2 a = l[j], ab = l[(j + 1) % l.size()] - a;
-          const double den = cross2(dir, ab);
-          if (std::abs(den) < 1e-15) continue;
-          const double t = cross2(a - loop[i], ab) / den, u = cross2(a - loop[i], dir) / den;
-          if (t > eps && u >= 0 && u <= 1) tmin = std::min(tmin, t);
-        }
-      if (tmin > 1e299) continue;
+      const RayHit hit = first_outline_hit(outline.loops, true, loop[i], dir, 1e-9 * length_scale);
+      if (!hit.found()) continue;
+      const double tmin = hit.t;
       Run r;
       for (int k = 0; k <= 16; ++k) r.poly.push_back(loop[i] + (tmin * k / 16.0) * dir);
       r.spot[0] = c;
