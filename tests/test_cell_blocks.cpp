@@ -138,21 +138,24 @@ static double check_sphere(double h) {
   PipelineRun r;
   const double volume_error = check_blocks_of("sphere", h, mesh_shape("sphere", h), 7, 18, 6, r);
   // Both meshes are inscribed in the sphere: a flat facet of diameter d stands off it by
-  // d^2 / (8 R) at its centre, and 3 / R times the mean gap is the volume lost. The hexes'
-  // quads (diagonal ~ 1.4 h, their nodes on the tets' facets) lose about h^2 / (2 R^2), the
-  // tets' triangles half as much: the difference stays below (h / R)^2 and falls as h^2.
-  const double R = 0.5;
-  assert_true(volume_error < (h / R) * (h / R));
+  // d^2 / (8 R) at its centre, and 3 / R times the mean gap is the volume lost. Quads whose
+  // sides turn by theta lose theta^2 / 2 of a ball's volume: with hex-sized quads (the hex size
+  // is the tets' mean edge, 1.3 times their boundary edge) that was 2.5% at h = 0.1. The
+  // boundary's turning bounds theta by 7.5 degrees (curvature_intervals.h): 0.86% at the most,
+  // the 1% at every size.
+  assert_true(volume_error < 1e-2);
   assert_true(r.blocks.mean_scaled_jacobian > 0.8);
   return volume_error;
 }
 
 // At h = 0.05 the graph has a 13th boundary line (a separatrix traced to the opposite corner of
 // a face) and a trace that reaches its corner along another: the structure must not change.
+// While the turning sets the intervals (h = 0.1, 0.07: R theta = 0.065 is below the hex
+// size) the error hardly changes with h; once the hex size does (h = 0.05), it falls.
 static void sphere_is_seven_block_cubed_sphere(void **) {
   const double coarse = check_sphere(0.1), fine = check_sphere(0.07), finer = check_sphere(0.05);
-  assert_true(fine < coarse);
-  assert_true(finer < fine);
+  assert_true(fine < 1.1 * coarse);
+  assert_true(finer < 0.8 * coarse);
 }
 
 // HexMe models (../shared, skipped when absent).

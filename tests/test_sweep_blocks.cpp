@@ -168,16 +168,24 @@ static void pipe_is_four_blocks(void **) {
 
 // Curved sweeps (the harmonic sweep coordinate): a ring and a disc swept a quarter turn about
 // an axis. The ring's four cuts and the disc's O-grid follow the bend. The ring's wall is 0.15
-// thick: at h = 0.1 its hole is a 9-gon and the hexes' chords lose 1.7% of the volume, so the
-// sizes start at 0.07. From h = 0.08 on, the smoothed field of the ring holds valence-3/5 line
-// pairs across the wall, which the sweep leaves out (num_ignored_lines).
+// thick: at h = 0.1 its hole (radius 0.15) is a 9-gon of the tets and would be one of the hexes
+// too, whose chords lost 1.7% of the volume; the hole's turning now asks for 48 intervals
+// around it (curvature_intervals.h) and the volume stays within 1% (check_prism) from h = 0.1
+// on. From h = 0.08 on, the smoothed field of the ring holds valence-3/5 line pairs across the
+// wall, which the sweep leaves out (num_ignored_lines).
 static void quarter_bend_is_four_blocks(void **) {
+  check_prism("quarter_bend", 0.1, 4);
   check_prism("quarter_bend", 0.07, 4);
   check_prism("quarter_bend", 0.05, 4);
 }
 // The solid bend keeps its four cap-to-cap lines only at some sizes (at 0.065 and below one of
-// them leaves through the side: then the sweep refuses, NotImplemented): one size here.
-static void bend_rod_is_five_block_o_grid(void **) { check_prism("bend_rod", 0.07, 5); }
+// them leaves through the side: then the sweep refuses, NotImplemented). At h = 0.1 the O-grid
+// of its 0.3 radius section lost 1.4% of the volume to the chords before its outline's turning
+// set the intervals; within 1% now.
+static void bend_rod_is_five_block_o_grid(void **) {
+  check_prism("bend_rod", 0.1, 5);
+  check_prism("bend_rod", 0.07, 5);
+}
 
 // A box with filleted vertical edges: the cap's outline is smooth, the fillets' ends are CAD
 // vertices at which the outline goes straight on. The field puts a valence-3 line by each

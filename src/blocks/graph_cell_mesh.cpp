@@ -6,6 +6,7 @@
 #include <string>
 
 #include "blocks/arc_length.h"
+#include "blocks/curvature_intervals.h"
 #include "blocks/graph_cells.h"
 #include "blocks/hex_quality.h"
 #include "blocks/sweep_projector.h"
@@ -44,7 +45,9 @@ Vec3 coons_sample(const GraphCellComplex &c, const std::vector<std::vector<Vec3>
 // size, at least 1. The lines are the edges and the middle iso-lines of the faces (pulled onto
 // the boundary on boundary faces): across a curved face the middle line is longer than its
 // sides (by 28% across a face of the cubed sphere), and counting from the sides alone would
-// leave its middle hexes that much larger than asked for.
+// leave its middle hexes that much larger than asked for. The lines on the boundary (its edges,
+// the boundary faces' middle lines) also bound the count by their turning
+// (curvature_intervals.h): the chords of the boundary quads then lose under 1% of the volume.
 std::vector<int> interval_counts(const GraphCellComplex &c, const SideProjector &surface, double hex_size) {
   std::vector<int> parent(c.edges.size());
   std::iota(parent.begin(), parent.end(), 0);
@@ -60,11 +63,16 @@ std::vector<int> interval_counts(const GraphCellComplex &c, const SideProjector 
     return l;
   };
   std::vector<double> longest(c.edges.size(), 0.0);
+  std::vector<int> turning(c.edges.size(), 1);
   std::vector<std::vector<Vec3>> samples;
   for (size_t e = 0; e < c.edges.size(); ++e) {
     samples.push_back(by_arc_length(c.edges[e].polyline, kSamples));
     double &m = longest[size_t(find(int(e)))];
     m = std::max(m, length(c.edges[e].polyline));
+    if (c.edges[e].on_boundary || c.edges[e].on_curve) {
+      int &t = turning[size_t(find(int(e)))];
+      t = std::max(t, curvature_intervals(c.edges[e].polyline, hex_size));
+    }
   }
   for (size_t f = 0; f < c.faces.size(); ++f)
     for (int axis = 0; axis < 2; ++axis) {
@@ -74,12 +82,15 @@ std::vector<int> interval_counts(const GraphCellComplex &c, const SideProjector 
                                  : coons_sample(c, samples, int(f), kSamples / 2, t);
         mid.push_back(c.faces[f].on_boundary ? surface.onto_surface(p) : p);
       }
-      double &m = longest[size_t(find(c.faces[f].edges[size_t(axis)]))];
-      m = std::max(m, length(mid));
+      const int cls = find(c.faces[f].edges[size_t(axis)]);
+      longest[size_t(cls)] = std::max(longest[size_t(cls)], length(mid));
+      if (c.faces[f].on_boundary) turning[size_t(cls)] = std::max(turning[size_t(cls)], curvature_intervals(mid, hex_size));
     }
   std::vector<int> n(c.edges.size());
-  for (size_t e = 0; e < c.edges.size(); ++e)
-    n[e] = std::max(1, int(std::lround(longest[size_t(find(int(e)))] / hex_size)));
+  for (size_t e = 0; e < c.edges.size(); ++e) {
+    const int cls = find(int(e));
+    n[e] = std::max(turning[size_t(cls)], int(std::lround(longest[size_t(cls)] / hex_size)));
+  }
   return n;
 }
 

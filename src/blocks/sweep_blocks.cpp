@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "blocks/curvature_intervals.h"
 #include "blocks/hex_quality.h"
 #include "blocks/sweep_cap_graph.h"
 #include "blocks/sweep_extrusion.h"
@@ -235,6 +236,7 @@ std::vector<Vec3> curved_layers(const TetMesh &mesh, const CurvedSweep &sw, cons
   const size_t nq = quads.nodes.size();
   std::vector<std::vector<Vec3>> lines(nq);
   double length = 0;
+  int turning = 1;  // the layers the side's streamlines need for their turning (curvature_intervals.h)
   for (size_t q = 0; q < nq; ++q) {
     const int side = quads.on_outline[q] ? (quads.sharp[q] ? 2 : 1) : 0;
     lines[q] = tracer.trace(sw.cap[0].to3d(quads.nodes[q], 0.0), fine, side);
@@ -244,9 +246,10 @@ std::vector<Vec3> curved_layers(const TetMesh &mesh, const CurvedSweep &sw, cons
       return {};
     }
     for (size_t i = 1; i < lines[q].size(); ++i) length += (lines[q][i] - lines[q][i - 1]).norm();
+    if (quads.on_outline[q]) turning = std::max(turning, curvature_intervals(lines[q], hex_size));
     if (q % 256 == 0) progress.report(0.6 + 0.3 * double(q) / double(nq), "sweep");
   }
-  layers = std::max(1, int(std::lround(length / double(nq) / hex_size)));
+  layers = std::max(turning, int(std::lround(length / double(nq) / hex_size)));
   std::vector<Vec3> layer(size_t(layers + 1) * nq);
   unprojected.assign(layer.size(), Vec3::Zero());
   for (int k = 0; k <= layers; ++k) {

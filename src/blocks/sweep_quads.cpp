@@ -7,6 +7,7 @@
 #include <map>
 #include <numeric>
 
+#include "blocks/curvature_intervals.h"
 #include "blocks/sweep_cap_internal.h"
 
 namespace hb {
@@ -64,7 +65,9 @@ std::string build_cap_quads(const CapGraph &g, double hex_size, CapQuadMesh &out
   // Per class the longest side sets the count, not the mean: an outline arc paired with a
   // shorter separatrix (the O-grid's outer blocks) keeps intervals of about the hex size, so
   // the swept side surface is as fine as the tet mesh's (volume within 1% on a coarse cylinder).
-  std::map<int, std::pair<double, int>> class_len;  // root -> (longest side length, count)
+  // A curved outline side also needs as many intervals as its turning asks for
+  // (curvature_intervals.h): the swept side surface's quads are chords of the side.
+  std::map<int, std::pair<double, int>> class_len;  // root -> (longest side length, intervals for turning)
   auto side_poly = [&](const Side &s) {
     std::vector<Vec2> p;
     for (int h : s.half_edges) {
@@ -85,11 +88,11 @@ std::string build_cap_quads(const CapGraph &g, double hex_size, CapQuadMesh &out
       if (outline && p.size() > 2 && (p.back() - p.front()).norm() < 0.999 * len)
         need = len * hex_size / std::min(hex_size, len / double(p.size() - 1));
       c.first = std::max(c.first, need);
-      c.second = 1;
+      c.second = std::max({1, c.second, outline ? curvature_intervals(p, hex_size) : 1});
     }
   auto count_of = [&](const Side &s) {
     const auto &c = class_len[find(s.half_edges.front() / 2)];
-    return std::max(1, int(std::lround(c.first / c.second / hex_size)));
+    return std::max(c.second, int(std::lround(c.first / hex_size)));
   };
 
   // Nodes: graph vertices, then per side its inner points, then block interiors.
