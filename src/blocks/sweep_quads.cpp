@@ -9,6 +9,7 @@
 
 #include "blocks/curvature_intervals.h"
 #include "blocks/sweep_cap_internal.h"
+#include "blocks/winslow_grid.h"
 
 namespace hb {
 
@@ -165,6 +166,17 @@ std::string build_cap_quads(const CapGraph &g, double hex_size, CapQuadMesh &out
                        ((1 - u) * (1 - v) * P(0, 0) + u * (1 - v) * P(n, 0) + (1 - u) * v * P(0, m) + u * v * P(n, m));
         at(i, j) = add_node(p, false, false, false);
       }
+    // Where a strongly concave side makes the Coons grid fold, Winslow's grid (the inverse
+    // harmonic map, winslow_grid.h) with the same sides replaces it if its worst quad is better.
+    Grid2 block;
+    block.n = n;
+    block.m = m;
+    block.x.resize(size_t((n + 1) * (m + 1)));
+    for (int j = 0; j <= m; ++j)
+      for (int i = 0; i <= n; ++i) block.at(i, j) = P(i, j);
+    if (winslow_where_folded(block))
+      for (int j = 1; j < m; ++j)
+        for (int i = 1; i < n; ++i) out.nodes[size_t(at(i, j))] = block.at(i, j);
     out.face_corners.push_back({{at(0, 0), at(n, 0), at(n, m), at(0, m)}});
     for (int j = 0; j < m; ++j)
       for (int i = 0; i < n; ++i) {
