@@ -1,10 +1,12 @@
-// Winslow fallback of a 2D block's transfinite grid (src/blocks/winslow_grid.h), in isolation:
+// Winslow fallback of a block's transfinite grid (src/blocks/winslow_grid.h in 2D,
+// winslow_block.h in 3D), in isolation:
 // block boundaries built here, the Coons grid and the cell orientation computed here from their
 // definitions (not with the engine's code).
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "blocks/winslow_block.h"
 #include "blocks/winslow_grid.h"
 
 #include "cmocka_cpp.h"  // last: it drops cmocka's fail() macro
@@ -68,10 +70,10 @@ Grid2 straight_block(const Vec2 &o, const Vec2 &e, const Vec2 &f, int n, int m) 
   return coons(b, t, l, r);
 }
 
-// The unit square with a tooth standing on its bottom side: walls 0.4 wide and 0.4 high under a
+// The unit square with a tooth standing on its bottom side: walls 0.4 apart and 0.4 high under a
 // half-round top, a C-shaped (horseshoe) block around it. TFI carries the walls straight up
 // into the block, and the cells beside them fold; the Winslow grid bends around the tooth.
-void tfi_folds_beside_a_round_tooth_and_winslow_unfolds_it(void **) {
+Grid2 round_tooth_tfi(int n, int m) {
   std::vector<Vec2> tooth{{0, 0}, {0.3, 0}};
   for (int k = 0; k <= 32; ++k) {
     const double a = M_PI * (1 - k / 32.0);
@@ -79,9 +81,13 @@ void tfi_folds_beside_a_round_tooth_and_winslow_unfolds_it(void **) {
   }
   tooth.push_back({0.7, 0});
   tooth.push_back({1, 0});
+  return coons(resample(tooth, n), resample({{0, 1}, {1, 1}}, n), resample({{0, 0}, {0, 1}}, m),
+               resample({{1, 0}, {1, 1}}, m));
+}
+
+void tfi_folds_beside_a_round_tooth_and_winslow_unfolds_it(void **) {
   const int n = 40, m = 10;
-  const Grid2 tfi = coons(resample(tooth, n), resample({{0, 1}, {1, 1}}, n), resample({{0, 0}, {0, 1}}, m),
-                          resample({{1, 0}, {1, 1}}, m));
+  const Grid2 tfi = round_tooth_tfi(n, m);
   assert_true(folded_corners(tfi) > 0);
   assert_true(grid_min_quality(tfi) <= 0);
   Grid2 g = tfi;
@@ -113,21 +119,85 @@ void a_worse_winslow_grid_is_refused(void **) {
   assert_true(g.x == tfi.x);
 }
 
-// Uniform grids of a rectangle and of a parallelogram solve the Winslow equations already:
-// the iterations leave them unchanged to round-off, and the fallback does not run at all.
+// A uniform grid solves the Winslow equations already: the iterations leave it unchanged to
+// round-off, and the fallback does not run at all.
+template <class Grid>
+void assert_unchanged(const Grid &uniform) {
+  Grid g = uniform;
+  winslow_smooth(g, 500, 0.0);
+  double moved = 0;
+  for (size_t v = 0; v < g.x.size(); ++v) moved = std::max(moved, (g.x[v] - uniform.x[v]).norm());
+  assert_true(moved < 1e-12);
+  Grid h = uniform;
+  assert_false(winslow_where_folded(h));
+  assert_true(h.x == uniform.x);
+}
+
+// A rectangle and a parallelogram.
 void uniform_grids_are_left_unchanged(void **) {
-  const Grid2 grids[2] = {straight_block({0.5, -1}, {2, 0}, {0, 1}, 8, 5),
-                          straight_block({0, 0}, {1.5, 0.2}, {0.4, 1.1}, 7, 9)};
-  for (const Grid2 &uniform : grids) {
-    Grid2 g = uniform;
-    winslow_smooth(g, 500, 0.0);
-    double moved = 0;
-    for (size_t v = 0; v < g.x.size(); ++v) moved = std::max(moved, (g.x[v] - uniform.x[v]).norm());
-    assert_true(moved < 1e-12);
-    Grid2 h = uniform;
-    assert_false(winslow_where_folded(h));
-    assert_true(h.x == uniform.x);
-  }
+  assert_unchanged(straight_block({0.5, -1}, {2, 0}, {0, 1}, 8, 5));
+  assert_unchanged(straight_block({0, 0}, {1.5, 0.2}, {0.4, 1.1}, 7, 9));
+}
+
+// Corners of the hexes of g whose three edges (in the Gmsh order's right-handed sense) do not
+// span a positive volume.
+int folded_hex_corners(const Grid3 &g) {
+  static const int kOffset[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                    {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  static const int kNext[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7},
+                                  {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
+  int folded = 0;
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = 0; j < g.n[1]; ++j)
+      for (int i = 0; i < g.n[0]; ++i) {
+        Vec3 c[8];
+        for (int q = 0; q < 8; ++q) c[q] = g.at(i + kOffset[q][0], j + kOffset[q][1], k + kOffset[q][2]);
+        for (int q = 0; q < 8; ++q) {
+          const Vec3 a = c[kNext[q][0]] - c[q], b = c[kNext[q][1]] - c[q], e = c[kNext[q][2]] - c[q];
+          if (!(a.cross(b).dot(e) > 0)) ++folded;
+        }
+      }
+  return folded;
+}
+
+// The round tooth's block extruded 0.5 in z: its faces from the 2D Winslow grid, its inner
+// nodes from the folded 2D TFI grid. An extruded 2D Winslow grid solves the 3D equations (the
+// z derivatives are constant), so 3D Winslow unfolds every hex and lands on the 2D grid in
+// every layer.
+void winslow_unfolds_an_extruded_block_onto_the_2d_grid(void **) {
+  const int n = 40, m = 10, l = 4;
+  const Grid2 tfi = round_tooth_tfi(n, m);
+  Grid2 flat = tfi;
+  assert_true(winslow_where_folded(flat));
+  Grid3 g;
+  g.n = {{n, m, l}};
+  g.x.resize(size_t((n + 1) * (m + 1) * (l + 1)));
+  auto lifted = [&](const Grid2 &s, int i, int j, int k) { return Vec3(s.at(i, j).x(), s.at(i, j).y(), 0.5 * k / l); };
+  for (int k = 0; k <= l; ++k)
+    for (int j = 0; j <= m; ++j)
+      for (int i = 0; i <= n; ++i) {
+        const bool face = k == 0 || k == l || i == 0 || j == 0 || i == n || j == m;
+        g.at(i, j, k) = lifted(face ? flat : tfi, i, j, k);
+      }
+  assert_true(folded_hex_corners(g) > 0);
+  assert_true(winslow_where_folded(g));
+  assert_int_equal(folded_hex_corners(g), 0);
+  double off = 0;
+  for (int k = 0; k <= l; ++k)
+    for (int j = 0; j <= m; ++j)
+      for (int i = 0; i <= n; ++i) off = std::max(off, (g.at(i, j, k) - lifted(flat, i, j, k)).norm());
+  assert_true(off < 1e-6);
+}
+
+// A uniform parallelepiped grid.
+void uniform_blocks_are_left_unchanged(void **) {
+  Grid3 p;
+  p.n = {{5, 4, 6}};
+  p.x.resize(size_t(6 * 5 * 7));
+  for (int k = 0; k <= 6; ++k)
+    for (int j = 0; j <= 4; ++j)
+      for (int i = 0; i <= 5; ++i) p.at(i, j, k) = Vec3(0.3 * i + 0.05 * j, 0.25 * j + 0.02 * k, 0.2 * k + 0.03 * i);
+  assert_unchanged(p);
 }
 
 }  // namespace
@@ -137,6 +207,8 @@ int main(void) {
       cmocka_unit_test(tfi_folds_beside_a_round_tooth_and_winslow_unfolds_it),
       cmocka_unit_test(a_worse_winslow_grid_is_refused),
       cmocka_unit_test(uniform_grids_are_left_unchanged),
+      cmocka_unit_test(winslow_unfolds_an_extruded_block_onto_the_2d_grid),
+      cmocka_unit_test(uniform_blocks_are_left_unchanged),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -10,6 +10,7 @@
 #include "blocks/graph_cells.h"
 #include "blocks/hex_quality.h"
 #include "blocks/sweep_projector.h"
+#include "blocks/winslow_block.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
 
@@ -468,6 +469,18 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
           }
           x[size_t(id(i, j, k))] = faces - edges + corners;
         }
+    // Where the transfinite interpolation folds a hex, Winslow's grid with the same faces
+    // (winslow_block.h) replaces it if its worst hex is better.
+    Grid3 block;
+    block.n = {{ni, nj, nk}};
+    block.x.resize(size_t((ni + 1) * (nj + 1) * (nk + 1)));
+    for (int k = 0; k <= nk; ++k)
+      for (int j = 0; j <= nj; ++j)
+        for (int i = 0; i <= ni; ++i) block.at(i, j, k) = X(i, j, k);
+    if (winslow_where_folded(block))
+      for (int k = 1; k < nk; ++k)
+        for (int j = 1; j < nj; ++j)
+          for (int i = 1; i < ni; ++i) x[size_t(id(i, j, k))] = block.at(i, j, k);
     for (int k = 0; k <= nk; ++k)
       for (int j = 0; j <= nj; ++j)
         for (int i = 0; i <= ni; ++i) {

@@ -22,9 +22,7 @@ double grid_min_quality(const Grid2 &g) {
 
 int winslow_smooth(Grid2 &g, int max_iterations, double tol) {
   if (g.n < 2 || g.m < 2) return 0;  // no inner node
-  Vec2 lo = g.x.front(), hi = g.x.front();
-  for (const Vec2 &p : g.x) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  const double size = (hi - lo).norm();
+  const double size = bounding_diagonal(g.x);
   int it = 0;
   while (it < max_iterations) {
     ++it;
@@ -49,16 +47,9 @@ int winslow_smooth(Grid2 &g, int max_iterations, double tol) {
 }
 
 bool winslow_where_folded(Grid2 &g) {
-  const double before = grid_min_quality(g);
-  if (before > 0) return false;
-  Grid2 w = g;
   // Gauss-Seidel needs of the order of (n + m)^2 sweeps to carry the boundary across the grid;
   // the cap keeps a degenerate boundary (no converged solution) from running long.
-  const int sweeps = std::clamp(4 * (g.n + g.m) * (g.n + g.m), 200, 20000);
-  winslow_smooth(w, sweeps, 1e-10);
-  if (!(grid_min_quality(w) > before)) return false;
-  g = std::move(w);
-  return true;
+  return winslow_if_better(g, std::clamp(4 * (g.n + g.m) * (g.n + g.m), 200, 20000));
 }
 
 }  // namespace hb

@@ -17,6 +17,7 @@
 // x_xieta = 0): Winslow leaves it as it is.
 #pragma once
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 namespace hb {
@@ -44,5 +45,26 @@ int winslow_smooth(Grid2 &g, int max_iterations, double tol);
 // grid replaces it if its minimum quality is higher; otherwise g is left unchanged. Returns
 // whether g was replaced.
 bool winslow_where_folded(Grid2 &g);
+
+// The diagonal of the points' bounding box: the scale of a grid's convergence test.
+template <class P>
+double bounding_diagonal(const std::vector<P> &x) {
+  P lo = x.front(), hi = x.front();
+  for (const P &p : x) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  return (hi - lo).norm();
+}
+
+// The rule of the fallback, in 2D and 3D (winslow_block.h): Winslow only where the grid folds,
+// and its grid only if its minimum quality is higher; `sweeps` bounds the iterations.
+template <class Grid>
+bool winslow_if_better(Grid &g, int sweeps) {
+  const double before = grid_min_quality(g);
+  if (before > 0) return false;
+  Grid w = g;
+  winslow_smooth(w, sweeps, 1e-10);
+  if (!(grid_min_quality(w) > before)) return false;
+  g = std::move(w);
+  return true;
+}
 
 }  // namespace hb
