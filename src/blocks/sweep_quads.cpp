@@ -7,7 +7,9 @@
 #include <map>
 #include <numeric>
 
+#include "blocks/curvature_intervals.h"
 #include "blocks/sweep_cap_internal.h"
+#include "blocks/winslow_grid.h"
 
 namespace hb {
 
@@ -64,7 +66,9 @@ std::string build_cap_quads(const CapGraph &g, double hex_size, CapQuadMesh &out
   // Per class the longest side sets the count, not the mean: an outline arc paired with a
   // shorter separatrix (the O-grid's outer blocks) keeps intervals of about the hex size, so
   // the swept side surface is as fine as the tet mesh's (volume within 1% on a coarse cylinder).
-  std::map<int, std::pair<double, int>> class_len;  // root -> (longest side length, count)
+  // A curved outline side also needs as many intervals as its turning asks for
+  // (curvature_intervals.h): the swept side surface's quads are chords of the side.
+  std::map<int, std::pair<double, int>> class_len;  // root -> (longest side length, intervals for turning)
   auto side_poly = [&](const Side &s) {
     std::vector<Vec2> p;
     for (int h : s.half_edges) {
@@ -85,11 +89,11 @@ std::string build_cap_quads(const CapGraph &g, double hex_size, CapQuadMesh &out
       if (outline && p.size() > 2 && (p.back() - p.front()).norm() < 0.999 * len)
         need = len * hex_size / std::min(hex_size, len / double(p.size() - 1));
       c.first = std::max(c.first, need);
-      c.second = 1;
+      c.second = std::max({1, c.second, outline ? curvature_intervals(p, hex_size) : 1});
     }
   auto count_of = [&](const Side &s) {
     const auto &c = class_len[find(s.half_edges.front() / 2)];
-    return std::max(1, int(std::lround(c.first / c.second / hex_size)));
+    return std::max(c.second, int(std::lround(c.first / hex_size)));
   };
 
   // Nodes: graph vertices, then per side its inner points, then block interiors.
@@ -162,6 +166,17 @@ std::string build_cap_quads(const CapGraph &g, double hex_size, CapQuadMesh &out
                        ((1 - u) * (1 - v) * P(0, 0) + u * (1 - v) * P(n, 0) + (1 - u) * v * P(0, m) + u * v * P(n, m));
         at(i, j) = add_node(p, false, false, false);
       }
+    // Where a strongly concave side makes the Coons grid fold, Winslow's grid (the inverse
+    // harmonic map, winslow_grid.h) with the same sides replaces it if its worst quad is better.
+    Grid2 block;
+    block.n = n;
+    block.m = m;
+    block.x.resize(size_t((n + 1) * (m + 1)));
+    for (int j = 0; j <= m; ++j)
+      for (int i = 0; i <= n; ++i) block.at(i, j) = P(i, j);
+    if (winslow_where_folded(block))
+      for (int j = 1; j < m; ++j)
+        for (int i = 1; i < n; ++i) out.nodes[size_t(at(i, j))] = block.at(i, j);
     out.face_corners.push_back({{at(0, 0), at(n, 0), at(n, m), at(0, m)}});
     for (int j = 0; j < m; ++j)
       for (int i = 0; i < n; ++i) {
