@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "blocks/block_mesh.h"
+#include "blocks/projection_restore.h"
 #include "blocks/stepped_blocks.h"
 #include "core/error.h"
 #include "field/frame_field.h"
@@ -119,8 +120,39 @@ static void stepped_method_meshes_or_refuses_every_shape(void **) {
   assert_int_equal(meshed, 4);
 }
 
+// The fold repair the stepped extrusion shares with the sweeps, on two unit hexes side by side
+// whose side nodes were projected: the projection moved one node of the first across its
+// opposite face (folded), one of the second a little outward (valid). Only the folded hex gets
+// its node back; the valid one keeps its projection. (On the notch and the slot no hex
+// folds: HB_DEBUG prints "0 projected nodes restored" for both.)
+static void folded_projection_is_restored(void **) {
+  BlockMeshResult b;
+  for (int x = 0; x <= 2; ++x)
+    for (int y = 0; y <= 1; ++y)
+      for (int z = 0; z <= 1; ++z) b.nodes.emplace_back(x, y, z);
+  auto at = [](int x, int y, int z) { return Index(4 * x + 2 * y + z); };
+  for (int x0 = 0; x0 < 2; ++x0) {
+    std::array<Index, 8> h;
+    for (int a = 0; a < 2; ++a)
+      for (int c = 0; c < 2; ++c)
+        for (int d = 0; d < 2; ++d) h[size_t(gmsh_corner(a, c, d))] = at(x0 + a, c, d);
+    b.hexes.push_back(h);
+  }
+  const std::vector<Vec3> unprojected = b.nodes;
+  b.nodes[size_t(at(0, 0, 0))] = Vec3(1.2, 0.5, 0.5);   // through the first hex: folded
+  b.nodes[size_t(at(2, 1, 1))] = Vec3(2.05, 1.0, 1.0);  // outward: still valid
+  assert_true(scaled_jacobian(b.nodes, b.hexes[0]) <= 0);
+  const double valid_before = scaled_jacobian(b.nodes, b.hexes[1]);
+  assert_true(valid_before > 0 && valid_before < 1);
+  assert_int_equal(restore_folding_projections(unprojected, b), 1);
+  assert_true(std::abs(scaled_jacobian(b.nodes, b.hexes[0]) - 1.0) < 1e-12);
+  assert_true(std::abs(scaled_jacobian(b.nodes, b.hexes[1]) - valid_before) < 1e-12);
+  assert_true((b.nodes[size_t(at(2, 1, 1))] - Vec3(2.05, 1.0, 1.0)).norm() == 0);
+}
+
 int main() {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(folded_projection_is_restored),
       cmocka_unit_test(notch_is_thirteen_blocks),
       cmocka_unit_test(slot_step_continues_concave_corners),
       cmocka_unit_test(stepped_method_meshes_or_refuses_every_shape),

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 
 #include "blocks/hex_quality.h"
+#include "blocks/projection_restore.h"
 #include "blocks/stepped_extrusion.h"
 #include "blocks/stepped_overlay.h"
 #include "blocks/sweep_projector.h"
@@ -100,6 +102,7 @@ BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, c
   const SideProjector side(mesh, ex.lateral_tris);
   const size_t nq = quads.nodes.size();
   std::vector<Index> id(size_t(layers + 1) * nq, -1);
+  std::vector<Vec3> unprojected;  // per hex node: where the extrusion put it
   size_t s_of = 0;
   for (int k = 0; k <= layers; ++k) {
     while (s_of + 1 < slabs && k >= first[s_of + 1]) ++s_of;
@@ -114,6 +117,7 @@ BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, c
       const bool use_lo = lo >= 0 && ns.used[size_t(lo)][q], use_hi = hi >= 0 && ns.used[size_t(hi)][q];
       if (!use_lo && !use_hi) continue;
       Vec3 p = ex.frame.to3d(quads.nodes[q], w);
+      unprojected.push_back(p);
       const bool on_outline = (use_lo && ns.outline[size_t(lo)][q]) || (use_hi && ns.outline[size_t(hi)][q]);
       const bool sharp = (use_lo && ns.sharp[size_t(lo)][q]) || (use_hi && ns.sharp[size_t(hi)][q]);
       // The outline polygon cuts a curved side by its sagitta; prism edges are straight along d.
@@ -197,6 +201,11 @@ BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, c
   out.num_inner_block_faces = inner;
   out.num_boundary_block_faces = 6 * out.num_blocks - 2 * inner;
   out.num_planes = {{0, 0, 0}};
+
+  // As in the sweeps: a hex that the side projection folds keeps its nodes where the extrusion
+  // put them (within a sagitta of the side).
+  const int restored = restore_folding_projections(unprojected, out);
+  if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "stepped: %d projected nodes restored\n", restored);
 
   progress.report(0.9, "hex quality");
   hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "blocks/hex_quality.h"
+#include "blocks/projection_restore.h"
 #include "blocks/sweep_cap_graph.h"
 #include "blocks/sweep_extrusion.h"
 #include "blocks/sweep_harmonic.h"
@@ -199,30 +200,6 @@ std::vector<Vec3> straight_layers(const TetMesh &mesh, const Extrusion &ex, cons
     }
   }
   return layer;
-}
-
-// Pulling side nodes onto the faceted side moves them by up to a chord's sagitta; a quad whose
-// width is below that (a separatrix running within 1e-3 of a hole) then folds its hexes. Such
-// hexes get their nodes back where the sweep put them, off the facets by less than a sagitta.
-// Returns the number of nodes restored.
-int restore_folding_projections(const std::vector<Vec3> &unprojected, BlockMeshResult &out) {
-  int restored = 0;
-  for (int round = 0; round < 3; ++round) {
-    int changed = 0;
-    for (const auto &h : out.hexes) {
-      std::array<Vec3, 8> x;
-      for (int c = 0; c < 8; ++c) x[size_t(c)] = out.nodes[size_t(h[size_t(c)])];
-      if (hex_scaled_jacobian(x) > 0) continue;
-      for (Index v : h)
-        if (out.nodes[size_t(v)] != unprojected[size_t(v)]) {
-          out.nodes[size_t(v)] = unprojected[size_t(v)];
-          ++changed;
-        }
-    }
-    restored += changed;
-    if (changed == 0) break;
-  }
-  return restored;
 }
 
 // Curved sweep: each quad node carried along its streamline of grad t; as many layers as the
