@@ -210,9 +210,11 @@ static void tapered_box_is_one_deformed_block(void **) {
 
 // Fields whose lines no method follows yet: a clear NotImplemented, no result. (The sphere
 // and the torus, once here, are the graph cells' cubed sphere and the ring sweep's 20 blocks;
-// the notch is the stepped extrusions' 13 blocks, test_stepped_blocks.cpp.)
+// the notch and the stepped shaft are stepped extrusions, test_stepped_blocks.cpp.)
 static void singular_fields_are_not_implemented(void **) {
-  for (const char *shape : {"stepped_shaft"}) {  // no sweep, no cell complex, round steps
+  // A hole at 45 degrees from the top face to a side face: no two caps that all other faces
+  // join (no sweep), no side parallel to an axis (no stepped extrusion), no cell complex.
+  for (const char *shape : {"slanted_hole"}) {
     const Run r = run_pipeline(hbtest::mesh_shape(shape, 0.12));
     std::printf("  %-10s singular faces %lld: status %d: %s\n", shape, (long long)r.graph.num_singular_faces,
                 int(r.status), r.message.c_str());

@@ -1,10 +1,12 @@
 // Stage 4 (hb_mesh_blocks), stepped extrusions: the real pipeline on the HexMe notch (a box
 // with a groove along x ending in a wall: two slabs along x, the square and the square minus
-// a quarter disc), checked from the outside: the same blocks at two sizes, an independent
+// a quarter disc) and the stepped shaft (coaxial cylinders: a stack of O-grids), checked from
+// the outside: the same blocks at two sizes, an independent
 // scaled Jacobian, conformity, the block corners, volume, boundary nodes on the tet boundary.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -91,10 +93,70 @@ static void slot_step_continues_concave_corners(void **) {
   assert_int_equal(check_stepped("slot_step", 0.07, true), 11);
 }
 
+// The stepped shaft (radius 0.5 for z in [0, 0.5], 0.3 above): round sections, whose two
+// circles nest around one centre and get one O-grid: inside the small circle a square and 4
+// blocks around it, between the circles a ring of 4. 5 blocks in the thin slab and 9 in the
+// thick one, at both sizes.
+static void stepped_shaft_is_a_stack_of_ogrids(void **) {
+  assert_int_equal(check_stepped("stepped_shaft", 0.1), 14);
+  assert_int_equal(check_stepped("stepped_shaft", 0.07), 14);
+}
+
+// The shaft's shoulder, the annulus 0.3 < r < 0.5 at z = 0.5, is closed by boundary quads of
+// the hex mesh: their area is the tet mesh's boundary triangles' area there (within 1%), and
+// each lies in the annulus (a quad inside the small circle would be an inner face left open).
+static void stepped_shaft_shoulder_is_covered(void **) {
+  const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape("stepped_shaft", 0.1), Params(), Progress());
+  const BlockMeshResult b = mesh_stepped_blocks(mesh, Params(), Progress());
+  auto on_shoulder = [](const Vec3 &p) { return std::abs(p.z() - 0.5) < 1e-9; };
+  double tet_area = 0;
+  for (const auto &t : mesh.boundary_tris) {
+    const Vec3 &a = mesh.points[size_t(t[0])], &p = mesh.points[size_t(t[1])], &c = mesh.points[size_t(t[2])];
+    if (on_shoulder(a) && on_shoulder(p) && on_shoulder(c)) tet_area += 0.5 * (p - a).cross(c - a).norm();
+  }
+  std::map<std::array<Index, 4>, int> count;
+  for (const auto &h : b.hexes)
+    for (int f = 0; f < 6; ++f) ++count[face_key(h, f)];
+  double hex_area = 0, r_min = 1e300, r_max = 0;
+  for (const auto &h : b.hexes)
+    for (int f = 0; f < 6; ++f) {
+      if (count[face_key(h, f)] != 1) continue;
+      std::array<Vec3, 4> x;
+      bool shoulder = true;
+      for (int k = 0; k < 4; ++k) {
+        x[size_t(k)] = b.nodes[size_t(h[size_t(kHexFaces[f][k])])];
+        shoulder = shoulder && on_shoulder(x[size_t(k)]);
+      }
+      if (!shoulder) continue;
+      hex_area += 0.5 * ((x[1] - x[0]).cross(x[2] - x[0]).norm() + (x[2] - x[0]).cross(x[3] - x[0]).norm());
+      const Vec3 m = 0.25 * (x[0] + x[1] + x[2] + x[3]);
+      r_min = std::min(r_min, std::hypot(m.x(), m.y()));
+      r_max = std::max(r_max, std::hypot(m.x(), m.y()));
+    }
+  std::printf("  shoulder: tet area %.5f, hex boundary quads' area %.5f, their centres at r in [%.3f, %.3f]\n", tet_area,
+              hex_area, r_min, r_max);
+  assert_true(tet_area > 0.95 * M_PI * (0.25 - 0.09));  // the whole annulus, not a part of it
+  assert_true(std::abs(hex_area - tet_area) < 0.01 * tet_area);
+  assert_true(r_min > 0.3 && r_max < 0.5);
+}
+
+// Round holes inside a section, coaxial with the O-grid, are rings of it whose inside no
+// section holds. The blind hole (a cube, a hole of radius 0.25 half way down from the top):
+// inside the hole's circle the square and 4 blocks around it in the lower slab only, between
+// the circle and the cube's sides 4 blocks (the rays at 45 degrees end at the cube's corners)
+// in both: 13. The counterbore (radius 0.5, a hole of 0.15 widened to 0.3 at the top): rings
+// of 4 between the circles, 0.15 to 0.3 in the lower slab, 0.3 to 0.5 in both: 12.
+static void round_holes_are_rings_of_the_ogrid(void **) {
+  assert_int_equal(check_stepped("blind_hole", 0.1), 13);
+  assert_int_equal(check_stepped("blind_hole", 0.07), 13);
+  assert_int_equal(check_stepped("counterbore", 0.1), 12);
+  assert_int_equal(check_stepped("counterbore", 0.07), 12);
+}
+
 // On every test shape the stepped method itself (no field needed) either refuses, saying
 // why, or gives a valid conforming mesh: never a wrong one. The stepped extrusions among them:
-// the notch, the slot, and the L- and T-prisms seen along an axis across their steps (3 and 4
-// blocks, as the polycube, tried first, gives them).
+// the notch, the slot, the stepped shaft, the blind hole, the counterbore, and the L- and
+// T-prisms seen along an axis across their steps (3 and 4 blocks, as the polycube, tried first, gives them).
 static void stepped_method_meshes_or_refuses_every_shape(void **) {
   int meshed = 0;
   for (const std::string &shape : hbtest::shape_names()) {
@@ -117,7 +179,7 @@ static void stepped_method_meshes_or_refuses_every_shape(void **) {
       assert_int_equal(int(e.status()), int(Status::NotImplemented));
     }
   }
-  assert_int_equal(meshed, 4);
+  assert_int_equal(meshed, 7);
 }
 
 // The fold repair the stepped extrusion shares with the sweeps, on two unit hexes side by side
@@ -155,6 +217,9 @@ int main() {
       cmocka_unit_test(folded_projection_is_restored),
       cmocka_unit_test(notch_is_thirteen_blocks),
       cmocka_unit_test(slot_step_continues_concave_corners),
+      cmocka_unit_test(stepped_shaft_is_a_stack_of_ogrids),
+      cmocka_unit_test(stepped_shaft_shoulder_is_covered),
+      cmocka_unit_test(round_holes_are_rings_of_the_ogrid),
       cmocka_unit_test(stepped_method_meshes_or_refuses_every_shape),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);

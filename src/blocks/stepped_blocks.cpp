@@ -121,7 +121,14 @@ BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, c
       const bool on_outline = (use_lo && ns.outline[size_t(lo)][q]) || (use_hi && ns.outline[size_t(hi)][q]);
       const bool sharp = (use_lo && ns.sharp[size_t(lo)][q]) || (use_hi && ns.sharp[size_t(hi)][q]);
       // The outline polygon cuts a curved side by its sagitta; prism edges are straight along d.
-      if (on_outline && !sharp) p = side.onto_surface(p);
+      // At a level the nearest point of the facets may lie off the level's plane (beside a
+      // facet's corner, or on a facet just below a shoulder): back on it, the cap or the step's
+      // face (a shaft's shoulder) stays planar, within round-off of the side (nearly parallel
+      // to d).
+      if (on_outline && !sharp) {
+        p = side.onto_surface(p);
+        if (lo != hi) p += (w - ex.frame.level(p)) * ex.frame.d;
+      }
       HexNodeClass cls;
       if (lo != hi) {
         cls = level_class(ns, lo, hi, q, quads.on_side[q]);

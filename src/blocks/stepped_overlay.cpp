@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <numeric>
 
+#include "blocks/stepped_ogrid.h"
 #include "blocks/sweep_cap_internal.h"
 
 namespace hb {
@@ -71,8 +72,10 @@ void split_half(const std::vector<Vec2> &p, std::vector<Vec2> &a, std::vector<Ve
 }
 
 // A loop cut at its corners into curves (corner to corner); its corners appended to corners.
+// A loop without corners is appended to round (stepped_ogrid.h).
 std::string loop_curves(const std::vector<Vec2> &p, const std::vector<char> &feature,
-                        std::vector<std::vector<Vec2>> &curves, std::vector<Vec2> &corners) {
+                        std::vector<std::vector<Vec2>> &curves, std::vector<Vec2> &corners,
+                        std::vector<std::vector<Vec2>> &round) {
   const size_t n = p.size();
   std::vector<size_t> c;
   for (size_t i = 0; i < n; ++i) {
@@ -80,9 +83,11 @@ std::string loop_curves(const std::vector<Vec2> &p, const std::vector<char> &fea
     const double cosine = a.dot(b);
     if (cosine < cos_deg(kKinkDeg) || (feature[i] && cosine < cos_deg(kFeatureTurnDeg))) c.push_back(i);
   }
-  if (c.size() < 2)
-    return "a section outline loop has " + std::to_string(c.size()) +
-           " corners (a round section needs the field's O-grid, not a polygon split)";
+  if (c.empty()) {
+    round.push_back(p);
+    return "";
+  }
+  if (c.size() < 2) return "a section outline loop has 1 corner";
   for (size_t k = 0; k < c.size(); ++k) {
     std::vector<Vec2> curve;
     const size_t end = c[(k + 1) % c.size()];
@@ -150,11 +155,11 @@ std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, Stepped
   for (double m : ex.max_segment) side_tol = std::max(side_tol, tol + 0.1 * m);
 
   // 1. Every slab's outline cut at its corners.
-  std::vector<std::vector<Vec2>> curves;
+  std::vector<std::vector<Vec2>> curves, round_loops;
   out.slab_corners.resize(slabs);
   for (size_t s = 0; s < slabs; ++s)
     for (size_t l = 0; l < ex.sections[s].size(); ++l) {
-      const std::string r = loop_curves(ex.sections[s][l], ex.on_feature[s][l], curves, out.slab_corners[s]);
+      const std::string r = loop_curves(ex.sections[s][l], ex.on_feature[s][l], curves, out.slab_corners[s], round_loops);
       if (!r.empty()) return "slab " + std::to_string(s) + ": " + r;
     }
   std::vector<Vec2> all_corners;
@@ -203,6 +208,9 @@ std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, Stepped
           if (segments_cross(unique[i][a], unique[i][a + 1], unique[j][b], unique[j][b + 1]))
             return "two section outlines cross";
     }
+  // Round loops: one O-grid for them all, whose curves join the others.
+  const std::string ogrid = add_round_ogrid(round_loops, ex.sections, tol, side_tol, unique);
+  if (!ogrid.empty()) return ogrid;
 
   // 4.-6. once more after each concave corner's continuation.
   for (int round = 0;; ++round) {
@@ -309,11 +317,19 @@ std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, Stepped
       }
       if (again) break;
       r.centre = centre / area;
-      if (!inside({r.poly}, r.centre)) return "the centroid of a 2D region is outside it";
+      // A point inside the region tells which sections hold it: its centroid, else (a thin
+      // ring's quarter of an O-grid curves around its centroid) the point halfway between the
+      // midpoints of two opposite sides, which a 4-cornered region needs no centre for.
+      Vec2 probe = r.centre;
+      for (size_t k = 0; k < 2 && n == 4 && !inside({r.poly}, probe); ++k) {
+        const std::vector<Vec2> a = hpoly(r.cycle[k]), b = hpoly(r.cycle[k + 2]);
+        probe = 0.5 * (point_at(a, 0.5 * poly_length(a)) + point_at(b, 0.5 * poly_length(b)));
+      }
+      if (!inside({r.poly}, probe)) return "the centroid of a 2D region is outside it";
       r.in.assign(slabs, 0);
       bool any = false;
       for (size_t s = 0; s < slabs; ++s) {
-        r.in[s] = inside(ex.sections[s], r.centre);
+        r.in[s] = inside(ex.sections[s], probe);
         any = any || r.in[s];
       }
       if (!any) continue;  // a region between the sections (outside the domain)

@@ -211,6 +211,25 @@ void build_shape(const std::string &name) {
     gmsh::vectorpair out;
     std::vector<gmsh::vectorpair> map;
     occ::fuse({{3, big}}, {{3, small}}, out, map);
+  } else if (name == "blind_hole") {
+    // The unit cube with a blind hole of radius 0.25 and depth 0.5 from the middle of its top
+    // face: a stepped extrusion whose upper section has a hole.
+    cut(3, occ::addBox(0, 0, 0, 1, 1, 1), occ::addCylinder(0.5, 0.5, 0.5, 0, 0, 0.6, 0.25));
+  } else if (name == "counterbore") {
+    // A cylinder (radius 0.5, height 1) with a through-hole of radius 0.15 widened to 0.3 over
+    // its top 0.3: two annular sections, three coaxial circles.
+    const int body = occ::addCylinder(0, 0, 0, 0, 0, 1, 0.5);
+    gmsh::vectorpair out;
+    std::vector<gmsh::vectorpair> map;
+    occ::cut({{3, body}},
+             {{3, occ::addCylinder(0, 0, -0.1, 0, 0, 1.2, 0.15)}, {3, occ::addCylinder(0, 0, 0.7, 0, 0, 0.4, 0.3)}}, out,
+             map);
+  } else if (name == "slanted_hole") {
+    // The unit cube with a hole of radius 0.15 at 45 degrees, from the middle of the top face
+    // to the middle of the face x = 1: no two planar faces that all others join (no sweep),
+    // no straight side surface (no stepped extrusion), a hole (no polycube).
+    const int box = occ::addBox(0, 0, 0, 1, 1, 1);
+    cut(3, box, occ::addCylinder(0.3, 0.5, 1.2, 1.2, 0, -1.2, 0.15));
   } else {
     throw std::runtime_error("hbtest::mesh_shape: unknown shape '" + name + "'");
   }
@@ -271,7 +290,8 @@ const std::vector<std::string> &shape_names() {
                                                  "pipe",     "box_hole",    "quarter_bend", "bend_rod",
                                                  "plate_holes", "rounded_box", "off_hole", "three_holes", "l_hole",
                                                  "hex_prism", "hex_nut", "torus", "diamond_ring", "oval_torus",
-                                                 "hollow_torus", "notch", "slot_step", "stepped_shaft"};
+                                                 "hollow_torus", "notch", "slot_step", "stepped_shaft",
+                                                 "blind_hole", "counterbore", "slanted_hole"};
   return names;
 }
 

@@ -1,0 +1,186 @@
+#include "blocks/stepped_ogrid.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "blocks/sweep_cap_cuts.h"
+#include "blocks/sweep_cap_internal.h"
+
+namespace hb {
+
+using namespace cap_detail;  // cross2, inside_polygon, kPi
+
+namespace {
+
+// The square's corners sit at this fraction of the innermost loop's inradius from its centre:
+// the blocks around the square then turn by 45 degrees at its corners (scaled Jacobian 0.71,
+// the O-grid's worst angle); their radial sides are half the inradius, the square's sides
+// 0.71 of it, so neither the square nor the first ring is squeezed.
+constexpr double kSquareFraction = 0.5;
+
+struct Hit {
+  double t = 0;    // along the ray
+  int curve = 0;   // the round loops first (0 .. nr - 1), then the other curves (nr + i)
+  Vec2 p;
+  double pos = 0;  // on a round loop: segment index + fraction along it
+};
+
+// Crossings of the ray from p along unit dir (beyond tol) with polyline q; closed: its last
+// point joins its first.
+void ray_hits(const Vec2 &p, const Vec2 &dir, const std::vector<Vec2> &q, bool closed, double tol, int id,
+              std::vector<Hit> &hits) {
+  const size_t n = closed ? q.size() : q.size() - 1;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 &a = q[i], ab = q[(i + 1) % q.size()] - q[i];
+    const double den = cross2(dir, ab);
+    if (std::abs(den) < 1e-14) continue;
+    const double t = cross2(a - p, ab) / den, u = cross2(a - p, dir) / den;  // p + t dir = a + u ab
+    if (t > tol && u >= 0 && u <= 1) hits.push_back({t, id, p + t * dir, double(i) + std::min(u, 1.0 - 1e-12)});
+  }
+}
+
+// Round loop cut at its hits into the arcs between consecutive ones (along the loop).
+void cut_round_loop(const std::vector<Vec2> &loop, std::vector<Hit> hits, double tol,
+                    std::vector<std::vector<Vec2>> &arcs) {
+  std::sort(hits.begin(), hits.end(), [](const Hit &a, const Hit &b) { return a.pos < b.pos; });
+  const size_t n = loop.size(), k = hits.size();
+  for (size_t j = 0; j < k; ++j) {
+    const Hit &a = hits[j], &b = hits[(j + 1) % k];
+    const size_t ia = size_t(a.pos), ib = size_t(b.pos);
+    const size_t steps = b.pos > a.pos ? ib - ia : ib + n - ia;
+    std::vector<Vec2> arc{a.p};
+    for (size_t m = 1; m <= steps; ++m) {
+      const Vec2 &q = loop[(ia + m) % n];
+      if ((q - arc.back()).norm() >= tol && (q - b.p).norm() >= tol) arc.push_back(q);
+    }
+    arc.push_back(b.p);
+    arcs.push_back(std::move(arc));
+  }
+}
+
+// The curve passing within tol of p cut there in two (nothing when p is one of its ends);
+// returns the point the ray ends at: p, or the end it is at.
+Vec2 cut_curve_at(std::vector<std::vector<Vec2>> &curves, const Vec2 &p, double tol) {
+  for (size_t c = 0; c < curves.size(); ++c) {
+    std::vector<Vec2> &q = curves[c];
+    for (const Vec2 &end : {q.front(), q.back()})
+      if ((end - p).norm() < tol) return end;
+  }
+  for (size_t c = 0; c < curves.size(); ++c) {
+    std::vector<Vec2> &q = curves[c];
+    for (size_t i = 0; i + 1 < q.size(); ++i) {
+      const Vec2 ab = q[i + 1] - q[i];
+      const double u = ab.squaredNorm() > 0 ? std::clamp((p - q[i]).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      if ((q[i] + u * ab - p).norm() >= tol) continue;
+      std::vector<Vec2> head(q.begin(), q.begin() + long(i) + 1), rest{p};
+      if ((head.back() - p).norm() < tol) head.pop_back();
+      head.push_back(p);
+      for (size_t j = i + 1; j < q.size(); ++j)
+        if ((q[j] - rest.back()).norm() >= tol || j + 1 == q.size()) rest.push_back(q[j]);
+      q = std::move(head);
+      curves.push_back(std::move(rest));
+      return p;
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+std::string add_round_ogrid(const std::vector<std::vector<Vec2>> &loops,
+                            const std::vector<std::vector<std::vector<Vec2>>> &sections, double tol, double side_tol,
+                            std::vector<std::vector<Vec2>> &curves) {
+  // One loop for a round outline that several slabs share (every node of one on the other).
+  std::vector<std::vector<Vec2>> round;
+  for (const auto &l : loops) {
+    bool dup = false;
+    for (const auto &u : round) {
+      bool on = true;
+      for (const Vec2 &q : l) on = on && distance_to_loops({u}, q) < side_tol;
+      dup = dup || on;
+    }
+    if (!dup) round.push_back(l);
+  }
+  const int nr = int(round.size());
+  if (nr == 0) return "";
+  for (const auto &curve : curves)
+    for (size_t i = 0; i < curve.size(); ++i) {
+      if (distance_to_loops(round, curve[i]) < side_tol) return "a cornered outline touches a round one";
+      for (const auto &l : round)
+        for (size_t j = 0; i + 1 < curve.size() && j < l.size(); ++j)
+          if (segments_cross(curve[i], curve[i + 1], l[j], l[(j + 1) % l.size()])) return "a cornered outline crosses a round one";
+    }
+  for (size_t a = 0; a < round.size(); ++a)
+    for (size_t b = 0; b < round.size(); ++b)
+      if (a != b && distance_to_loops({round[b]}, round[a].front()) < side_tol) return "two round outlines touch";
+  size_t inner = 0;
+  for (size_t r = 1; r < round.size(); ++r)
+    if (std::abs(loop_signed_area(round[r])) < std::abs(loop_signed_area(round[inner]))) inner = r;
+  const std::vector<Vec2> &in = round[inner];
+  Vec2 c = Vec2::Zero();
+  double area = 0;
+  for (size_t i = 0; i < in.size(); ++i) {
+    const Vec2 &a = in[i], &b = in[(i + 1) % in.size()];
+    area += 0.5 * cross2(a, b);
+    c += cross2(a, b) * (a + b) / 6.0;
+  }
+  c /= area;
+  for (const auto &loop : round)
+    if (!inside_polygon(loop, c)) return "round outlines that do not nest around one centre";
+  for (const auto &curve : curves)
+    for (const Vec2 &q : curve)
+      if (inside_polygon(in, q)) return "an outline inside the innermost round outline";
+  const double radius = distance_to_loops({in}, c);
+  auto in_domain = [&](const Vec2 &q) {
+    for (const auto &section : sections) {
+      bool inside = false;
+      for (const auto &l : section) inside = inside != inside_polygon(l, q);
+      if (inside) return true;
+    }
+    return false;
+  };
+
+  // The rays at 45 degrees to the frame's axes: a square outline centred on the round ones is
+  // met at its corners.
+  std::vector<Vec2> corner(4);
+  std::vector<std::vector<Hit>> loop_hits(round.size());
+  std::vector<std::vector<Vec2>> pieces;
+  std::vector<size_t> ends_on_curve;  // pieces whose far end is on a cornered curve
+  for (int k = 0; k < 4; ++k) {
+    const double a = 0.25 * kPi + 0.5 * kPi * k;
+    const Vec2 dir(std::cos(a), std::sin(a));
+    corner[size_t(k)] = c + kSquareFraction * radius * dir;
+    std::vector<Hit> hits;
+    for (int r = 0; r < nr; ++r) ray_hits(corner[size_t(k)], dir, round[size_t(r)], true, tol, r, hits);
+    for (size_t i = 0; i < curves.size(); ++i) ray_hits(corner[size_t(k)], dir, curves[i], false, tol, nr + int(i), hits);
+    std::sort(hits.begin(), hits.end(), [](const Hit &x, const Hit &y) { return x.t < y.t; });
+    Vec2 from = corner[size_t(k)];
+    std::vector<int> crossed(round.size(), 0);
+    bool ended = false;
+    for (size_t j = 0; j < hits.size() && !ended; ++j) {
+      const Hit &h = hits[j];
+      // A ray through a polyline's node meets both segments there: one crossing.
+      if (j > 0 && hits[j - 1].curve == h.curve && (hits[j - 1].p - h.p).norm() < tol) continue;
+      pieces.push_back({from, h.p});
+      if (h.curve >= nr) {
+        ends_on_curve.push_back(pieces.size() - 1);
+        ended = true;
+        break;
+      }
+      if (++crossed[size_t(h.curve)] > 1) return "a round outline that a ray from the O-grid's centre crosses twice";
+      loop_hits[size_t(h.curve)].push_back(h);
+      from = h.p;
+      ended = !in_domain(h.p + 2 * tol * dir);
+    }
+    if (!ended) return "a ray of the O-grid ends inside the domain";
+  }
+  for (size_t r = 0; r < round.size(); ++r)
+    if (loop_hits[r].size() < 2) return "a round outline that fewer than two rays of the O-grid reach";
+  for (size_t p : ends_on_curve) pieces[p].back() = cut_curve_at(curves, pieces[p].back(), tol);
+  for (int k = 0; k < 4; ++k) curves.push_back({corner[size_t(k)], corner[size_t((k + 1) % 4)]});
+  for (auto &p : pieces) curves.push_back(std::move(p));
+  for (size_t r = 0; r < round.size(); ++r) cut_round_loop(round[r], loop_hits[r], tol, curves);
+  return "";
+}
+
+}  // namespace hb
