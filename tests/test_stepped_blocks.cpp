@@ -153,10 +153,19 @@ static void round_holes_are_rings_of_the_ogrid(void **) {
   assert_int_equal(check_stepped("counterbore", 0.07), 12);
 }
 
+// A round section over a square one, off its centre (the boss): the O-grid's rays aim at the
+// square's corners (each within 45 degrees of its default direction, met at 30 degrees or
+// more), so the ring between the circle and the square is 4 blocks, not 5-cornered regions
+// split into 5 each: the cylinder's 5 blocks in both slabs and the ring in the lower one.
+static void off_centre_boss_aims_at_the_corners(void **) {
+  assert_int_equal(check_stepped("boss", 0.1), 14);
+  assert_int_equal(check_stepped("boss", 0.07), 14);
+}
+
 // On every test shape the stepped method itself (no field needed) either refuses, saying
 // why, or gives a valid conforming mesh: never a wrong one. The stepped extrusions among them:
-// the notch, the slot, the stepped shaft, the blind hole, the counterbore, and the L- and
-// T-prisms seen along an axis across their steps (3 and 4 blocks, as the polycube, tried first, gives them).
+// the notch, the slot, the stepped shaft, the blind hole, the counterbore, the boss, and the
+// L- and T-prisms seen along an axis across their steps (3 and 4 blocks, as the polycube, tried first, gives them).
 static void stepped_method_meshes_or_refuses_every_shape(void **) {
   int meshed = 0;
   for (const std::string &shape : hbtest::shape_names()) {
@@ -179,7 +188,7 @@ static void stepped_method_meshes_or_refuses_every_shape(void **) {
       assert_int_equal(int(e.status()), int(Status::NotImplemented));
     }
   }
-  assert_int_equal(meshed, 7);
+  assert_int_equal(meshed, 8);
 }
 
 // The fold repair the stepped extrusion shares with the sweeps, on two unit hexes side by side
@@ -220,6 +229,7 @@ int main() {
       cmocka_unit_test(stepped_shaft_is_a_stack_of_ogrids),
       cmocka_unit_test(stepped_shaft_shoulder_is_covered),
       cmocka_unit_test(round_holes_are_rings_of_the_ogrid),
+      cmocka_unit_test(off_centre_boss_aims_at_the_corners),
       cmocka_unit_test(stepped_method_meshes_or_refuses_every_shape),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);

@@ -35,7 +35,11 @@ void ray_hits(const Vec2 &p, const Vec2 &dir, const std::vector<Vec2> &q, bool c
     const double den = cross2(dir, ab);
     if (std::abs(den) < 1e-14) continue;
     const double t = cross2(a - p, ab) / den, u = cross2(a - p, dir) / den;  // p + t dir = a + u ab
-    if (t > tol && u >= 0 && u <= 1) hits.push_back({t, id, p + t * dir, double(i) + std::min(u, 1.0 - 1e-12)});
+    // Within tol of the segment's ends: a ray aimed at an outline corner meets it there, where
+    // round-off may put it just beyond both sides' ends.
+    const double slack = tol / ab.norm();
+    if (t > tol && u >= -slack && u <= 1 + slack)
+      hits.push_back({t, id, p + t * dir, double(i) + std::clamp(u, 0.0, 1.0 - 1e-12)});
   }
 }
 
@@ -85,10 +89,26 @@ Vec2 cut_curve_at(std::vector<std::vector<Vec2>> &curves, const Vec2 &p, double 
   return p;
 }
 
+// Whether the ray from c to an outline corner t meets every outline side at t at 30 degrees
+// or more (the regions it bounds keep a scaled Jacobian of 0.5 there): a ray along a long side
+// of a plate to its far corner does not.
+bool meets_corner_steeply(const Vec2 &c, const Vec2 &t, const std::vector<std::vector<Vec2>> &curves, double tol) {
+  const Vec2 back = (c - t).normalized();
+  for (const auto &q : curves) {
+    Vec2 side;
+    if ((q.front() - t).norm() < tol) side = q[1] - q.front();
+    else if ((q.back() - t).norm() < tol) side = q[q.size() - 2] - q.back();
+    else continue;
+    if (side.normalized().dot(back) > std::cos(kPi / 6)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string add_round_ogrid(const std::vector<std::vector<Vec2>> &loops,
-                            const std::vector<std::vector<std::vector<Vec2>>> &sections, double tol, double side_tol,
+                            const std::vector<std::vector<std::vector<Vec2>>> &sections,
+                            const std::vector<Vec2> &targets, double tol, double side_tol,
                             std::vector<std::vector<Vec2>> &curves) {
   // One loop for a round outline that several slabs share (every node of one on the other).
   std::vector<std::vector<Vec2>> round;
@@ -140,15 +160,39 @@ std::string add_round_ogrid(const std::vector<std::vector<Vec2>> &loops,
     return false;
   };
 
-  // The rays at 45 degrees to the frame's axes: a square outline centred on the round ones is
-  // met at its corners.
+  // The rays at 45 degrees to the frame's axes (a square outline centred on the round ones is
+  // met at its corners), or, when each of those has an outline corner within 45 degrees that it
+  // meets steeply enough, to the nearest in angle: then a rectangle around an off-centre circle
+  // is cut at its corners too, into 4-cornered regions, where rays to its sides would leave
+  // 5-cornered ones to split.
+  std::vector<Vec2> dirs(4);
+  for (int k = 0; k < 4; ++k) dirs[size_t(k)] = Vec2(std::cos(0.25 * kPi + 0.5 * kPi * k), std::sin(0.25 * kPi + 0.5 * kPi * k));
+  {
+    std::vector<Vec2> aimed(4);
+    std::vector<int> pick(4, -1);
+    for (int k = 0; k < 4; ++k) {
+      double best = std::cos(0.25 * kPi);
+      for (size_t t = 0; t < targets.size(); ++t) {
+        const Vec2 d = targets[t] - c;
+        if (!(d.norm() > tol)) continue;
+        const double cosine = d.normalized().dot(dirs[size_t(k)]);
+        if (cosine > best && meets_corner_steeply(c, targets[t], curves, tol)) {
+          best = cosine;
+          pick[size_t(k)] = int(t);
+          aimed[size_t(k)] = d.normalized();
+        }
+      }
+    }
+    bool all = true;
+    for (int k = 0; k < 4; ++k) all = all && pick[size_t(k)] >= 0 && pick[size_t(k)] != pick[size_t((k + 1) % 4)];
+    if (all) dirs = aimed;
+  }
   std::vector<Vec2> corner(4);
   std::vector<std::vector<Hit>> loop_hits(round.size());
   std::vector<std::vector<Vec2>> pieces;
   std::vector<size_t> ends_on_curve;  // pieces whose far end is on a cornered curve
   for (int k = 0; k < 4; ++k) {
-    const double a = 0.25 * kPi + 0.5 * kPi * k;
-    const Vec2 dir(std::cos(a), std::sin(a));
+    const Vec2 dir = dirs[size_t(k)];
     corner[size_t(k)] = c + kSquareFraction * radius * dir;
     std::vector<Hit> hits;
     for (int r = 0; r < nr; ++r) ray_hits(corner[size_t(k)], dir, round[size_t(r)], true, tol, r, hits);

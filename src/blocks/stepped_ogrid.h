@@ -16,13 +16,15 @@ namespace hb {
 
 // loops: the round loops of all slabs (one kept where several slabs share it: within side_tol,
 // the sagitta tolerance); sections: every slab's outline loops (to know where a ray leaves the
-// domain). A round loop must not touch or cross another outline. curves: the overlay's other
+// domain); targets: the other outlines' corners, which the rays aim at when they can. A round
+// loop must not touch or cross another outline. curves: the overlay's other
 // curves (the cornered outlines cut at their corners); on success the O-grid's curves are
 // appended (the square's sides, the ray pieces, the round loops cut into arcs at the rays) and
 // a cornered curve that a ray ends on is cut there. tol: the distance under which two points
 // are one. Empty string on success, else why the round loops get no O-grid.
 std::string add_round_ogrid(const std::vector<std::vector<Vec2>> &loops,
-                            const std::vector<std::vector<std::vector<Vec2>>> &sections, double tol, double side_tol,
+                            const std::vector<std::vector<std::vector<Vec2>>> &sections,
+                            const std::vector<Vec2> &targets, double tol, double side_tol,
                             std::vector<std::vector<Vec2>> &curves);
 
 }  // namespace hb

@@ -209,7 +209,7 @@ std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, Stepped
             return "two section outlines cross";
     }
   // Round loops: one O-grid for them all, whose curves join the others.
-  const std::string ogrid = add_round_ogrid(round_loops, ex.sections, tol, side_tol, unique);
+  const std::string ogrid = add_round_ogrid(round_loops, ex.sections, all_corners, tol, side_tol, unique);
   if (!ogrid.empty()) return ogrid;
 
   // 4.-6. once more after each concave corner's continuation.

@@ -224,6 +224,13 @@ void build_shape(const std::string &name) {
     occ::cut({{3, body}},
              {{3, occ::addCylinder(0, 0, -0.1, 0, 0, 1.2, 0.15)}, {3, occ::addCylinder(0, 0, 0.7, 0, 0, 0.4, 0.3)}}, out,
              map);
+  } else if (name == "boss") {
+    // A box 1 x 1 x 0.4 with a cylinder of radius 0.25 on top, off its centre (at (0.1, 0.05)),
+    // 0.6 high: a round section over a square one, the rays to the square's corners skewed.
+    gmsh::vectorpair out;
+    std::vector<gmsh::vectorpair> map;
+    occ::fuse({{3, occ::addBox(-0.5, -0.5, 0, 1, 1, 0.4)}}, {{3, occ::addCylinder(0.1, 0.05, 0.4, 0, 0, 0.6, 0.25)}},
+              out, map);
   } else if (name == "slanted_hole") {
     // The unit cube with a hole of radius 0.15 at 45 degrees, from the middle of the top face
     // to the middle of the face x = 1: no two planar faces that all others join (no sweep),
@@ -291,7 +298,7 @@ const std::vector<std::string> &shape_names() {
                                                  "plate_holes", "rounded_box", "off_hole", "three_holes", "l_hole",
                                                  "hex_prism", "hex_nut", "torus", "diamond_ring", "oval_torus",
                                                  "hollow_torus", "notch", "slot_step", "stepped_shaft",
-                                                 "blind_hole", "counterbore", "slanted_hole"};
+                                                 "blind_hole", "counterbore", "boss", "slanted_hole"};
   return names;
 }
 
