@@ -246,8 +246,36 @@ std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, Stepped
       return x;
     };
     for (const Edge &e : edges) parent[size_t(find(e.v[0]))] = find(e.v[1]);
+    // A hole: outlines that touch no other (the leftmost vertex is on the outer ones). The
+    // sides through its corners are continued outwards to the first curve they meet, as at a
+    // concave corner (a hole's corner is one, seen from the domain around it): a rectangular
+    // pocket becomes the middle of a 3 x 3 grid, linked to the outline. Then once more.
+    size_t left = 0;
+    for (size_t v = 1; v < vpos.size(); ++v)
+      if (vpos[v].x() < vpos[left].x()) left = v;
+    for (size_t v = 0; v < vpos.size(); ++v) {
+      bool corner = false;
+      for (const Vec2 &c : all_corners) corner = corner || (c - vpos[v]).norm() < tol;
+      if (find(int(v)) == find(int(left)) || !corner) continue;
+      std::vector<Vec2> dirs;  // of the curves leaving v
+      for (const Edge &e : edges)
+        for (int k = 0; k < 2; ++k) {
+          if (e.v[k] != int(v)) continue;
+          std::vector<Vec2> p = e.poly;
+          if (k) std::reverse(p.begin(), p.end());
+          dirs.push_back((point_at(p, 0.25 * poly_length(p)) - p.front()).normalized());
+        }
+      for (const Vec2 &d : dirs) {
+        bool through = false;  // another curve runs on where this one's continuation would
+        for (const Vec2 &o : dirs) through = through || o.dot(-d) > cos_deg(kFlatDeg);
+        if (through) continue;
+        if (!continue_concave_corner(vpos[v], -d, tol, unique)) return "the continuation of a hole's side meets no outline";
+        again = true;
+      }
+    }
+    if (again) continue;
     for (size_t v = 0; v < vpos.size(); ++v)
-      if (find(int(v)) != find(0)) return "a section outline loop touches no other (a hole needs a cut)";
+      if (find(int(v)) != find(int(left))) return "a section outline loop touches no other and has no corner to cut from";
     // Half-edge h = 2 * edge + dir; its polyline, its direction leaving its tail.
     auto hpoly = [&](int h) {
       std::vector<Vec2> p = edges[size_t(h / 2)].poly;
