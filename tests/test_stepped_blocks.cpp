@@ -162,6 +162,14 @@ static void off_centre_boss_aims_at_the_corners(void **) {
   assert_int_equal(check_stepped("boss", 0.07), 14);
 }
 
+// A square boss on a round flange: the square inside the circle is the O-grid's square, its
+// corners the rays' starts: the square and the ring of 4 around it in the flange's slab, the
+// square alone above: 6.
+static void flange_boss_is_the_ogrid_square(void **) {
+  assert_int_equal(check_stepped("flange", 0.1), 6);
+  assert_int_equal(check_stepped("flange", 0.07), 6);
+}
+
 // A hole with corners in a section (a rectangular pocket from the top of a cube): the sides
 // through its corners are continued to the cube's sides, a 3 x 3 grid of regions, 9 blocks in
 // the full slab and 8 around the pocket: 17, the polycube's count (which the dispatcher meshes
@@ -174,7 +182,7 @@ static void pocket_is_cut_from_its_corners(void **) {
 // On every test shape the stepped method itself (no field needed) either refuses, saying
 // why, or gives a valid conforming mesh: never a wrong one. The stepped extrusions among them:
 // the notch, the slot, the stepped shaft, the blind hole, the counterbore, the boss, the
-// pocket, and the L- and T-prisms seen along an axis across their steps (3 and 4 blocks, as the polycube, tried first, gives them).
+// flange, the pocket, and the L- and T-prisms seen along an axis across their steps (3 and 4 blocks, as the polycube, tried first, gives them).
 static void stepped_method_meshes_or_refuses_every_shape(void **) {
   int meshed = 0;
   for (const std::string &shape : hbtest::shape_names()) {
@@ -197,7 +205,7 @@ static void stepped_method_meshes_or_refuses_every_shape(void **) {
       assert_int_equal(int(e.status()), int(Status::NotImplemented));
     }
   }
-  assert_int_equal(meshed, 9);
+  assert_int_equal(meshed, 10);
 }
 
 // The fold repair the stepped extrusion shares with the sweeps, on two unit hexes side by side
@@ -239,6 +247,7 @@ int main() {
       cmocka_unit_test(stepped_shaft_shoulder_is_covered),
       cmocka_unit_test(round_holes_are_rings_of_the_ogrid),
       cmocka_unit_test(off_centre_boss_aims_at_the_corners),
+      cmocka_unit_test(flange_boss_is_the_ogrid_square),
       cmocka_unit_test(pocket_is_cut_from_its_corners),
       cmocka_unit_test(stepped_method_meshes_or_refuses_every_shape),
   };

@@ -104,6 +104,39 @@ bool meets_corner_steeply(const Vec2 &c, const Vec2 &t, const std::vector<std::v
   return true;
 }
 
+// The O-grid's square around c (its corners kSquareFraction * radius out) and its rays' unit
+// directions: at 45 degrees to the frame's axes (a square outline centred on the round ones
+// is met at its corners), or, when each of those has an outline corner (a target) within 45
+// degrees that it meets steeply enough, to the nearest in angle: then a rectangle around an
+// off-centre circle is cut at its corners too, into 4-cornered regions, where rays to its
+// sides would leave 5-cornered ones to split.
+void square_rays(const Vec2 &c, double radius, const std::vector<Vec2> &targets,
+                 const std::vector<std::vector<Vec2>> &curves, double tol, std::vector<Vec2> &start,
+                 std::vector<Vec2> &dirs) {
+  dirs.resize(4);
+  for (int k = 0; k < 4; ++k) dirs[size_t(k)] = Vec2(std::cos(0.25 * kPi + 0.5 * kPi * k), std::sin(0.25 * kPi + 0.5 * kPi * k));
+  std::vector<Vec2> aimed(4);
+  std::vector<int> pick(4, -1);
+  for (int k = 0; k < 4; ++k) {
+    double best = std::cos(0.25 * kPi);
+    for (size_t t = 0; t < targets.size(); ++t) {
+      const Vec2 d = targets[t] - c;
+      if (!(d.norm() > tol)) continue;
+      const double cosine = d.normalized().dot(dirs[size_t(k)]);
+      if (cosine > best && meets_corner_steeply(c, targets[t], curves, tol)) {
+        best = cosine;
+        pick[size_t(k)] = int(t);
+        aimed[size_t(k)] = d.normalized();
+      }
+    }
+  }
+  bool all = true;
+  for (int k = 0; k < 4; ++k) all = all && pick[size_t(k)] >= 0 && pick[size_t(k)] != pick[size_t((k + 1) % 4)];
+  if (all) dirs = aimed;
+  start.clear();
+  for (const Vec2 &d : dirs) start.push_back(c + kSquareFraction * radius * d);
+}
+
 }  // namespace
 
 std::string add_round_ogrid(const std::vector<std::vector<Vec2>> &loops,
@@ -147,10 +180,17 @@ std::string add_round_ogrid(const std::vector<std::vector<Vec2>> &loops,
   c /= area;
   for (const auto &loop : round)
     if (!inside_polygon(loop, c)) return "round outlines that do not nest around one centre";
-  for (const auto &curve : curves)
-    for (const Vec2 &q : curve)
-      if (inside_polygon(in, q)) return "an outline inside the innermost round outline";
-  const double radius = distance_to_loops({in}, c);
+  // A cornered outline inside the innermost round one (a square boss on a round flange) takes
+  // the square's place: the rays leave its corners, away from their mean.
+  std::vector<Vec2> inner_corners;
+  for (const auto &curve : curves) {
+    if (!inside_polygon(in, curve.front())) continue;
+    for (const Vec2 &q : {curve.front(), curve.back()}) {
+      bool known = false;
+      for (const Vec2 &k : inner_corners) known = known || (k - q).norm() < tol;
+      if (!known) inner_corners.push_back(q);
+    }
+  }
   auto in_domain = [&](const Vec2 &q) {
     for (const auto &section : sections) {
       bool inside = false;
@@ -159,46 +199,28 @@ std::string add_round_ogrid(const std::vector<std::vector<Vec2>> &loops,
     }
     return false;
   };
-
-  // The rays at 45 degrees to the frame's axes (a square outline centred on the round ones is
-  // met at its corners), or, when each of those has an outline corner within 45 degrees that it
-  // meets steeply enough, to the nearest in angle: then a rectangle around an off-centre circle
-  // is cut at its corners too, into 4-cornered regions, where rays to its sides would leave
-  // 5-cornered ones to split.
-  std::vector<Vec2> dirs(4);
-  for (int k = 0; k < 4; ++k) dirs[size_t(k)] = Vec2(std::cos(0.25 * kPi + 0.5 * kPi * k), std::sin(0.25 * kPi + 0.5 * kPi * k));
-  {
-    std::vector<Vec2> aimed(4);
-    std::vector<int> pick(4, -1);
-    for (int k = 0; k < 4; ++k) {
-      double best = std::cos(0.25 * kPi);
-      for (size_t t = 0; t < targets.size(); ++t) {
-        const Vec2 d = targets[t] - c;
-        if (!(d.norm() > tol)) continue;
-        const double cosine = d.normalized().dot(dirs[size_t(k)]);
-        if (cosine > best && meets_corner_steeply(c, targets[t], curves, tol)) {
-          best = cosine;
-          pick[size_t(k)] = int(t);
-          aimed[size_t(k)] = d.normalized();
-        }
-      }
+  std::vector<Vec2> start, dirs;
+  if (inner_corners.empty()) {
+    square_rays(c, distance_to_loops({in}, c), targets, curves, tol, start, dirs);
+  } else {
+    Vec2 mean = Vec2::Zero();
+    for (const Vec2 &q : inner_corners) mean += q / double(inner_corners.size());
+    start = inner_corners;
+    for (const Vec2 &q : start) {
+      if (!((q - mean).norm() > tol)) return "a cornered outline inside a round one with its corners at one point";
+      dirs.push_back((q - mean).normalized());
     }
-    bool all = true;
-    for (int k = 0; k < 4; ++k) all = all && pick[size_t(k)] >= 0 && pick[size_t(k)] != pick[size_t((k + 1) % 4)];
-    if (all) dirs = aimed;
   }
-  std::vector<Vec2> corner(4);
   std::vector<std::vector<Hit>> loop_hits(round.size());
   std::vector<std::vector<Vec2>> pieces;
   std::vector<size_t> ends_on_curve;  // pieces whose far end is on a cornered curve
-  for (int k = 0; k < 4; ++k) {
-    const Vec2 dir = dirs[size_t(k)];
-    corner[size_t(k)] = c + kSquareFraction * radius * dir;
+  for (size_t k = 0; k < start.size(); ++k) {
+    const Vec2 dir = dirs[k];
     std::vector<Hit> hits;
-    for (int r = 0; r < nr; ++r) ray_hits(corner[size_t(k)], dir, round[size_t(r)], true, tol, r, hits);
-    for (size_t i = 0; i < curves.size(); ++i) ray_hits(corner[size_t(k)], dir, curves[i], false, tol, nr + int(i), hits);
+    for (int r = 0; r < nr; ++r) ray_hits(start[k], dir, round[size_t(r)], true, tol, r, hits);
+    for (size_t i = 0; i < curves.size(); ++i) ray_hits(start[k], dir, curves[i], false, tol, nr + int(i), hits);
     std::sort(hits.begin(), hits.end(), [](const Hit &x, const Hit &y) { return x.t < y.t; });
-    Vec2 from = corner[size_t(k)];
+    Vec2 from = start[k];
     std::vector<int> crossed(round.size(), 0);
     bool ended = false;
     for (size_t j = 0; j < hits.size() && !ended; ++j) {
@@ -221,7 +243,8 @@ std::string add_round_ogrid(const std::vector<std::vector<Vec2>> &loops,
   for (size_t r = 0; r < round.size(); ++r)
     if (loop_hits[r].size() < 2) return "a round outline that fewer than two rays of the O-grid reach";
   for (size_t p : ends_on_curve) pieces[p].back() = cut_curve_at(curves, pieces[p].back(), tol);
-  for (int k = 0; k < 4; ++k) curves.push_back({corner[size_t(k)], corner[size_t((k + 1) % 4)]});
+  if (inner_corners.empty())
+    for (size_t k = 0; k < 4; ++k) curves.push_back({start[k], start[(k + 1) % 4]});
   for (auto &p : pieces) curves.push_back(std::move(p));
   for (size_t r = 0; r < round.size(); ++r) cut_round_loop(round[r], loop_hits[r], tol, curves);
   return "";

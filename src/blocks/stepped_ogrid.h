@@ -5,7 +5,9 @@
 // rays from its corners outwards, each through every round loop to the first cornered
 // outline it meets or to where it leaves the domain. Between two round loops the rays cut
 // rings of 4 blocks, inside the innermost a square and 4 blocks around it; as every slab takes
-// the part of the overlay inside its section, the blocks conform across the steps.
+// the part of the overlay inside its section, the blocks conform across the steps. A cornered
+// outline inside the innermost round one (a square boss on a round flange) is the square: the
+// rays leave its corners.
 #pragma once
 #include <string>
 #include <vector>

@@ -231,6 +231,13 @@ void build_shape(const std::string &name) {
     std::vector<gmsh::vectorpair> map;
     occ::fuse({{3, occ::addBox(-0.5, -0.5, 0, 1, 1, 0.4)}}, {{3, occ::addCylinder(0.1, 0.05, 0.4, 0, 0, 0.6, 0.25)}},
               out, map);
+  } else if (name == "flange") {
+    // A disc of radius 0.5, 0.4 thick, with a square boss [-0.2, 0.2]^2 on it, 0.6 high: a
+    // cornered section inside a round one.
+    gmsh::vectorpair out;
+    std::vector<gmsh::vectorpair> map;
+    occ::fuse({{3, occ::addCylinder(0, 0, 0, 0, 0, 0.4, 0.5)}}, {{3, occ::addBox(-0.2, -0.2, 0.4, 0.4, 0.4, 0.6)}}, out,
+              map);
   } else if (name == "pocket") {
     // The unit cube with a rectangular pocket [0.3, 0.7] x [0.2, 0.6], 0.4 deep, from the top:
     // a section with a hole that has corners.
@@ -302,7 +309,7 @@ const std::vector<std::string> &shape_names() {
                                                  "plate_holes", "rounded_box", "off_hole", "three_holes", "l_hole",
                                                  "hex_prism", "hex_nut", "torus", "diamond_ring", "oval_torus",
                                                  "hollow_torus", "notch", "slot_step", "stepped_shaft",
-                                                 "blind_hole", "counterbore", "boss", "pocket", "slanted_hole"};
+                                                 "blind_hole", "counterbore", "boss", "flange", "pocket", "slanted_hole"};
   return names;
 }
 
