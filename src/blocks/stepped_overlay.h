@@ -1,13 +1,14 @@
 // Stepped extrusions, step 2: one 2D block structure for all slabs. Every slab's section
 // outline is imprinted on the others (projected along the axis): the overlay is a planar graph
 // whose regions are each inside or outside every section (a concave corner is cut along both
-// its sides' continuations). A region with 4 corners is one block; one with n others is split
-// into n quads around its centre, joined to the midpoints of its sides; a side split at its
-// midpoint is split in both regions it bounds (a 4-cornered neighbour is then split too), so
-// the layout conforms. Loops without corners (round sections) get one O-grid for all slabs
-// (stepped_ogrid.h), whose square, rays and arcs join the overlay's curves. The field plays no
-// part: every region is a polygon whose corners are the outlines' corners, their meeting
-// points, the continuations' ends and the O-grid's vertices.
+// its sides' continuations, and so is every corner of a hole that touches no other outline).
+// A region with 4 corners is one block; one with n others is split into n quads around its
+// centre, joined to the midpoints of its sides; a side split at its midpoint is split in both
+// regions it bounds (a 4-cornered neighbour is then split too), so the layout conforms. Loops
+// without corners (round sections) get one O-grid for all slabs (stepped_ogrid.h), whose
+// square, rays and arcs join the overlay's curves. The field plays no part: every region is a
+// polygon whose corners are the outlines' corners, their meeting points, the continuations'
+// ends and the O-grid's vertices.
 #pragma once
 #include <string>
 #include <vector>
