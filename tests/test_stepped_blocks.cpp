@@ -170,6 +170,15 @@ static void flange_boss_is_the_ogrid_square(void **) {
   assert_int_equal(check_stepped("flange", 0.07), 6);
 }
 
+// Two round holes in one section (a plate with two blind holes): two O-grids, the rays of the
+// second ending on those of the first. Their rays at 45 degrees meet the plate's long sides
+// and each other, so regions of 5 and 6 corners are split at their sides' midpoints: a valid
+// layout but a heavy one (100 blocks), the same at both sizes.
+static void two_round_holes_are_two_ogrids(void **) {
+  const int coarse = check_stepped("blind_holes", 0.1);
+  assert_int_equal(check_stepped("blind_holes", 0.07), coarse);
+}
+
 // A hole with corners in a section (a rectangular pocket from the top of a cube): the sides
 // through its corners are continued to the cube's sides, a 3 x 3 grid of regions, 9 blocks in
 // the full slab and 8 around the pocket: 17, the polycube's count (which the dispatcher meshes
@@ -181,7 +190,7 @@ static void pocket_is_cut_from_its_corners(void **) {
 
 // On every test shape the stepped method itself (no field needed) either refuses, saying
 // why, or gives a valid conforming mesh: never a wrong one. The stepped extrusions among them:
-// the notch, the slot, the stepped shaft, the blind hole, the counterbore, the boss, the
+// the notch, the slot, the stepped shaft, the blind hole(s), the counterbore, the boss, the
 // flange, the pocket, and the L- and T-prisms seen along an axis across their steps (3 and 4 blocks, as the polycube, tried first, gives them).
 static void stepped_method_meshes_or_refuses_every_shape(void **) {
   int meshed = 0;
@@ -205,7 +214,7 @@ static void stepped_method_meshes_or_refuses_every_shape(void **) {
       assert_int_equal(int(e.status()), int(Status::NotImplemented));
     }
   }
-  assert_int_equal(meshed, 10);
+  assert_int_equal(meshed, 11);
 }
 
 // The fold repair the stepped extrusion shares with the sweeps, on two unit hexes side by side
@@ -248,6 +257,7 @@ int main() {
       cmocka_unit_test(round_holes_are_rings_of_the_ogrid),
       cmocka_unit_test(off_centre_boss_aims_at_the_corners),
       cmocka_unit_test(flange_boss_is_the_ogrid_square),
+      cmocka_unit_test(two_round_holes_are_two_ogrids),
       cmocka_unit_test(pocket_is_cut_from_its_corners),
       cmocka_unit_test(stepped_method_meshes_or_refuses_every_shape),
   };

@@ -166,31 +166,6 @@ std::string add_round_ogrid(const std::vector<std::vector<Vec2>> &loops,
   for (size_t a = 0; a < round.size(); ++a)
     for (size_t b = 0; b < round.size(); ++b)
       if (a != b && distance_to_loops({round[b]}, round[a].front()) < side_tol) return "two round outlines touch";
-  size_t inner = 0;
-  for (size_t r = 1; r < round.size(); ++r)
-    if (std::abs(loop_signed_area(round[r])) < std::abs(loop_signed_area(round[inner]))) inner = r;
-  const std::vector<Vec2> &in = round[inner];
-  Vec2 c = Vec2::Zero();
-  double area = 0;
-  for (size_t i = 0; i < in.size(); ++i) {
-    const Vec2 &a = in[i], &b = in[(i + 1) % in.size()];
-    area += 0.5 * cross2(a, b);
-    c += cross2(a, b) * (a + b) / 6.0;
-  }
-  c /= area;
-  for (const auto &loop : round)
-    if (!inside_polygon(loop, c)) return "round outlines that do not nest around one centre";
-  // A cornered outline inside the innermost round one (a square boss on a round flange) takes
-  // the square's place: the rays leave its corners, away from their mean.
-  std::vector<Vec2> inner_corners;
-  for (const auto &curve : curves) {
-    if (!inside_polygon(in, curve.front())) continue;
-    for (const Vec2 &q : {curve.front(), curve.back()}) {
-      bool known = false;
-      for (const Vec2 &k : inner_corners) known = known || (k - q).norm() < tol;
-      if (!known) inner_corners.push_back(q);
-    }
-  }
   auto in_domain = [&](const Vec2 &q) {
     for (const auto &section : sections) {
       bool inside = false;
@@ -199,53 +174,91 @@ std::string add_round_ogrid(const std::vector<std::vector<Vec2>> &loops,
     }
     return false;
   };
-  std::vector<Vec2> start, dirs;
-  if (inner_corners.empty()) {
-    square_rays(c, distance_to_loops({in}, c), targets, curves, tol, start, dirs);
-  } else {
-    Vec2 mean = Vec2::Zero();
-    for (const Vec2 &q : inner_corners) mean += q / double(inner_corners.size());
-    start = inner_corners;
-    for (const Vec2 &q : start) {
-      if (!((q - mean).norm() > tol)) return "a cornered outline inside a round one with its corners at one point";
-      dirs.push_back((q - mean).normalized());
-    }
-  }
+
+  // Nests, smallest loop first: the loops around its centroid not in a nest yet (two holes in
+  // a plate are two nests; the plate's round outline, around both, joins the first). A nest's
+  // rays pass its own loops and end on the first other curve: another nest's loop (cut there
+  // too), an earlier nest's ray, a cornered outline, or where they leave the domain.
+  std::vector<size_t> order(round.size());
+  for (size_t r = 0; r < order.size(); ++r) order[r] = r;
+  std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+    return std::abs(loop_signed_area(round[x])) < std::abs(loop_signed_area(round[y]));
+  });
+  std::vector<int> nest(round.size(), -1);
   std::vector<std::vector<Hit>> loop_hits(round.size());
-  std::vector<std::vector<Vec2>> pieces;
-  std::vector<size_t> ends_on_curve;  // pieces whose far end is on a cornered curve
-  for (size_t k = 0; k < start.size(); ++k) {
-    const Vec2 dir = dirs[k];
-    std::vector<Hit> hits;
-    for (int r = 0; r < nr; ++r) ray_hits(start[k], dir, round[size_t(r)], true, tol, r, hits);
-    for (size_t i = 0; i < curves.size(); ++i) ray_hits(start[k], dir, curves[i], false, tol, nr + int(i), hits);
-    std::sort(hits.begin(), hits.end(), [](const Hit &x, const Hit &y) { return x.t < y.t; });
-    Vec2 from = start[k];
-    std::vector<int> crossed(round.size(), 0);
-    bool ended = false;
-    for (size_t j = 0; j < hits.size() && !ended; ++j) {
-      const Hit &h = hits[j];
-      // A ray through a polyline's node meets both segments there: one crossing.
-      if (j > 0 && hits[j - 1].curve == h.curve && (hits[j - 1].p - h.p).norm() < tol) continue;
-      pieces.push_back({from, h.p});
-      if (h.curve >= nr) {
-        ends_on_curve.push_back(pieces.size() - 1);
-        ended = true;
-        break;
-      }
-      if (++crossed[size_t(h.curve)] > 1) return "a round outline that a ray from the O-grid's centre crosses twice";
-      loop_hits[size_t(h.curve)].push_back(h);
-      from = h.p;
-      ended = !in_domain(h.p + 2 * tol * dir);
+  int num_nests = 0;
+  for (size_t inner : order) {
+    if (nest[inner] >= 0) continue;
+    const int id = num_nests++;
+    const std::vector<Vec2> &in = round[inner];
+    Vec2 c = Vec2::Zero();
+    double area = 0;
+    for (size_t i = 0; i < in.size(); ++i) {
+      const Vec2 &a = in[i], &b = in[(i + 1) % in.size()];
+      area += 0.5 * cross2(a, b);
+      c += cross2(a, b) * (a + b) / 6.0;
     }
-    if (!ended) return "a ray of the O-grid ends inside the domain";
+    c /= area;
+    for (size_t r = 0; r < round.size(); ++r)
+      if (nest[r] < 0 && inside_polygon(round[r], c)) nest[r] = id;
+    // A cornered outline inside the innermost round one (a square boss on a round flange)
+    // takes the square's place: the rays leave its corners, away from their mean.
+    std::vector<Vec2> inner_corners;
+    for (const auto &curve : curves) {
+      if (!inside_polygon(in, curve.front())) continue;
+      for (const Vec2 &q : {curve.front(), curve.back()}) {
+        bool known = false;
+        for (const Vec2 &k : inner_corners) known = known || (k - q).norm() < tol;
+        if (!known) inner_corners.push_back(q);
+      }
+    }
+    std::vector<Vec2> start, dirs;
+    if (inner_corners.empty()) {
+      square_rays(c, distance_to_loops({in}, c), targets, curves, tol, start, dirs);
+    } else {
+      Vec2 mean = Vec2::Zero();
+      for (const Vec2 &q : inner_corners) mean += q / double(inner_corners.size());
+      start = inner_corners;
+      for (const Vec2 &q : start) {
+        if (!((q - mean).norm() > tol)) return "a cornered outline inside a round one with its corners at one point";
+        dirs.push_back((q - mean).normalized());
+      }
+    }
+    std::vector<std::vector<Vec2>> pieces;
+    std::vector<size_t> ends_on_curve;  // pieces whose far end is on a curve
+    for (size_t k = 0; k < start.size(); ++k) {
+      const Vec2 dir = dirs[k];
+      std::vector<Hit> hits;
+      for (int r = 0; r < nr; ++r) ray_hits(start[k], dir, round[size_t(r)], true, tol, r, hits);
+      for (size_t i = 0; i < curves.size(); ++i) ray_hits(start[k], dir, curves[i], false, tol, nr + int(i), hits);
+      std::sort(hits.begin(), hits.end(), [](const Hit &x, const Hit &y) { return x.t < y.t; });
+      Vec2 from = start[k];
+      std::vector<int> crossed(round.size(), 0);
+      bool ended = false;
+      for (size_t j = 0; j < hits.size() && !ended; ++j) {
+        const Hit &h = hits[j];
+        // A ray through a polyline's node meets both segments there: one crossing.
+        if (j > 0 && hits[j - 1].curve == h.curve && (hits[j - 1].p - h.p).norm() < tol) continue;
+        pieces.push_back({from, h.p});
+        if (h.curve >= nr) {
+          ends_on_curve.push_back(pieces.size() - 1);
+          ended = true;
+          break;
+        }
+        if (++crossed[size_t(h.curve)] > 1) return "a round outline that a ray from the O-grid's centre crosses twice";
+        loop_hits[size_t(h.curve)].push_back(h);
+        from = h.p;
+        ended = nest[size_t(h.curve)] != id || !in_domain(h.p + 2 * tol * dir);
+      }
+      if (!ended) return "a ray of the O-grid ends inside the domain";
+    }
+    for (size_t p : ends_on_curve) pieces[p].back() = cut_curve_at(curves, pieces[p].back(), tol);
+    if (inner_corners.empty())
+      for (size_t k = 0; k < 4; ++k) curves.push_back({start[k], start[(k + 1) % 4]});
+    for (auto &p : pieces) curves.push_back(std::move(p));
   }
   for (size_t r = 0; r < round.size(); ++r)
     if (loop_hits[r].size() < 2) return "a round outline that fewer than two rays of the O-grid reach";
-  for (size_t p : ends_on_curve) pieces[p].back() = cut_curve_at(curves, pieces[p].back(), tol);
-  if (inner_corners.empty())
-    for (size_t k = 0; k < 4; ++k) curves.push_back({start[k], start[(k + 1) % 4]});
-  for (auto &p : pieces) curves.push_back(std::move(p));
   for (size_t r = 0; r < round.size(); ++r) cut_round_loop(round[r], loop_hits[r], tol, curves);
   return "";
 }

@@ -2,12 +2,13 @@
 // ellipse, a rounded slot) gives no polygon for the overlay to split. Round loops that nest
 // around one centre (the coaxial cylinders of a stepped shaft, a counterbore, a blind hole)
 // get one O-grid for all of them: a square around the centre of the innermost one and four
-// rays from its corners outwards, each through every round loop to the first cornered
-// outline it meets or to where it leaves the domain. Between two round loops the rays cut
-// rings of 4 blocks, inside the innermost a square and 4 blocks around it; as every slab takes
-// the part of the overlay inside its section, the blocks conform across the steps. A cornered
-// outline inside the innermost round one (a square boss on a round flange) is the square: the
-// rays leave its corners.
+// rays from its corners outwards, each through every round loop of the nest to the first
+// other curve it meets (another nest's loop or ray, a cornered outline) or to where it leaves
+// the domain. Between two round loops the rays cut rings of 4 blocks, inside the innermost a
+// square and 4 blocks around it; as every slab takes the part of the overlay inside its
+// section, the blocks conform across the steps. Loops around other centres (two holes in a
+// plate) are other nests, each with its O-grid. A cornered outline inside the innermost round
+// one (a square boss on a round flange) is the square: the rays leave its corners.
 #pragma once
 #include <string>
 #include <vector>

@@ -238,6 +238,13 @@ void build_shape(const std::string &name) {
     std::vector<gmsh::vectorpair> map;
     occ::fuse({{3, occ::addCylinder(0, 0, 0, 0, 0, 0.4, 0.5)}}, {{3, occ::addBox(-0.2, -0.2, 0.4, 0.4, 0.4, 0.6)}}, out,
               map);
+  } else if (name == "blind_holes") {
+    // A 2 x 1 x 0.6 plate with two blind holes of radius 0.2, 0.3 deep, from its top.
+    gmsh::vectorpair out;
+    std::vector<gmsh::vectorpair> map;
+    occ::cut({{3, occ::addBox(0, 0, 0, 2, 1, 0.6)}},
+             {{3, occ::addCylinder(0.5, 0.5, 0.3, 0, 0, 0.4, 0.2)}, {3, occ::addCylinder(1.5, 0.5, 0.3, 0, 0, 0.4, 0.2)}},
+             out, map);
   } else if (name == "pocket") {
     // The unit cube with a rectangular pocket [0.3, 0.7] x [0.2, 0.6], 0.4 deep, from the top:
     // a section with a hole that has corners.
@@ -309,7 +316,8 @@ const std::vector<std::string> &shape_names() {
                                                  "plate_holes", "rounded_box", "off_hole", "three_holes", "l_hole",
                                                  "hex_prism", "hex_nut", "torus", "diamond_ring", "oval_torus",
                                                  "hollow_torus", "notch", "slot_step", "stepped_shaft",
-                                                 "blind_hole", "counterbore", "boss", "flange", "pocket", "slanted_hole"};
+                                                 "blind_hole", "counterbore", "boss", "flange", "blind_holes", "pocket",
+                                                 "slanted_hole"};
   return names;
 }
 

@@ -33,6 +33,7 @@ namespace hbtest {
 //   counterbore  cylinder r=0.5, height 1, through-hole r=0.15 widened to r=0.3 for z > 0.7
 //   boss         box 1 x 1 x 0.4 with a cylinder r=0.25, 0.6 high, on top at (0.1, 0.05)
 //   flange       disc r=0.5, 0.4 thick, with a square boss [-0.2,0.2]^2 on it, 0.6 high
+//   blind_holes  2 x 1 x 0.6 plate with two holes r=0.2, 0.3 deep, at (0.5, 0.5) and (1.5, 0.5)
 //   pocket       unit cube with a pocket [0.3,0.7]x[0.2,0.6], 0.4 deep, from the top face
 //   slanted_hole unit cube with a hole r=0.15 at 45 degrees from the top face to the face x=1
 // Throws std::runtime_error for an unknown name.
