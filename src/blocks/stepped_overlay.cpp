@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "blocks/outline_ray.h"
+#include "blocks/stepped_ogrid.h"
 #include "blocks/sweep_cap_internal.h"
 
 namespace hb {
@@ -72,8 +73,10 @@ void split_half(const std::vector<Vec2> &p, std::vector<Vec2> &a, std::vector<Ve
 }
 
 // A loop cut at its corners into curves (corner to corner); its corners appended to corners.
+// A loop without corners is appended to round (stepped_ogrid.h).
 std::string loop_curves(const std::vector<Vec2> &p, const std::vector<char> &feature,
-                        std::vector<std::vector<Vec2>> &curves, std::vector<Vec2> &corners) {
+                        std::vector<std::vector<Vec2>> &curves, std::vector<Vec2> &corners,
+                        std::vector<std::vector<Vec2>> &round) {
   const size_t n = p.size();
   std::vector<size_t> c;
   for (size_t i = 0; i < n; ++i) {
@@ -81,9 +84,11 @@ std::string loop_curves(const std::vector<Vec2> &p, const std::vector<char> &fea
     const double cosine = a.dot(b);
     if (cosine < cos_deg(kKinkDeg) || (feature[i] && cosine < cos_deg(kFeatureTurnDeg))) c.push_back(i);
   }
-  if (c.size() < 2)
-    return "a section outline loop has " + std::to_string(c.size()) +
-           " corners (a round section needs the field's O-grid, not a polygon split)";
+  if (c.empty()) {
+    round.push_back(p);
+    return "";
+  }
+  if (c.size() < 2) return "a section outline loop has 1 corner";
   for (size_t k = 0; k < c.size(); ++k) {
     std::vector<Vec2> curve;
     const size_t end = c[(k + 1) % c.size()];
@@ -140,11 +145,11 @@ std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, Stepped
   for (double m : ex.max_segment) side_tol = std::max(side_tol, tol + 0.1 * m);
 
   // 1. Every slab's outline cut at its corners.
-  std::vector<std::vector<Vec2>> curves;
+  std::vector<std::vector<Vec2>> curves, round_loops;
   out.slab_corners.resize(slabs);
   for (size_t s = 0; s < slabs; ++s)
     for (size_t l = 0; l < ex.sections[s].size(); ++l) {
-      const std::string r = loop_curves(ex.sections[s][l], ex.on_feature[s][l], curves, out.slab_corners[s]);
+      const std::string r = loop_curves(ex.sections[s][l], ex.on_feature[s][l], curves, out.slab_corners[s], round_loops);
       if (!r.empty()) return "slab " + std::to_string(s) + ": " + r;
     }
   std::vector<Vec2> all_corners;
@@ -193,6 +198,9 @@ std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, Stepped
           if (segments_cross(unique[i][a], unique[i][a + 1], unique[j][b], unique[j][b + 1]))
             return "two section outlines cross";
     }
+  // Round loops: one O-grid for them all, whose curves join the others.
+  const std::string ogrid = add_round_ogrid(round_loops, ex.sections, all_corners, tol, side_tol, unique);
+  if (!ogrid.empty()) return ogrid;
 
   // 4.-6. once more after each concave corner's continuation.
   for (int round = 0;; ++round) {
@@ -228,8 +236,36 @@ std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, Stepped
       return x;
     };
     for (const Edge &e : edges) parent[size_t(find(e.v[0]))] = find(e.v[1]);
+    // A hole: outlines that touch no other (the leftmost vertex is on the outer ones). The
+    // sides through its corners are continued outwards to the first curve they meet, as at a
+    // concave corner (a hole's corner is one, seen from the domain around it): a rectangular
+    // pocket becomes the middle of a 3 x 3 grid, linked to the outline. Then once more.
+    size_t left = 0;
+    for (size_t v = 1; v < vpos.size(); ++v)
+      if (vpos[v].x() < vpos[left].x()) left = v;
+    for (size_t v = 0; v < vpos.size(); ++v) {
+      bool corner = false;
+      for (const Vec2 &c : all_corners) corner = corner || (c - vpos[v]).norm() < tol;
+      if (find(int(v)) == find(int(left)) || !corner) continue;
+      std::vector<Vec2> dirs;  // of the curves leaving v
+      for (const Edge &e : edges)
+        for (int k = 0; k < 2; ++k) {
+          if (e.v[k] != int(v)) continue;
+          std::vector<Vec2> p = e.poly;
+          if (k) std::reverse(p.begin(), p.end());
+          dirs.push_back((point_at(p, 0.25 * poly_length(p)) - p.front()).normalized());
+        }
+      for (const Vec2 &d : dirs) {
+        bool through = false;  // another curve runs on where this one's continuation would
+        for (const Vec2 &o : dirs) through = through || o.dot(-d) > cos_deg(kFlatDeg);
+        if (through) continue;
+        if (!continue_concave_corner(vpos[v], -d, tol, unique)) return "the continuation of a hole's side meets no outline";
+        again = true;
+      }
+    }
+    if (again) continue;
     for (size_t v = 0; v < vpos.size(); ++v)
-      if (find(int(v)) != find(0)) return "a section outline loop touches no other (a hole needs a cut)";
+      if (find(int(v)) != find(int(left))) return "a section outline loop touches no other and has no corner to cut from";
     // Half-edge h = 2 * edge + dir; its polyline, its direction leaving its tail.
     auto hpoly = [&](int h) {
       std::vector<Vec2> p = edges[size_t(h / 2)].poly;
@@ -299,11 +335,19 @@ std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, Stepped
       }
       if (again) break;
       r.centre = centre / area;
-      if (!inside({r.poly}, r.centre)) return "the centroid of a 2D region is outside it";
+      // A point inside the region tells which sections hold it: its centroid, else (a thin
+      // ring's quarter of an O-grid curves around its centroid) the point halfway between the
+      // midpoints of two opposite sides, which a 4-cornered region needs no centre for.
+      Vec2 probe = r.centre;
+      for (size_t k = 0; k < 2 && n == 4 && !inside({r.poly}, probe); ++k) {
+        const std::vector<Vec2> a = hpoly(r.cycle[k]), b = hpoly(r.cycle[k + 2]);
+        probe = 0.5 * (point_at(a, 0.5 * poly_length(a)) + point_at(b, 0.5 * poly_length(b)));
+      }
+      if (!inside({r.poly}, probe)) return "the centroid of a 2D region is outside it";
       r.in.assign(slabs, 0);
       bool any = false;
       for (size_t s = 0; s < slabs; ++s) {
-        r.in[s] = inside(ex.sections[s], r.centre);
+        r.in[s] = inside(ex.sections[s], probe);
         any = any || r.in[s];
       }
       if (!any) continue;  // a region between the sections (outside the domain)

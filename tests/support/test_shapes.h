@@ -29,6 +29,13 @@ namespace hbtest {
 //   plate_holes  2 x 1 x 0.4 plate with two through-holes (r = 0.2 at x = 0.5 and 1.5, y = 0.5)
 //   torus        major radius 0.5, minor radius 0.2
 //   notch        HexMe s07: box [-0.5,0.5]x[-0.5,0.5]x[0,1] minus a cylinder r=0.5 along x
+//   blind_hole   unit cube with a hole r=0.25, 0.5 deep, from the middle of the top face
+//   counterbore  cylinder r=0.5, height 1, through-hole r=0.15 widened to r=0.3 for z > 0.7
+//   boss         box 1 x 1 x 0.4 with a cylinder r=0.25, 0.6 high, on top at (0.1, 0.05)
+//   flange       disc r=0.5, 0.4 thick, with a square boss [-0.2,0.2]^2 on it, 0.6 high
+//   blind_holes  2 x 1 x 0.6 plate with two holes r=0.2, 0.3 deep, at (0.5, 0.5) and (1.5, 0.5)
+//   pocket       unit cube with a pocket [0.3,0.7]x[0.2,0.6], 0.4 deep, from the top face
+//   slanted_hole unit cube with a hole r=0.15 at 45 degrees from the top face to the face x=1
 // Throws std::runtime_error for an unknown name.
 hb::MeshInput mesh_shape(const std::string &name, double h, bool with_classification = true);
 
