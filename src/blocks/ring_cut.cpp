@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -109,6 +110,55 @@ std::string section_plane(const TetMesh &mesh, Vec3 &origin, Vec3 &normal) {
     normal = eig.eigenvectors().col(0).normalized();
   }
   return "";
+}
+
+// The cut's boundary triangles tagged with the ring's surfaces (input.tri, input.tri_tag), the
+// two sides of the cut with two new tags. Derived from dihedral angles instead, the surfaces of
+// a coarse tube (a hole of 6 facets around turns by 60 degrees from facet to facet) would break
+// into patches, and the cut would have no two caps that all others join. A triangle off the cut
+// lies in one triangle of the ring's boundary: the one through the mesh nodes it is made of
+// (its nodes are those nodes or lie on their edges). When one is not found (never seen), the
+// cut is left unclassified, as before.
+void classify_cut_boundary(const TetMesh &mesh, const std::vector<std::array<Index, 4>> &tets,
+                           const std::vector<std::array<Index, 2>> &made_of, const std::vector<char> &cut_node,
+                           size_t first_copy, MeshInput &input) {
+  std::map<std::array<Index, 3>, std::pair<int, std::array<Index, 3>>> faces;
+  static const int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  for (const auto &t : tets)
+    for (const auto &f : kFace) {
+      std::array<Index, 3> tri{{t[size_t(f[0])], t[size_t(f[1])], t[size_t(f[2])]}}, key = tri;
+      std::sort(key.begin(), key.end());
+      auto &slot = faces[key];
+      slot.first += 1;
+      slot.second = tri;
+    }
+  const int32_t side_tag = int32_t(mesh.num_surfaces);  // and side_tag + 1: the copies' side
+  std::vector<int64_t> tri;
+  std::vector<int32_t> tag;
+  for (const auto &kv : faces) {
+    if (kv.second.first != 1) continue;
+    const auto &t = kv.second.second;
+    bool on_cut = true, copies = false;
+    std::set<Index> through;
+    for (Index v : t) {
+      on_cut = on_cut && cut_node[size_t(v)];
+      copies = copies || size_t(v) >= first_copy;
+      for (Index o : made_of[size_t(v)])
+        if (o >= 0) through.insert(o);
+    }
+    int32_t surface = side_tag + (copies ? 1 : 0);
+    if (!on_cut) {
+      const std::vector<Index> abc(through.begin(), through.end());
+      const Index f = abc.size() == 3 ? mesh.find_face(abc[0], abc[1], abc[2]) : -1;
+      const auto it = std::lower_bound(mesh.boundary_faces.begin(), mesh.boundary_faces.end(), f);
+      if (f < 0 || it == mesh.boundary_faces.end() || *it != f) return;
+      surface = int32_t(mesh.boundary_tri_surface[size_t(it - mesh.boundary_faces.begin())]);
+    }
+    for (Index v : t) tri.push_back(v);
+    tag.push_back(surface);
+  }
+  input.tri = std::move(tri);
+  input.tri_tag = std::move(tag);
 }
 
 }  // namespace
@@ -234,6 +284,8 @@ std::string cut_ring(const TetMesh &mesh, const Vec3 &origin, const Vec3 &normal
   std::map<std::pair<Index, Index>, Index> edge_node;
   std::vector<Index> source(n);
   std::iota(source.begin(), source.end(), Index(0));
+  std::vector<std::array<Index, 2>> made_of(n);  // the mesh node {v, -1} or edge {p, q} it lies on
+  for (size_t v = 0; v < n; ++v) made_of[v] = {{Index(v), -1}};
   auto split_node = [&](Index p, Index q) {
     const auto key = std::make_pair(std::min(p, q), std::max(p, q));
     auto it = edge_node.find(key);
@@ -242,6 +294,7 @@ std::string cut_ring(const TetMesh &mesh, const Vec3 &origin, const Vec3 &normal
     x.push_back((1 - s) * x[size_t(p)] + s * x[size_t(q)]);
     sign.push_back(0);
     source.push_back(s < 0.5 ? p : q);
+    made_of.push_back({{p, q}});
     const Index id = Index(x.size() - 1);
     edge_node[key] = id;
     return id;
@@ -329,6 +382,7 @@ std::string cut_ring(const TetMesh &mesh, const Vec3 &origin, const Vec3 &normal
     if (on_cut[v]) {
       x.push_back(x[v]);
       source.push_back(source[v]);
+      made_of.push_back(made_of[v]);
       out.twin[v] = Index(x.size() - 1);
       out.twin.push_back(Index(v));
     }
@@ -346,6 +400,11 @@ std::string cut_ring(const TetMesh &mesh, const Vec3 &origin, const Vec3 &normal
   }
   for (const Vec3 &p : x)
     for (int k = 0; k < 3; ++k) out.input.xyz.push_back(p[k]);
+  std::vector<std::array<Index, 4>> tets;
+  for (const Part &p : parts) tets.push_back(p.tet);
+  std::vector<char> cut_node(x.size(), 1);  // the nodes on the cut: on_cut, and their copies
+  for (size_t v = 0; v < before; ++v) cut_node[v] = on_cut[v];
+  classify_cut_boundary(mesh, tets, made_of, cut_node, before, out.input);
   out.source_node = std::move(source);
   return "";
 }
