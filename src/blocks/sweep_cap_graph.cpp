@@ -201,7 +201,15 @@ std::string build_pass(const TetMesh &mesh, const SingularityGraph &graph, const
   std::vector<std::vector<Split>> splits(outline.loops.size());
   for (size_t l = 0; l < marks.size(); ++l) {
     auto &m = marks[l];
-    if (m.empty()) return "an outline loop of cap " + std::to_string(cap) + " meets no separatrix and has no corner";
+    if (m.empty()) {
+      const std::string why = "an outline loop of cap " + std::to_string(cap) + " meets no separatrix and has no corner";
+      // With no line to follow, a lone such loop (a disc) gets the O-grid instead.
+      if (plan && outline.loops.size() == 1 && runs.empty()) {
+        const std::string no_grid = plan_o_grid(outline.loops[0], *plan);
+        if (!no_grid.empty()) return why + "; no O-grid: " + no_grid;
+      }
+      return why;
+    }
     std::sort(m.begin(), m.end(), [](const Mark &x, const Mark &y) { return x.spot.s < y.spot.s; });
     const double total = outline.arc[l].back();
     // Clusters of consecutive marks; the last cluster may wrap onto the first.

@@ -134,5 +134,10 @@ struct MidpointSplit {
 std::string plan_midpoint_split(const CapGraph &g, const std::vector<CapFace> &faces,
                                 const std::vector<std::vector<size_t>> &corners, double hex_size, MidpointSplit &out);
 
+// The O-grid of a cap with one outline loop and nothing on it (no corner, no separatrix, no
+// hole; sweep_cap_ogrid.cpp): an inner quadrilateral (centres = its corners) and four spokes
+// from them to the outline, as a split for the second pass. Empty string, or why not.
+std::string plan_o_grid(const std::vector<Vec2> &loop, MidpointSplit &out);
+
 }  // namespace cap_detail
 }  // namespace hb
