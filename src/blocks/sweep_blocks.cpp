@@ -360,7 +360,8 @@ BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph,
 // blocks, no folded quad, no inverted hex), and the lines left out are counted. When it fails
 // too, the first reason is the one reported.
 BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
-                                  const Progress &progress) {
+                                  const Progress &progress, SweepLines lines) {
+  if (lines != SweepLines::FollowThenNone) return sweep_blocks(mesh, graph, params, progress, lines == SweepLines::None);
   try {
     return sweep_blocks(mesh, graph, params, progress, false);
   } catch (const Error &e) {

@@ -8,7 +8,13 @@
 
 namespace hb {
 
+// Which structures are tried: the one following the field's inner lines, the section's own
+// layout that follows none of them (its corners, hole cuts, an O-grid for a disc), or the
+// first and, when it is refused, the second. A closed ring chooses them apart (sweep_ring.cpp):
+// the lines at every section first.
+enum class SweepLines { FollowThenNone, Follow, None };
+
 BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
-                                  const Progress &progress);
+                                  const Progress &progress, SweepLines lines = SweepLines::FollowThenNone);
 
 }  // namespace hb

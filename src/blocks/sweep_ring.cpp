@@ -75,15 +75,6 @@ BlockMeshResult close_ring(const TetMesh &mesh, const BlockMeshResult &s) {
   for (int k = 1; k < layers; ++k)
     for (size_t q = 0; q < nq; ++q)
       out.nodes[size_t(k) * nq + q] += (double(k) / layers) * (s.nodes[q] - s.nodes[last + q]);
-  std::vector<Index> boundary(mesh.boundary_tris.size());
-  std::iota(boundary.begin(), boundary.end(), Index(0));
-  const SideProjector side(mesh, boundary);
-  for (size_t v = nq; v < last; ++v) {
-    if (out.node_class[v] == HexNodeClass::Surface) out.nodes[v] = side.onto_surface(out.nodes[v]);
-    if (out.node_class[v] == HexNodeClass::Curve) out.nodes[v] = side.onto_curve(out.nodes[v]);
-  }
-  std::vector<int> cut_layer(size_t(kRingSegments) + 1);
-  for (int j = 0; j <= kRingSegments; ++j) cut_layer[size_t(j)] = int(std::lround(double(j) * layers / kRingSegments));
   // The caps are inside now; the segment ends are block faces.
   for (size_t q = 0; q < nq; ++q) {
     HexNodeClass &c = out.node_class[q];
@@ -91,6 +82,17 @@ BlockMeshResult close_ring(const TetMesh &mesh, const BlockMeshResult &s) {
         : c == HexNodeClass::Curve ? HexNodeClass::Surface
                                    : HexNodeClass::BlockFace;
   }
+  // The first layer too: the cut moved the ring's nodes near its plane onto it, off the ring's
+  // boundary (by up to a thousandth of the ring's size on a tube 2-3 tets across).
+  std::vector<Index> boundary(mesh.boundary_tris.size());
+  std::iota(boundary.begin(), boundary.end(), Index(0));
+  const SideProjector side(mesh, boundary);
+  for (size_t v = 0; v < last; ++v) {
+    if (out.node_class[v] == HexNodeClass::Surface) out.nodes[v] = side.onto_surface(out.nodes[v]);
+    if (out.node_class[v] == HexNodeClass::Curve) out.nodes[v] = side.onto_curve(out.nodes[v]);
+  }
+  std::vector<int> cut_layer(size_t(kRingSegments) + 1);
+  for (int j = 0; j <= kRingSegments; ++j) cut_layer[size_t(j)] = int(std::lround(double(j) * layers / kRingSegments));
   for (int j = 1; j < kRingSegments; ++j)
     for (size_t q = 0; q < nq; ++q) {
       HexNodeClass &c = out.node_class[size_t(cut_layer[size_t(j)]) * nq + q];
@@ -229,7 +231,8 @@ std::vector<Section> candidate_sections(const TetMesh &mesh, const SingularityGr
   return out;
 }
 
-// The ring cut open along one section, swept, closed; progress in [from, to].
+// The ring cut open along one section, swept following the re-smoothed field's lines, closed;
+// progress in [from, to].
 BlockMeshResult sweep_cut_ring(const TetMesh &mesh, const FrameField &field, const Params &params,
                                const Progress &progress, double from, double to, const Section &section) {
   auto at = [&](double a) { return from + a * (to - from); };
@@ -242,11 +245,34 @@ BlockMeshResult sweep_cut_ring(const TetMesh &mesh, const FrameField &field, con
   // The hex size of the ring, not of its cut (whose split tets are smaller).
   Params swept = params;
   swept.hex_size = effective_hex_size(mesh, params);
-  return close_ring(mesh, mesh_swept_blocks(cut, graph, swept, sub_progress(progress, at(0.6), at(1.0))));
+  return close_ring(mesh, mesh_swept_blocks(cut, graph, swept, sub_progress(progress, at(0.6), at(1.0)),
+                                            SweepLines::Follow));
+}
+
+// The ring cut open along one section, its section's own layout (from the cut's geometry: the
+// O-grid of a disc, the cuts of an annulus, the corners of a polygon) swept round and closed.
+// No field on the cut (nothing to smooth): every inner line of the ring's field is ignored, and
+// counted.
+BlockMeshResult sweep_section_layout(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
+                                     const Progress &progress, double from, double to, const Section &section) {
+  RingCut rc;
+  const TetMesh cut = cut_open(mesh, section.origin, section.normal, params, rc);
+  SingularityGraph no_lines;
+  no_lines.num_singular_faces = graph.num_singular_faces;
+  Params swept = params;
+  swept.hex_size = effective_hex_size(mesh, params);
+  BlockMeshResult out =
+      close_ring(mesh, mesh_swept_blocks(cut, no_lines, swept, sub_progress(progress, from, to), SweepLines::None));
+  for (const GraphLine &l : graph.lines) out.num_ignored_lines += l.kind == LineKind::Inner ? 1 : 0;
+  return out;
 }
 
 }  // namespace
 
+// The field's lines are followed where they fit a sweep at some section (the structure the
+// field chose); only when they fit at none is the section's own layout swept (a coarse tube
+// whose re-smoothed field has lines across it, an oval whose lines meet inside). Each attempt
+// tries the sections in turn; the reasons of every one are reported when all fail.
 BlockMeshResult mesh_ring_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
                                  const Params &params, const Progress &progress) {
   if (!is_ring(mesh)) not_a_ring("a piece of the boundary is no closed surface of genus 1");
@@ -257,15 +283,21 @@ BlockMeshResult mesh_ring_blocks(const TetMesh &mesh, const FrameField &field, c
   progress.report(0.05, "ring sections");
   std::string reasons;
   const size_t tries = std::min<size_t>(sections.size(), kRingSectionsTried);
-  for (size_t i = 0; i < tries; ++i) {
-    try {
-      const double from = 0.05 + 0.95 * double(i) / double(tries), to = 0.05 + 0.95 * double(i + 1) / double(tries);
-      return sweep_cut_ring(mesh, field, params, progress, from, to, sections[i]);
-    } catch (const Error &e) {
-      if (e.status() != Status::NotImplemented && e.status() != Status::Blocks) throw;
-      reasons += std::string(i ? "; " : "") + "cut open at section " + std::to_string(i + 1) + ": " + e.what();
+  // Progress: the line-following sweeps in [0.05, 0.8] (each re-smooths a field), the
+  // section layouts, cheaper, in [0.8, 1].
+  for (int layout = 0; layout < 2; ++layout)
+    for (size_t i = 0; i < tries; ++i) {
+      const double lo = layout ? 0.8 : 0.05, hi = layout ? 1.0 : 0.8;
+      const double from = lo + (hi - lo) * double(i) / double(tries), to = lo + (hi - lo) * double(i + 1) / double(tries);
+      try {
+        return layout ? sweep_section_layout(mesh, graph, params, progress, from, to, sections[i])
+                      : sweep_cut_ring(mesh, field, params, progress, from, to, sections[i]);
+      } catch (const Error &e) {
+        if (e.status() != Status::NotImplemented && e.status() != Status::Blocks) throw;
+        reasons += std::string(reasons.empty() ? "" : "; ") + (layout ? "its section's own layout" : "the lines") +
+                   " cut open at section " + std::to_string(i + 1) + ": " + e.what();
+      }
     }
-  }
   not_a_ring(reasons);
 }
 
