@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "blocks/block_mesh.h"
+#include "blocks/sweep_blocks.h"
 #include "blocks/sweep_extrusion.h"
 #include "blocks/ring_cut.h"
 #include "core/error.h"
@@ -98,7 +99,9 @@ static Checks check_hex_mesh(const Run &r) {
   return c;
 }
 
-static void check_prism(const char *shape, double h, int expected_blocks, double min_mean_sj = 0.9) {
+// Returns the number of inner lines the structure ignores.
+static int check_prism(const char *shape, double h, int expected_blocks, double min_mean_sj = 0.9,
+                       double max_volume_error = 0.01, double min_min_sj = 0.5) {
   const Run r = run_pipeline(hbtest::mesh_shape(shape, h));
   if (r.status != Status::Ok) std::printf("  %s: status %d: %s\n", shape, int(r.status), r.message.c_str());
   assert_int_equal(int(r.status), int(Status::Ok));
@@ -113,16 +116,17 @@ static void check_prism(const char *shape, double h, int expected_blocks, double
   assert_int_equal(r.blocks.num_boundary_block_faces, 6 * expected_blocks - 2 * r.blocks.num_inner_block_faces);
   // Reached: min >= 0.56, mean >= 0.94 on these shapes (the O-grid's thin outer blocks and the
   // 135-degree corners at its singular points bound the cylinder's minimum).
-  assert_true(c.min_sj > 0.5);
+  assert_true(c.min_sj > min_min_sj);
   assert_true(c.mean_sj > min_mean_sj);
   assert_true(std::abs(c.min_sj - r.blocks.min_scaled_jacobian) < 1e-9);
-  assert_true(c.volume_error < 0.01);
+  assert_true(c.volume_error < max_volume_error);
   assert_true(c.max_boundary_distance < 1e-3);
   // Block ids, every block non-empty, and its corners (independent checks: hex_checks.h).
   const std::string blocks =
       check_blocks(r.blocks.hexes, r.blocks.hex_block, r.blocks.num_blocks, r.blocks.block_corners);
   if (!blocks.empty()) std::printf("  blocks: %s\n", blocks.c_str());
   assert_true(blocks.empty());
+  return r.blocks.num_ignored_lines;
 }
 
 static void cylinder_is_five_block_o_grid(void **) {
@@ -262,8 +266,8 @@ static void plate_with_two_holes_keeps_its_structure(void **) {
 // back to back, swept around and closed onto the start, the swept 2D blocks split into 4
 // segments along the loop. The torus's cross-section is the cylinder's 5-block O-grid (its
 // field's four valence-3 lines go round the ring; at h = 0.07 they close up only after four
-// turns, as one line, and at 0.1 and above, 2-3 tets across the tube, the field is no sweep:
-// refused), so 4 x 5 blocks. The diamond ring (a square section standing on a corner, sharp
+// turns, as one line; at 0.1 and above, 2-3 tets across the tube, the field is no sweep and
+// the section's own O-grid is swept, below), so 4 x 5 blocks. The diamond ring (a square section standing on a corner, sharp
 // edges, no planar surface, no singular line) is one block per section, 4 in all.
 static void torus_is_twenty_blocks(void **) {
   check_prism("torus", 0.06, 20);
@@ -275,12 +279,68 @@ static void diamond_ring_is_four_blocks(void **) {
 }
 
 // A ring whose section is an annulus (the torus with a thinner one taken out, wall 0.1): the
-// pipe's four cuts swept round, 4 x 4 blocks. At h = 0.07 (1.4 tets across the wall) the field
-// is no sweep (refused); from 0.06 on the smoothing leaves valence-3/5 pairs across the wall,
+// pipe's four cuts swept round, 4 x 4 blocks. At h = 0.07 and above (1.4 tets across the
+// wall) the section's own layout is swept (below); from 0.06 on the smoothing leaves valence-3/5 pairs across the wall,
 // which the sweep leaves out, as on the quarter bend.
 static void hollow_torus_is_sixteen_blocks(void **) {
   check_prism("hollow_torus", 0.06, 16);
   check_prism("hollow_torus", 0.04, 16);
+}
+
+// Rings whose field's lines fit no sweep at any section tried: the torus at h = 0.1 (2-3 tets
+// across its tube: the re-smoothed field on the cut has lines across it), the oval torus (its
+// lines meet inside near the oval's sharp ends), the hollow torus at 0.1 (one tet across its
+// wall). Their section's own layout is swept instead: a disc's O-grid (5 blocks) or an
+// annulus's four cuts (4), times the 4 segments; the field's inner lines are all ignored. The
+// same structure at the coarser and the finer size. At 3 to 4 hex intervals per quarter of the
+// tube, the hexes' chords lose about what a polygon of chords of one hex size loses of a circle
+// of the tube's radius r: 1 - sin(h / r) / (h / r) of its area (4.1% at h / r = 0.5).
+static double chord_loss(double h, double r) { return 1 - std::sin(h / r) / (h / r); }
+
+static void coarse_torus_sweeps_its_section(void **) {
+  assert_true(check_prism("torus", 0.1, 20, 0.9, chord_loss(0.1, 0.2)) > 0);  // the lines were left out
+  check_prism("torus", 0.08, 20, 0.9, chord_loss(0.08, 0.2));
+}
+static void oval_torus_sweeps_its_section(void **) {
+  // The oval's sections change along the loop (a circle where it crosses the y axis, an
+  // ellipse of semi-axes 0.28 and 0.2 on the x axis): the O-grid laid out on the cut meets the
+  // tube's surface obliquely where the section has changed most (SJ min 0.41-0.50 there).
+  assert_true(check_prism("oval_torus", 0.1, 20, 0.9, chord_loss(0.1, 0.2), 0.3) > 0);
+  assert_true(check_prism("oval_torus", 0.07, 20, 0.9, chord_loss(0.07, 0.2), 0.3) > 0);
+}
+static void coarse_hollow_torus_sweeps_its_section(void **) {
+  // The inner tube (radius 0.1) is faceted the other way (its chords add volume): the outer
+  // tube's loss bounds the error.
+  check_prism("hollow_torus", 0.1, 16, 0.9, chord_loss(0.1, 0.2));
+  check_prism("hollow_torus", 0.07, 16, 0.9, chord_loss(0.07, 0.2));
+}
+
+// The section's own layout of a disc, by itself (sweep_cap_ogrid.cpp): the cylinder swept with
+// no line followed is the same 5-block O-grid as the field's (an inner block, four around it).
+static void cylinder_with_no_line_is_the_o_grid(void **) {
+  const Params params;
+  const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape("cylinder", 0.1), params, Progress());
+  SingularityGraph none;
+  const BlockMeshResult b = mesh_swept_blocks(mesh, none, params, Progress(), SweepLines::None);
+  Run r;
+  r.mesh = mesh;
+  r.blocks = b;
+  const Checks c = check_hex_mesh(r);
+  std::printf("  cylinder with no line: blocks %d  hexes %zu  SJ min %.4f mean %.4f  volume error %.2e\n",
+              b.num_blocks, b.hexes.size(), c.min_sj, c.mean_sj, c.volume_error);
+  assert_int_equal(b.num_blocks, 5);
+  assert_int_equal(b.num_inner_block_faces, 8);  // the inner block's 4 sides and the 4 spokes
+  assert_true(c.min_sj > 0.5);
+  assert_true(c.volume_error < 0.01);
+  assert_true(check_blocks(b.hexes, b.hex_block, b.num_blocks, b.block_corners).empty());
+  // With the lines followed and none there, no structure: a disc has no corner to start from.
+  Status status = Status::Ok;
+  try {
+    mesh_swept_blocks(mesh, none, params, Progress(), SweepLines::Follow);
+  } catch (const Error &e) {
+    status = e.status();
+  }
+  assert_int_equal(int(status), int(Status::NotImplemented));
 }
 
 // The cut itself (ring_cut.h): the tets split along the section keep the volume, stay one piece,
@@ -317,6 +377,19 @@ static void ring_cut_keeps_the_volume(void **) {
   std::printf("  cap areas %.6f %.6f (section of the tube: %.6f)\n", area[0], area[1], M_PI * 0.2 * 0.2);
   assert_true(std::abs(area[0] - area[1]) < 1e-12);
   assert_true(std::abs(area[0] - M_PI * 0.2 * 0.2) < 0.05 * M_PI * 0.2 * 0.2);
+  // The cut keeps the ring's surfaces and adds the two sides of the cut, also where the tube is
+  // faceted coarsely enough that dihedral angles would split it: the hollow torus at h = 0.1
+  // (its hole, radius 0.1, in about 6 facets around) has its two tori and the two caps.
+  {
+    const TetMesh hollow = build_tet_mesh(hbtest::mesh_shape("hollow_torus", 0.1), params, Progress());
+    Vec3 o, n;
+    RingCut hc;
+    assert_true(rough_section(hollow, o, n).empty());
+    assert_true(cut_ring(hollow, o, n, hc).empty());
+    const TetMesh open = build_tet_mesh(hc.input, params, Progress());
+    std::printf("  hollow torus h 0.1: %d surfaces, cut open %d\n", hollow.num_surfaces, open.num_surfaces);
+    assert_int_equal(open.num_surfaces, hollow.num_surfaces + 2);
+  }
   // Not a ring: the sphere.
   assert_false(is_ring(build_tet_mesh(hbtest::mesh_shape("sphere", 0.15), params, Progress())));
 }
@@ -371,6 +444,10 @@ int main(void) {
       cmocka_unit_test(torus_is_twenty_blocks),
       cmocka_unit_test(diamond_ring_is_four_blocks),
       cmocka_unit_test(hollow_torus_is_sixteen_blocks),
+      cmocka_unit_test(coarse_torus_sweeps_its_section),
+      cmocka_unit_test(oval_torus_sweeps_its_section),
+      cmocka_unit_test(coarse_hollow_torus_sweeps_its_section),
+      cmocka_unit_test(cylinder_with_no_line_is_the_o_grid),
       cmocka_unit_test(ring_cut_keeps_the_volume),
       cmocka_unit_test(ring_reports_progress_and_cancels),
   };

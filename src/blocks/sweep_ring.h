@@ -6,7 +6,9 @@
 // cut is the ring's periodic angle), and the last layer is closed onto the first: what a
 // streamline misses of its start (the return map of the sweep) is spread linearly over the
 // layers, refused when it exceeds a third of a hex. The swept 2D blocks are split into
-// kRingSegments segments along the loop so that every block has 8 distinct corners.
+// kRingSegments segments along the loop so that every block has 8 distinct corners. When the
+// field's lines fit no sweep at any section tried, the section's own layout (a disc's O-grid,
+// an annulus's cuts, a polygon's corners) is swept instead, every inner line ignored.
 #pragma once
 #include <cstddef>
 
@@ -18,7 +20,7 @@ inline constexpr int kRingSegments = 4;
 // Sections tried, the farthest from the field's singular nodes first (sweep_ring.cpp).
 inline constexpr size_t kRingSectionsTried = 3;
 
-// Throws NotImplemented (with the reasons) when the domain is no ring or the sweep fails at
+// Throws NotImplemented (with the reasons) when the domain is no ring or both sweeps fail at
 // every section tried. graph: the field's, for where not to cut.
 BlockMeshResult mesh_ring_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
                                  const Params &params, const Progress &progress);
