@@ -304,7 +304,8 @@ static void coarse_torus_sweeps_its_section(void **) {
 static void oval_torus_sweeps_its_section(void **) {
   // The oval's sections change along the loop (a circle where it crosses the y axis, an
   // ellipse of semi-axes 0.28 and 0.2 on the x axis): the O-grid laid out on the cut meets the
-  // tube's surface obliquely where the section has changed most (SJ min 0.41-0.50 there).
+  // tube's surface obliquely where the section has changed most (SJ min 0.50-0.51 there,
+  // 0.41 at 0.07 when swept round the other way).
   assert_true(check_prism("oval_torus", 0.1, 20, 0.9, chord_loss(0.1, 0.2), 0.3) > 0);
   assert_true(check_prism("oval_torus", 0.07, 20, 0.9, chord_loss(0.07, 0.2), 0.3) > 0);
 }

@@ -82,9 +82,10 @@ std::string check_inner_lines(const SingularityGraph &graph, const OnCap &on_cap
 // one they must agree, and the one whose quads are better is taken (a separatrix lost or traced
 // badly spoils only one cap). caps[c] is cap c seen as the bottom of a sweep (its plane frame,
 // outline[0] its loops). Returns the base (0 or 1); throws NotImplemented when neither works.
+// wanted (0 or 1): that cap, or NotImplemented when it has no structure.
 int choose_base_cap(const TetMesh &mesh, const SingularityGraph &graph, const Extrusion caps[2], double reconnect,
                     double hex_size, int num_inner, const std::vector<char> &skip_points, bool midpoint_split,
-                    CapGraph &base, CapQuadMesh &base_quads) {
+                    int wanted, CapGraph &base, CapQuadMesh &base_quads) {
   CapGraph cap[2];
   CapQuadMesh quads[2];
   std::string why[2];
@@ -106,7 +107,11 @@ int choose_base_cap(const TetMesh &mesh, const SingularityGraph &graph, const Ex
       why[c] = "the quad mesh of cap " + std::to_string(c) + " folds (quality " + std::to_string(quads[c].min_quality) + ")";
   }
   if (!why[0].empty() && !why[1].empty()) not_implemented(graph, why[0] + "; " + why[1]);
-  const int b = !why[0].empty() ? 1 : !why[1].empty() ? 0 : quads[1].min_quality > quads[0].min_quality ? 1 : 0;
+  if (wanted >= 0 && !why[wanted].empty()) not_implemented(graph, why[wanted]);
+  const int b = wanted >= 0      ? wanted
+                : !why[0].empty() ? 1
+                : !why[1].empty() ? 0
+                : quads[1].min_quality > quads[0].min_quality ? 1 : 0;
   base = std::move(cap[b]);
   base_quads = std::move(quads[b]);
   return b;
@@ -266,7 +271,7 @@ std::vector<Vec3> curved_layers(const TetMesh &mesh, const CurvedSweep &sw, cons
 
 // The sweep, following the field's inner lines or (ignore_lines) none of them.
 BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
-                             const Progress &progress, bool ignore_lines) {
+                             const Progress &progress, bool ignore_lines, int base_cap) {
   if (mesh.num_components != 1)
     not_implemented(graph, "the mesh has " + std::to_string(mesh.num_components) + " connected components");
   BlockMeshResult out;
@@ -318,7 +323,8 @@ BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph,
   // With no line to follow, the section's own layout may have blocks of 3, 5, 6 corners: they
   // are split at their sides' midpoints (every block, to keep shared sides alike).
   const int base =
-      choose_base_cap(mesh, graph, caps, reconnect, out.hex_size, num_inner, ignored_points, ignore_lines, cap, quads);
+      choose_base_cap(mesh, graph, caps, reconnect, out.hex_size, num_inner, ignored_points, ignore_lines, base_cap,
+                      cap, quads);
   if (base == 1) {
     if (curved) flip_curved_sweep(sw);
     else ex = caps[1];
@@ -360,16 +366,17 @@ BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph,
 // blocks, no folded quad, no inverted hex), and the lines left out are counted. When it fails
 // too, the first reason is the one reported.
 BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
-                                  const Progress &progress, SweepLines lines) {
-  if (lines != SweepLines::FollowThenNone) return sweep_blocks(mesh, graph, params, progress, lines == SweepLines::None);
+                                  const Progress &progress, SweepLines lines, int base_cap) {
+  if (lines != SweepLines::FollowThenNone)
+    return sweep_blocks(mesh, graph, params, progress, lines == SweepLines::None, base_cap);
   try {
-    return sweep_blocks(mesh, graph, params, progress, false);
+    return sweep_blocks(mesh, graph, params, progress, false, base_cap);
   } catch (const Error &e) {
     bool has_lines = false;
     for (const GraphLine &l : graph.lines) has_lines = has_lines || l.kind == LineKind::Inner;
     if (e.status() != Status::NotImplemented || !has_lines) throw;
     try {
-      return sweep_blocks(mesh, graph, params, progress, true);
+      return sweep_blocks(mesh, graph, params, progress, true, base_cap);
     } catch (const Error &f) {
       if (f.status() != Status::NotImplemented) throw;
       throw e;

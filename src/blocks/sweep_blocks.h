@@ -14,7 +14,10 @@ namespace hb {
 // the lines at every section first.
 enum class SweepLines { FollowThenNone, Follow, None };
 
+// base_cap: -1 sweeps from the cap whose quad mesh is better, 0 or 1 from that cap (refused
+// when it has no valid structure).
 BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
-                                  const Progress &progress, SweepLines lines = SweepLines::FollowThenNone);
+                                  const Progress &progress, SweepLines lines = SweepLines::FollowThenNone,
+                                  int base_cap = -1);
 
 }  // namespace hb

@@ -252,7 +252,9 @@ BlockMeshResult sweep_cut_ring(const TetMesh &mesh, const FrameField &field, con
 // The ring cut open along one section, its section's own layout (from the cut's geometry: the
 // O-grid of a disc, the cuts of an annulus, the corners of a polygon) swept round and closed.
 // No field on the cut (nothing to smooth): every inner line of the ring's field is ignored, and
-// counted.
+// counted. The two sides of the cut carry the same layout, their quad meshes tie up to
+// round-off, yet sweeping round one way or the other closes differently (torus at 0.1: SJ min
+// 0.62 one way, 0.54 the other): both ways are swept and the better closed ring kept.
 BlockMeshResult sweep_section_layout(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
                                      const Progress &progress, double from, double to, const Section &section) {
   RingCut rc;
@@ -261,10 +263,25 @@ BlockMeshResult sweep_section_layout(const TetMesh &mesh, const SingularityGraph
   no_lines.num_singular_faces = graph.num_singular_faces;
   Params swept = params;
   swept.hex_size = effective_hex_size(mesh, params);
-  BlockMeshResult out =
-      close_ring(mesh, mesh_swept_blocks(cut, no_lines, swept, sub_progress(progress, from, to), SweepLines::None));
-  for (const GraphLine &l : graph.lines) out.num_ignored_lines += l.kind == LineKind::Inner ? 1 : 0;
-  return out;
+  BlockMeshResult best;
+  std::string why;
+  bool found = false;
+  for (int base = 0; base < 2; ++base) {
+    try {
+      const double mid = 0.5 * (from + to);
+      BlockMeshResult r = close_ring(mesh, mesh_swept_blocks(cut, no_lines, swept,
+                                                             sub_progress(progress, base ? mid : from, base ? to : mid),
+                                                             SweepLines::None, base));
+      if (!found || r.min_scaled_jacobian > best.min_scaled_jacobian) best = std::move(r);
+      found = true;
+    } catch (const Error &e) {
+      if (e.status() != Status::NotImplemented && e.status() != Status::Blocks) throw;
+      if (why.empty()) why = e.what();
+    }
+  }
+  if (!found) not_a_ring(why);
+  for (const GraphLine &l : graph.lines) best.num_ignored_lines += l.kind == LineKind::Inner ? 1 : 0;
+  return best;
 }
 
 }  // namespace
