@@ -19,13 +19,22 @@ SideProjector::SideProjector(const TetMesh &mesh, const std::vector<Index> &side
   grid_.build(pts, mesh.mean_edge_length);
 }
 
+// The nearest side node, every side node at its very place, and their neighbours. A ring cut
+// open along a section holds two copies of each node of the cut, one per side, each with the
+// triangles of its own side only: a point just before the cut whose nearest node is the copy
+// on the far side would see only the far side's triangles and be pulled onto the cut's rim (a
+// swept outline node arriving layers early, its hexes inverted).
 std::vector<Index> SideProjector::ring(const Vec3 &p) const {
   const Index k = grid_.nearest(p);
   if (k < 0) return {};
-  const Index v = nodes_[size_t(k)];
-  std::vector<Index> out{v};
-  for (Index i = mesh_.node_btri_offsets[size_t(v)]; i < mesh_.node_btri_offsets[size_t(v) + 1]; ++i)
-    for (Index w : mesh_.boundary_tris[size_t(mesh_.node_btris[size_t(i)])]) out.push_back(w);
+  std::vector<Index> out;
+  const double same = 1e-9 * mesh_.bbox_diagonal;
+  grid_.for_each_in_ball(mesh_.points[size_t(nodes_[size_t(k)])], same, [&](Index j, double) {
+    const Index v = nodes_[size_t(j)];
+    out.push_back(v);
+    for (Index i = mesh_.node_btri_offsets[size_t(v)]; i < mesh_.node_btri_offsets[size_t(v) + 1]; ++i)
+      for (Index w : mesh_.boundary_tris[size_t(mesh_.node_btris[size_t(i)])]) out.push_back(w);
+  });
   return out;
 }
 
