@@ -17,15 +17,18 @@ namespace {
 
 namespace occ = gmsh::model::occ;
 
-void ensure_gmsh() {
+// A Gmsh with every option at its default and no model, OCC or built-in kernel state: options
+// outlive gmsh::clear() (one set by a .geo file, or left by a shape whose meshing threw, would
+// change every later shape), so each mesh restarts Gmsh. finalize + initialize costs ~2 ms and
+// makes a mesh a function of (shape, h) only, whatever this process meshed before.
+void restart_gmsh() {
   static bool initialised = false;
-  if (initialised) return;
+  if (initialised) gmsh::finalize();
   gmsh::initialize(0, nullptr, false);  // no user config files: same result everywhere
-  gmsh::option::setNumber("General.Terminal", 0);
   initialised = true;
 }
 
-// Options that must hold for every mesh; set after gmsh::clear() and after a .geo file (which
+// Options that must hold for every mesh; set after the restart and after a .geo file (which
 // may set its own sizes).
 void set_mesh_options(double h) {
   gmsh::option::setNumber("General.Terminal", 0);
@@ -40,9 +43,7 @@ void set_mesh_options(double h) {
 }
 
 void start_model(double h) {
-  ensure_gmsh();
-  set_mesh_options(h);  // before clear(): silences its messages too
-  gmsh::clear();
+  restart_gmsh();
   set_mesh_options(h);
   gmsh::model::add("hbtest");
 }
@@ -362,7 +363,6 @@ void subdivision_hexes(const std::string &name, double h, std::vector<double> &x
   hexes.assign(elements.size(), {});
   for (size_t e = 0; e < elements.size(); ++e)
     for (int c = 0; c < 8; ++c) hexes[e][size_t(c)] = index.at(element_nodes[8 * e + size_t(c)]);
-  gmsh::option::setNumber("Mesh.SubdivisionAlgorithm", 0);
 }
 
 hb::MeshInput mesh_geo_file(const std::string &path, double h, bool with_classification) {

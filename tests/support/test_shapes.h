@@ -11,7 +11,8 @@
 namespace hbtest {
 
 // Tet mesh of a named shape at uniform size h (Mesh.MeshSizeMin = Max = h), meshed with one
-// thread so that the output is the same on every run. With classification: node_dim/node_tag
+// thread by a freshly restarted Gmsh (all options at their defaults), so that the output is the
+// same on every run and whatever was meshed before in the process. With classification: node_dim/node_tag
 // of every node (the Gmsh entity it lies on), the boundary triangles with their surface tag,
 // the segments of every curve with its curve tag. Names (all about unit size):
 //   box          unit cube [0,1]^3
