@@ -3,7 +3,8 @@
 // corners, hexes, scaled
 // Jacobian and volume error computed by tests/support/hex_checks, not by the mesher) or the
 // NotImplemented message, side by side with Gmsh 4.8.4's subdivision of the same tets
-// (Mesh.SubdivisionAlgorithm = 2).
+// (Mesh.SubdivisionAlgorithm = 2): its hexes, scaled Jacobian, volume error against the tets
+// and seconds (Gmsh's tet meshing included: subdivision is a mesh option, not a separate step).
 //   bench_blocks [h] [shape ...]   tet size h (default 0.1), shapes default to all
 #include <algorithm>
 #include <cstdio>
@@ -27,9 +28,9 @@ int main(int argc, char **argv) {
   std::vector<std::string> shapes(argv + (argc > 2 ? 2 : argc), argv + argc);
   if (shapes.empty()) shapes = hbtest::shape_names();
   const Params params;
-  std::printf("%-12s %7s %6s %6s %7s %7s %7s %7s %8s %7s %7s | %7s %7s %7s  %s\n", "shape", "tets", "sing.f",
+  std::printf("%-12s %7s %6s %6s %7s %7s %7s %7s %8s %7s %7s | %7s %7s %7s %8s %6s  %s\n", "shape", "tets", "sing.f",
               "blocks", "corners", "hexes", "SJ min", "SJ mean", "vol.err", "s.block", "s.all", "gmsh hx", "SJ min",
-              "SJ mean", "status");
+              "SJ mean", "vol.err", "s.gmsh", "status");
   for (const std::string &shape : shapes) {
     Timer all;
     const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape(shape, h), params, Progress());
@@ -50,21 +51,25 @@ int main(int argc, char **argv) {
     std::vector<double> gx;
     std::vector<std::array<int32_t, 8>> gh;
     double tet_volume = 0;
+    Timer gmsh_timer;
     hbtest::subdivision_hexes(shape, h, gx, gh, tet_volume);
+    const double gmsh_seconds = gmsh_timer.seconds();
     std::vector<Vec3> gp(gx.size() / 3);
     for (size_t i = 0; i < gp.size(); ++i) gp[i] = Vec3(gx[3 * i], gx[3 * i + 1], gx[3 * i + 2]);
-    double gmin = 1e300, gmean = 0;
+    double gmin = 1e300, gmean = 0, gvolume = 0;
     for (const auto &hx : gh) {
       std::array<Index, 8> q;
       for (int c = 0; c < 8; ++c) q[size_t(c)] = hx[size_t(c)];
       const double sj = hbtest::scaled_jacobian(gp, q);
       gmin = std::min(gmin, sj);
       gmean += sj / double(gh.size());
+      gvolume += hbtest::hex_volume(gp, q);
     }
+    const double gerr = std::abs(gvolume - tet_volume) / tet_volume;
     if (r.hexes.empty()) {
-      std::printf("%-12s %7d %6lld %6s %7s %7s %7s %7s %8s %7.3f %7.2f | %7zu %7.3f %7.3f  %s\n", shape.c_str(),
+      std::printf("%-12s %7d %6lld %6s %7s %7s %7s %7s %8s %7.3f %7.2f | %7zu %7.3f %7.3f %8.1e %6.2f  %s\n", shape.c_str(),
                   mesh.num_tets(), (long long)graph.num_singular_faces, "-", "-", "-", "-", "-", "-", block_seconds,
-                  all_seconds, gh.size(), gmin, gmean, status.c_str());
+                  all_seconds, gh.size(), gmin, gmean, gerr, gmsh_seconds, status.c_str());
       continue;
     }
     double min_sj = 1e300, mean_sj = 0;
@@ -78,11 +83,11 @@ int main(int argc, char **argv) {
     for (const auto &bc : r.block_corners) corners.insert(corners.end(), bc.begin(), bc.end());
     std::sort(corners.begin(), corners.end());
     corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-    std::printf("%-12s %7d %6lld %6d %7zu %7zu %7.3f %7.3f %8.1e %7.3f %7.2f | %7zu %7.3f %7.3f  %s\n", shape.c_str(),
+    std::printf("%-12s %7d %6lld %6d %7zu %7zu %7.3f %7.3f %8.1e %7.3f %7.2f | %7zu %7.3f %7.3f %8.1e %6.2f  %s\n", shape.c_str(),
                 mesh.num_tets(), (long long)graph.num_singular_faces, r.num_blocks, corners.size(), r.hexes.size(),
                 min_sj, mean_sj,
                 hbtest::relative_volume_error(r.nodes, r.hexes, mesh), block_seconds, all_seconds, gh.size(), gmin,
-                gmean, status.c_str());
+                gmean, gerr, gmsh_seconds, status.c_str());
   }
   return 0;
 }
