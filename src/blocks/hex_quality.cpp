@@ -4,6 +4,8 @@
 #include <limits>
 
 #include "blocks/blocks_error.h"
+#include "blocks/hex_untangle.h"
+#include "blocks/node_hexes.h"
 #include "core/error.h"
 
 namespace hb {
@@ -49,17 +51,9 @@ void hex_quality(const BlockMeshResult &out, double &min_sj, double &mean_sj) {
 
 void smooth_hex_mesh(BlockMeshResult &out, int iterations, const BoundaryPull &pull) {
   const size_t nn = out.nodes.size();
-  // Node -> hexes (CSR) and node -> edge neighbours (from the hexes' 12 edges).
-  std::vector<Index> start(nn + 1, 0);
-  for (const auto &h : out.hexes)
-    for (Index v : h) ++start[size_t(v) + 1];
-  for (size_t v = 0; v < nn; ++v) start[v + 1] += start[v];
-  std::vector<Index> hexes_of(size_t(start.back()));
-  {
-    std::vector<Index> fill(start.begin(), start.end() - 1);
-    for (size_t h = 0; h < out.hexes.size(); ++h)
-      for (Index v : out.hexes[h]) hexes_of[size_t(fill[size_t(v)]++)] = Index(h);
-  }
+  // Node -> hexes and node -> edge neighbours (from the hexes' 12 edges).
+  const NodeHexes incidence(nn, out.hexes);
+  const std::vector<Index> &start = incidence.start, &hexes_of = incidence.hexes;
   static const int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
                                     {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   std::vector<std::vector<Index>> nbr(nn);
@@ -110,8 +104,7 @@ void smooth_hex_mesh(BlockMeshResult &out, int iterations, const BoundaryPull &p
 }
 
 void smooth_and_measure(BlockMeshResult &out, int iterations, const std::string &what, const BoundaryPull &pull) {
-  double unused_mean = 0;
-  hex_quality(out, out.min_scaled_jacobian_unsmoothed, unused_mean);
+  out.min_scaled_jacobian_unsmoothed = measure_and_untangle(out, what.c_str());
   smooth_hex_mesh(out, iterations, pull);
   hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
   if (!(out.min_scaled_jacobian > 0))

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "blocks/hex_quality.h"
+#include "blocks/hex_untangle.h"
 #include "blocks/projection_restore.h"
 #include "blocks/stepped_extrusion.h"
 #include "blocks/stepped_overlay.h"
@@ -215,8 +216,8 @@ BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, c
   if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "stepped: %d projected nodes restored\n", restored);
 
   progress.report(0.9, "hex quality");
-  hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
-  out.min_scaled_jacobian_unsmoothed = std::min(out.min_scaled_jacobian, quads.min_quality_unsmoothed);
+  out.min_scaled_jacobian_unsmoothed =
+      std::min(measure_and_untangle(out, "stepped extrusion"), quads.min_quality_unsmoothed);
   if (!(out.min_scaled_jacobian > 0))
     refuse(axis + std::string("the extruded hex mesh has inverted hexes (minimum scaled Jacobian ") +
            std::to_string(out.min_scaled_jacobian) + ")");

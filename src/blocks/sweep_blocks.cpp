@@ -8,6 +8,7 @@
 
 #include "blocks/curvature_intervals.h"
 #include "blocks/hex_quality.h"
+#include "blocks/hex_untangle.h"
 #include "blocks/projection_restore.h"
 #include "blocks/sweep_cap_graph.h"
 #include "blocks/sweep_extrusion.h"
@@ -331,8 +332,7 @@ BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph,
   out.num_boundary_block_faces = 2 * out.num_blocks + quads.num_outline_sides;
 
   progress.report(0.9, "hex quality");
-  hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
-  out.min_scaled_jacobian_unsmoothed = std::min(out.min_scaled_jacobian, quads.min_quality_unsmoothed);
+  out.min_scaled_jacobian_unsmoothed = std::min(measure_and_untangle(out, "sweep"), quads.min_quality_unsmoothed);
   if (!(out.min_scaled_jacobian > 0))
     reject_blocks("mesh_blocks: the swept hex mesh has inverted hexes (minimum scaled Jacobian " +
                       std::to_string(out.min_scaled_jacobian) + ")",

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "blocks/hex_quality.h"
+#include "blocks/hex_untangle.h"
 #include "blocks/ring_cut.h"
 #include "blocks/sweep_blocks.h"
 #include "blocks/sweep_harmonic.h"
@@ -128,8 +129,8 @@ BlockMeshResult close_ring(const TetMesh &mesh, const BlockMeshResult &s) {
   const int outline_sides = s.num_boundary_block_faces - 2 * blocks2d;
   out.num_inner_block_faces = kRingSegments * (s.num_inner_block_faces + blocks2d);
   out.num_boundary_block_faces = kRingSegments * outline_sides;
-  hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
-  out.min_scaled_jacobian_unsmoothed = std::min(out.min_scaled_jacobian, s.min_scaled_jacobian_unsmoothed);
+  out.min_scaled_jacobian_unsmoothed =
+      std::min(measure_and_untangle(out, "closed ring"), s.min_scaled_jacobian_unsmoothed);
   if (!(out.min_scaled_jacobian > 0))
     reject_blocks("mesh_blocks: the closed ring has inverted hexes (minimum scaled Jacobian " +
                       std::to_string(out.min_scaled_jacobian) + ")",
