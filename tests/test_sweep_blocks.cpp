@@ -10,6 +10,7 @@
 #include <initializer_list>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "blocks/block_mesh.h"
@@ -133,8 +134,8 @@ static int check_prism(const char *shape, double h, int expected_blocks, double 
 // The same structure at every size: the block count at each of `sizes` (h and h/2 at least),
 // with the independent checks of check_prism at each.
 static void check_same_structure(const char *shape, std::initializer_list<double> sizes, int expected_blocks,
-                                 double min_mean_sj = 0.9) {
-  for (double h : sizes) check_prism(shape, h, expected_blocks, min_mean_sj);
+                                 double min_mean_sj = 0.9, double min_min_sj = 0.5) {
+  for (double h : sizes) check_prism(shape, h, expected_blocks, min_mean_sj, 0.01, min_min_sj);
 }
 
 static void cylinder_is_five_block_o_grid(void **) {
@@ -225,12 +226,15 @@ static void off_centre_hole_is_the_ring_o_grid(void **) {
 // through the tilt of a small hole's chords; a domain whose side is not parallel to any
 // candidate axis is none.
 static void extrusions_are_detected(void **) {
-  for (const char *shape : {"three_holes", "box_hole", "pent_prism"}) {
-    const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape(shape, 0.08), Params(), Progress());
+  // three_holes at 0.1: its holes are 6-gons, whose skewed wall chords tilt by 0.21.
+  const std::pair<const char *, double> shapes[] = {
+      {"three_holes", 0.08}, {"three_holes", 0.1}, {"box_hole", 0.08}, {"pent_prism", 0.08}};
+  for (const auto &[shape, h] : shapes) {
+    const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape(shape, h), Params(), Progress());
     Extrusion ex;
     const std::string why = detect_extrusion(mesh, ex);
-    std::printf("  %-11s extrusion: %s  axis (%.3f %.3f %.3f) height %.4f\n", shape, why.empty() ? "yes" : why.c_str(),
-                ex.d.x(), ex.d.y(), ex.d.z(), ex.height);
+    std::printf("  %-11s h %.2f extrusion: %s  axis (%.3f %.3f %.3f) height %.4f\n", shape, h,
+                why.empty() ? "yes" : why.c_str(), ex.d.x(), ex.d.y(), ex.d.z(), ex.height);
     assert_true(why.empty());
     const double height = std::string(shape) == "three_holes" ? 0.5 : 1.0;
     assert_true(std::abs(ex.height - height) < 1e-9);
@@ -272,6 +276,24 @@ static void plate_with_two_holes_keeps_its_structure(void **) {
   // At 0.06 a separatrix runs within 1e-3 of a hole: the side nodes of that sliver stay where
   // the sweep put them rather than fold their hexes onto the facets.
   check_same_structure("plate_holes", {0.1, 0.08, 0.06, 0.05}, 21);
+}
+
+// A disc (r 0.6, 0.5 thick) with three holes (r 0.1 at radius 0.3, 120 degrees apart). Its
+// field's lines fit no sweep at any size (at 0.1 to 0.07 they turn inside, at 0.05 a short
+// dipole between two inner points is left): the section's own layout is swept. Three holes no
+// separatrix reaches are linked to the loops they face along the shortest segments: each to
+// the rim (wall 0.2) and to its two neighbours (wall 0.32), 6 links. A hole's 150-degree arcs
+// between its links are cut at their middle along the normal to the rim (6 cuts): 4 faces
+// between the holes and the rim become 10, the middle one (6 corners: two per link end), and
+// between two holes and the rim a hexagon (the two cut arcs, the link, the rim) flanked by two
+// quads. Split at side midpoints: 6 + 3 x (4 + 6 + 4) = 48 blocks around four valence-6
+// centres (index 4 x -1/2 = -2, the Euler characteristic of a disc with three holes).
+// Before, each hole was cut along four normals from wherever its polygon turned most: the
+// cuts crossed between the holes and left blocks with 5, 6 and 11 corners. At h 0.1 a hole is
+// a 6-gon whose skewed wall chords tilt by 0.21: no extrusion was found. There its first layer
+// of hexes by a hole is the worst (SJ min 0.48, 0.71 to 0.78 from 0.08 on).
+static void three_holes_is_forty_eight_blocks(void **) {
+  check_same_structure("three_holes", {0.1, 0.08, 0.07, 0.05}, 48, 0.9, 0.45);
 }
 
 // Closed rings (sweep_ring): no cap; cut open along one section into a sweep whose two caps lie
@@ -449,6 +471,7 @@ int main(void) {
       cmocka_unit_test(quarter_bend_is_four_blocks),
       cmocka_unit_test(bend_rod_is_five_block_o_grid),
       cmocka_unit_test(plate_with_two_holes_keeps_its_structure),
+      cmocka_unit_test(three_holes_is_forty_eight_blocks),
       cmocka_unit_test(rounded_box_is_five_block_o_grid),
       cmocka_unit_test(off_centre_hole_is_the_ring_o_grid),
       cmocka_unit_test(extrusions_are_detected),

@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "blocks/sweep_cap_cuts.h"
+#include "blocks/sweep_cap_links.h"
 #include "blocks/sweep_cap_internal.h"
 
 namespace hb {
@@ -139,8 +140,9 @@ std::string build_pass(const TetMesh &mesh, const SingularityGraph &graph, const
 
   restore_lost_separatrices(out.vertices, outline, reconnect, cap, runs);
 
-  // Holes that no separatrix links to the outer outline (a ring-shaped face otherwise) are cut
-  // to it along their normals (sweep_cap_cuts.h).
+  // Holes that no separatrix links to the outer outline (a ring-shaped face otherwise): two or
+  // more are linked to the loops they face (sweep_cap_links.h), one is cut to the outline
+  // along its normals (sweep_cap_cuts.h).
   {
     const size_t nl = outline.loops.size();
     std::vector<int> parent(nl + out.vertices.size());
@@ -161,6 +163,7 @@ std::string build_pass(const TetMesh &mesh, const SingularityGraph &graph, const
     std::vector<std::vector<Vec2>> obstacles;
     for (const Run &r : runs) obstacles.push_back(r.poly);
     std::vector<CapCut> cuts;
+    link_isolated_holes(outline.loops, linked, obstacles, cuts);
     const std::string why = cut_isolated_holes(outline.loops, linked, obstacles, cuts);
     if (!why.empty()) return "cap " + std::to_string(cap) + ": " + why;
     for (CapCut &c : cuts) {

@@ -58,17 +58,40 @@ std::string outline_loops(const TetMesh &mesh, const std::vector<char> &in_cap, 
 
 }  // namespace
 
+namespace {
+
+// Width of triangle t seen along d: twice its projected area over its longest projected edge.
+double projected_width(const TetMesh &mesh, const Vec3 &d, Index t) {
+  const auto &f = mesh.boundary_tris[size_t(t)];
+  Vec3 q[3];
+  for (int k = 0; k < 3; ++k) {
+    q[k] = mesh.points[size_t(f[size_t(k)])];
+    q[k] -= q[k].dot(d) * d;
+  }
+  const double longest = std::max({(q[1] - q[0]).norm(), (q[2] - q[1]).norm(), (q[0] - q[2]).norm()});
+  return longest > 0 ? (q[1] - q[0]).cross(q[2] - q[0]).norm() / longest : 0.0;
+}
+
+}  // namespace
+
 std::string sides_parallel(const TetMesh &mesh, const Vec3 &d, const std::vector<Vec3> &unit_n,
-                           const std::vector<Index> &side_tris) {
+                           const std::vector<Index> &side_tris, double chord_width) {
   for (Index t : side_tris) {
     bool surface_node = false;
     for (Index v : mesh.boundary_tris[size_t(t)]) {
       if (mesh.node_kind[size_t(v)] != NodeKind::Surface) continue;
       surface_node = true;
-      if (std::abs(mesh.node_normal[size_t(v)].dot(d)) > 0.05)
-        return "a side surface is not parallel to the axis (node " + std::to_string(v) + ")";
+      if (std::abs(mesh.node_normal[size_t(v)].dot(d)) <= 0.05) continue;
+      // A node whose chord triangles are all thin along d (chords of a curved side, skewed
+      // across it) is on a parallel side, however much they tilt.
+      bool chords = chord_width > 0;
+      for (Index k = mesh.node_btri_offsets[size_t(v)]; chords && k < mesh.node_btri_offsets[size_t(v) + 1]; ++k)
+        chords = projected_width(mesh, d, mesh.node_btris[size_t(k)]) <= chord_width;
+      if (!chords) return "a side surface is not parallel to the axis (node " + std::to_string(v) + ")";
     }
-    if (!surface_node && std::abs(unit_n[size_t(t)].dot(d)) > 0.2) return "a side triangle is not parallel to the axis";
+    if (!surface_node && std::abs(unit_n[size_t(t)].dot(d)) > 0.2 &&
+        !(chord_width > 0 && projected_width(mesh, d, t) <= chord_width))
+      return "a side triangle is not parallel to the axis";
   }
   return "";
 }
@@ -113,12 +136,6 @@ std::string try_axis(const TetMesh &mesh, const Vec3 &d, const std::vector<Vec3>
       ex.origin = p - (p.dot(d) - lev[0]) * d;
       break;
     }
-  // Lateral surfaces parallel to d: at every surface node of a lateral triangle, the node
-  // normal is orthogonal to d. A triangle with no surface node (all on curves) has only its
-  // own normal, a looser bound: the chords of a curved surface tilt (a skewed triangle on a
-  // hole of radius 0.1 meshed at 0.08 tilts by 0.22, which its nodes' normals do not).
-  const std::string parallel = sides_parallel(mesh, d, unit_n, ex.lateral_tris);
-  if (!parallel.empty()) return parallel;
   for (int s = 0; s < 2; ++s) {
     ex.outline[s].clear();
     const std::string r = outline_loops(mesh, cap[s], s == 0, ex.outline[s]);
@@ -137,6 +154,16 @@ std::string try_axis(const TetMesh &mesh, const Vec3 &d, const std::vector<Vec3>
     }
   }
   const double side_tol = tol + 0.1 * max_seg;
+  // Lateral surfaces parallel to d: at every surface node of a lateral triangle, the node
+  // normal is orthogonal to d. A triangle with no surface node (all on curves) has only its
+  // own normal, a looser bound: the chords of a curved surface tilt (a skewed triangle on a
+  // hole of radius 0.1 meshed at 0.08 tilts by 0.22, which its nodes' normals do not). Where
+  // they tilt more (a hole of radius 0.1 meshed at 0.1: node normals 0.06 off, triangles
+  // 0.21), a triangle is still a chord of the side when it is no wider along d than two side
+  // tolerances: its three nodes within side_tol of the outline, on either side of it (and the
+  // test below puts every node there).
+  const std::string parallel = sides_parallel(mesh, d, unit_n, ex.lateral_tris, 2 * side_tol);
+  if (!parallel.empty()) return parallel;
   for (Index t : ex.lateral_tris)
     for (Index v : mesh.boundary_tris[size_t(t)]) {
       const double dist = distance_to_loops(loops2d, ex.to2d(mesh.points[size_t(v)]));

@@ -56,10 +56,12 @@ std::string first_axis(const std::vector<Vec3> &axes, const std::function<std::s
 
 // Side surfaces parallel to d: at every surface node of a side triangle (indices into
 // boundary_tris; unit_n their unit outward normals) the node normal is orthogonal to d; a
-// triangle with no surface node has only its own normal, a looser bound. Empty string when
-// they are, else why not.
+// triangle with no surface node has only its own normal, a looser bound. With chord_width > 0,
+// a node or triangle beyond those bounds still passes when its triangles are no wider than
+// chord_width seen along d (skewed chords of a curved side). Empty string when they are, else
+// why not.
 std::string sides_parallel(const TetMesh &mesh, const Vec3 &d, const std::vector<Vec3> &unit_n,
-                           const std::vector<Index> &side_tris);
+                           const std::vector<Index> &side_tris, double chord_width = 0);
 
 // Distance from q to the closed polyline loops of 2D points (the projected outline).
 double distance_to_loops(const std::vector<std::vector<Vec2>> &loops, const Vec2 &q);
