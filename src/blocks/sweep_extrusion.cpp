@@ -56,10 +56,6 @@ std::string outline_loops(const TetMesh &mesh, const std::vector<char> &in_cap, 
   return loops.empty() ? "a cap has no outline" : "";
 }
 
-}  // namespace
-
-namespace {
-
 // Width of triangle t seen along d: twice its projected area over its longest projected edge.
 double projected_width(const TetMesh &mesh, const Vec3 &d, Index t) {
   const auto &f = mesh.boundary_tris[size_t(t)];
