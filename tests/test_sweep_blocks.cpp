@@ -131,10 +131,13 @@ static int check_prism(const char *shape, double h, int expected_blocks, double 
 }
 
 // The same structure at every size: the block count at each of `sizes` (h and h/2 at least),
-// with the independent checks of check_prism at each.
-static void check_same_structure(const char *shape, std::initializer_list<double> sizes, int expected_blocks,
-                                 double min_mean_sj = 0.9) {
-  for (double h : sizes) check_prism(shape, h, expected_blocks, min_mean_sj);
+// with the independent checks of check_prism at each. Returns the inner lines ignored, summed
+// over the sizes.
+static int check_same_structure(const char *shape, std::initializer_list<double> sizes, int expected_blocks,
+                                double min_mean_sj = 0.9) {
+  int ignored = 0;
+  for (double h : sizes) ignored += check_prism(shape, h, expected_blocks, min_mean_sj);
+  return ignored;
 }
 
 static void cylinder_is_five_block_o_grid(void **) {
@@ -193,13 +196,12 @@ static void quarter_bend_is_four_blocks(void **) {
   check_prism("quarter_bend", 0.05, 4);
 }
 // The solid bend keeps its four cap-to-cap lines only at some sizes (at 0.065 and below one of
-// them leaves through the side: then the sweep refuses, NotImplemented). At h = 0.1 the O-grid
-// of its 0.3 radius section lost 1.4% of the volume to the chords before its outline's turning
-// set the intervals; within 1% now.
-static void bend_rod_is_five_block_o_grid(void **) {
-  check_prism("bend_rod", 0.1, 5);
-  check_prism("bend_rod", 0.07, 5);
-}
+// them leaves through the side: the line-following sweep refuses). Its section is a disc, and
+// the sweep with no line lays the disc's O-grid out (sweep_cap_ogrid.cpp, its lines ignored):
+// the same 5 blocks at the default size and twice as fine. At h = 0.1 the O-grid of its 0.3
+// radius section lost 1.4% of the volume to the chords before its outline's turning set the
+// intervals; within 1% now, as on the quarter bend.
+static void bend_rod_is_five_block_o_grid(void **) { check_same_structure("bend_rod", {0.1, 0.07, 0.05}, 5); }
 
 // A box with filleted vertical edges: the cap's outline is smooth, the fillets' ends are CAD
 // vertices at which the outline goes straight on. The field puts a valence-3 line by each
@@ -252,16 +254,20 @@ static void l_with_hole_is_sixteen_blocks(void **) { check_same_structure("l_hol
 // Sections whose field lines fit no sweep and whose own layout (corners, hole cuts) has blocks
 // with 3, 5 or 6 corners: the layout is split at its blocks' side midpoints. A hexagonal prism
 // (its field puts valence-5 lines by two of its 120-degree edges, whose separatrices fan into
-// them) becomes 6 blocks around a valence-6 centre; the hex nut's 4 hole cuts leave 4 blocks
-// of 5 and 6 corners: 20 blocks. Not yet the same at every size: from h = 0.07 on the nut's six
-// valence-5 lines around the hole fit the sweep (their separatrices lost at the hole restored
-// round it), 18 blocks (SJ min 0.87, mean 0.97); at 0.1 and 0.08 one point misses two
-// separatrices, and the section's own layout is split.
-static void hexagonal_sections_are_split_at_midpoints(void **) {
-  check_same_structure("hex_prism", {0.1, 0.07}, 6);
-  // The nut's split blocks are skewed by the cuts: mean 0.85-0.87, min 0.74-0.76.
-  check_same_structure("hex_nut", {0.1, 0.08}, 20, 0.8);
-  check_same_structure("hex_nut", {0.07, 0.05}, 18);
+// them) becomes 6 blocks around a valence-6 centre.
+static void hexagonal_sections_are_split_at_midpoints(void **) { check_same_structure("hex_prism", {0.1, 0.07}, 6); }
+
+// The hex nut follows its field at every size: one valence-5 line by each of the six
+// 120-degree edges (on the annulus, whose Euler characteristic is 0, each corner that one
+// block fills counts +1 and each valence-5 point -1). Each point sends one separatrix to the hole, one to
+// each side next to its edge (they and the edge bound a corner block) and one to each
+// neighbouring point: 6 blocks round the hole, 6 corner blocks and 6 between them, 18.
+// Before, at h 0.1 and 0.08 two separatrices of a point left it along one arm of the cross
+// (the one to the hole was lost) and the two to the sides next to an edge were blended with
+// each other's twin traced from the other cap, into one line through the edge: the section's
+// own layout was split instead (20 blocks, SJ min 0.72, mean 0.86).
+static void hex_nut_is_eighteen_blocks_at_every_size(void **) {
+  assert_int_equal(check_same_structure("hex_nut", {0.1, 0.08, 0.07, 0.05}, 18), 0);  // its lines, none ignored
 }
 
 // A plate with two holes: the separatrices of its eight valence-5 lines cross one another (a
@@ -454,6 +460,7 @@ int main(void) {
       cmocka_unit_test(extrusions_are_detected),
       cmocka_unit_test(l_with_hole_is_sixteen_blocks),
       cmocka_unit_test(hexagonal_sections_are_split_at_midpoints),
+      cmocka_unit_test(hex_nut_is_eighteen_blocks_at_every_size),
       cmocka_unit_test(torus_is_twenty_blocks),
       cmocka_unit_test(diamond_ring_is_four_blocks),
       cmocka_unit_test(hollow_torus_is_sixteen_blocks),

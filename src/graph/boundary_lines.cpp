@@ -66,7 +66,10 @@ class Tracer {
     const int max_steps = int(4.0 * max_length_ / step_) + 16;
     for (int it = 0; it < max_steps && length < max_length_; ++it) {
       auto field = [&](const Vec3 &y, const Vec3 &ref) { return cf_.direction_near(t, cf_.barycentric(t, y), ref); };
-      const Vec3 k1 = field(x, dir);
+      // The first step leaves along the separatrix direction itself: at the singular point the
+      // cross is no guide (5 separatrices 72 degrees apart share 4 arms 90 degrees apart, so two
+      // of them took the same arm and the same path: a hex nut's point lost the one to its hole).
+      const Vec3 k1 = it == 0 ? dir : field(x, dir);
       const Vec3 k2 = field(x + 0.5 * step_ * k1, k1);
       const Vec3 k3 = field(x + 0.5 * step_ * k2, k2);
       const Vec3 k4 = field(x + step_ * k3, k3);
@@ -215,32 +218,55 @@ void build_boundary_lines(const TetMesh &mesh, const FrameField &field, const Fa
       } else {
         line.end[1] = end.point;
       }
+      if (std::getenv("HB_DEBUG")) {
+        const Vec3 &e = line.polyline.back();
+        std::fprintf(stderr, "  trace %zu: %lld -> %lld, %zu points, dir (%.3f %.3f %.3f), ends at (%.3f %.3f %.3f)\n",
+                     traced.size(), (long long)line.end[0], (long long)line.end[1], line.polyline.size(), d.x(), d.y(),
+                     d.z(), e.x(), e.y(), e.z());
+      }
       traced.push_back(std::move(line));
     }
   }
 
-  // Lines traced from both of their ends are blended into one (Fig. 7): pair each line from a
-  // to b with a line from b to a lying close to it.
+  // Lines traced from both of their ends are blended into one (Fig. 7): each line from a to b
+  // with a line from b to a lying close to it (mean gap within 2 reconnection distances), the
+  // closest pairs first. Two points can share several separatrices: a valence-5 point by a
+  // 120-degree prism edge sends one onto each side next to the edge, both up to the same point
+  // on the other cap, within 2 reconnection distances of each other at h 0.1 (the hex nut);
+  // taking the first partner within reach blended each with the other's twin, into a line
+  // through the edge's inside.
   std::vector<char> merged(traced.size(), 0);
-  for (size_t i = 0; i < traced.size(); ++i) {
-    if (merged[i]) continue;
-    GraphLine &li = traced[i];
+  struct Pair {
+    double gap;
+    size_t i, j;
+  };
+  std::vector<Pair> pairs;
+  for (size_t i = 0; i < traced.size(); ++i)
     for (size_t j = i + 1; j < traced.size(); ++j) {
-      if (merged[j]) continue;
-      const GraphLine &lj = traced[j];
+      const GraphLine &li = traced[i], &lj = traced[j];
       if (!(lj.end[0] == li.end[1] && lj.end[1] == li.end[0])) continue;
       const int n = int(std::max(li.polyline.size(), lj.polyline.size()));
       if (n < 2) continue;
-      std::vector<Vec3> a = resample(li.polyline, n), b = resample(lj.polyline, n);
+      const std::vector<Vec3> a = resample(li.polyline, n);
+      std::vector<Vec3> b = resample(lj.polyline, n);
       std::reverse(b.begin(), b.end());
       double mean_gap = 0.0;
       for (int k = 0; k < n; ++k) mean_gap += (a[k] - b[k]).norm() / n;
-      if (mean_gap > 2.0 * reconnect) continue;
-      for (int k = 0; k < n; ++k) a[k] = 0.5 * (a[k] + b[k]);
-      li.polyline = std::move(a);
-      merged[j] = 1;
-      break;
+      if (mean_gap <= 2.0 * reconnect) pairs.push_back({mean_gap, i, j});
     }
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair &x, const Pair &y) { return x.gap < y.gap; });
+  std::vector<char> blended(traced.size(), 0);
+  for (const Pair &pr : pairs) {
+    if (blended[pr.i] || blended[pr.j]) continue;
+    GraphLine &li = traced[pr.i];
+    const GraphLine &lj = traced[pr.j];
+    const int n = int(std::max(li.polyline.size(), lj.polyline.size()));
+    std::vector<Vec3> a = resample(li.polyline, n), b = resample(lj.polyline, n);
+    std::reverse(b.begin(), b.end());
+    for (int k = 0; k < n; ++k) a[k] = 0.5 * (a[k] + b[k]);
+    li.polyline = std::move(a);
+    blended[pr.i] = blended[pr.j] = 1;
+    merged[pr.j] = 1;
   }
   // A line that stopped early (on a curve, or ran out) from point p, lying along another line
   // that reached p, is the same separatrix seen from one side only: drop it.
