@@ -66,6 +66,8 @@ std::string help_text(const char *program) {
       "  --surfaces-first B   fill all surface frames before the volume, 0 or 1 (default 1)\n"
       "  --smooth-surface-nodes B  let surface frames turn about the normal, 0 or 1 (default 1)\n"
       "  --hex-size H         target hex edge length; 0 = the mean tet edge length (default 0)\n"
+      "  --intervals-per-turn N  a curved boundary block edge gets at least N intervals per\n"
+      "                       full turn; 0 = the hex size alone decides, 0..1000 (default 48)\n"
       "  --threads N          threads of the engine, 0 = all cores (default 0)\n"
       "\n"
       "Tetrahedral mesh of the input (CAD and surface inputs):\n"
@@ -193,6 +195,10 @@ ParseResult parse_options(int argc, char **argv, Options &opt, std::string &erro
         if (!take()) return ParseResult::Error;
         if (!parse_int(value, n)) return bad("an integer");
         opt.iterations = n;
+      } else if (name == "--intervals-per-turn") {
+        if (!take()) return ParseResult::Error;
+        if (!parse_int(value, n)) return bad("an integer");
+        opt.intervals_per_turn = n;
       } else if (name == "--threads") {
         if (!take()) return ParseResult::Error;
         if (!parse_int(value, n)) return bad("an integer");

@@ -27,6 +27,7 @@ struct Options {
   std::optional<double> reconnect_distance;
   std::optional<int> surfaces_first;
   std::optional<int> smooth_surface_nodes;
+  std::optional<long long> intervals_per_turn;
 
   // Tetrahedral meshing of the input.
   std::optional<double> size;        // target tet edge length

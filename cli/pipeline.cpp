@@ -53,6 +53,7 @@ void apply_parameters(Engine &e, const Options &o, std::vector<std::string> &war
   set_d(HB_PARAM_RECONNECT_DISTANCE, o.reconnect_distance, "--reconnect-distance");
   set_i(HB_PARAM_SURFACES_FIRST, widen(o.surfaces_first), "--surfaces-first");
   set_i(HB_PARAM_SMOOTH_SURFACE_NODES, widen(o.smooth_surface_nodes), "--smooth-surface-nodes");
+  set_i(HB_PARAM_INTERVALS_PER_TURN, o.intervals_per_turn, "--intervals-per-turn");
 }
 
 namespace {

@@ -79,6 +79,7 @@ module hexblocks
   integer(c_int), parameter :: HB_PARAM_RECONNECT_DISTANCE = 9
   integer(c_int), parameter :: HB_PARAM_SURFACES_FIRST = 10
   integer(c_int), parameter :: HB_PARAM_SMOOTH_SURFACE_NODES = 11
+  integer(c_int), parameter :: HB_PARAM_INTERVALS_PER_TURN = 12
 
   ! ------------------------------------------------------------------ hb_init_method
   integer(c_int), parameter :: HB_INIT_ADVANCING_FRONT = 0

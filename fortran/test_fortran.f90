@@ -84,6 +84,14 @@ program test_fortran
        'feature_angle as an int')
   call expect(hb_get_param_double(ctx, HB_PARAM_NUM_THREADS, dv), HB_ERR_WRONG_TYPE, 'num_threads as a double')
   call expect(hb_set_param_int(ctx, 77_c_int, 1_c_int64_t), HB_ERR_UNKNOWN_KEY, 'unknown key')
+  call check(hb_param_name(HB_PARAM_INTERVALS_PER_TURN) == 'intervals_per_turn', 'hb_param_name(intervals_per_turn)')
+  call expect(hb_get_param_int(ctx, HB_PARAM_INTERVALS_PER_TURN, iv), HB_OK, 'get intervals_per_turn')
+  call check(iv == 48, 'intervals_per_turn default 48')
+  call expect(hb_set_param_int(ctx, HB_PARAM_INTERVALS_PER_TURN, 1001_c_int64_t), HB_ERR_OUT_OF_RANGE, &
+       'intervals_per_turn 1001')
+  call expect(hb_set_param_int(ctx, HB_PARAM_INTERVALS_PER_TURN, 0_c_int64_t), HB_OK, 'set intervals_per_turn 0')
+  call expect(hb_get_param_int(ctx, HB_PARAM_INTERVALS_PER_TURN, iv), HB_OK, 'get intervals_per_turn')
+  call check(iv == 0, 'intervals_per_turn read back')
   call expect(hb_set_param_int(ctx, HB_PARAM_SMOOTH_MAX_ITERATIONS, 50_c_int64_t), HB_OK, 'set iterations')
 
   ! ---------------------------------------------------------------- mesh

@@ -97,7 +97,7 @@ std::string GMSH_HexBlocksPlugin::getHelp() const
          "boundary of the tetrahedra.\n\n"
          "The stages are: 1 frame field initialisation (`InitMethod'), 2 smoothing "
          "(`SmoothIterations' L-BFGS iterations at most), 3 singularity graph, 4 blocks and "
-         "hexahedra (`HexSize'); `Stage' is the last one to run. A stage not implemented by "
+         "hexahedra (`HexSize', and `IntervalsPerTurn' for curved boundaries); `Stage' is the last one to run. A stage not implemented by "
          "this version of HexBlocks stops the pipeline with a warning.\n\n"
          "Results: with `CreateViews', three vector views of the frame axes (node data), a "
          "view of the singular lines (value: valence) and, when hexahedra are made, a view of "

@@ -20,6 +20,10 @@ StringXNumber HexBlocksOptions_Number[OPT_NUMBER_COUNT] = {
    "Maximum number of L-BFGS iterations of the smoothing stage"},
   {GMSH_FULLRC, "HexSize", nullptr, 0.,
    "Target hexahedron edge length; 0 = derived from the tetrahedron sizes"},
+  {GMSH_FULLRC, "IntervalsPerTurn", nullptr, 48.,
+   "A curved boundary block edge gets at least this many intervals per full turn (0-1000), "
+   "which keeps the hexahedra's volume within 1% of the tetrahedra's at 48; fewer gives "
+   "coarser hexahedra on curved parts, 0 = the hexahedron size alone decides"},
   {GMSH_FULLRC, "NumThreads", nullptr, 0.,
    "Threads used by HexBlocks; 0 = Gmsh's own thread count (General.NumThreads)"},
   {GMSH_FULLRC, "CreateViews", nullptr, 1.,
@@ -72,6 +76,10 @@ void setEngineParameters(hb_context *ctx, int numThreads)
                          engineIntegerOption(OPT_SMOOTH_ITERATIONS)),
         "SmoothIterations");
   check(ctx, hb_set_param_double(ctx, HB_PARAM_HEX_SIZE, o[OPT_HEX_SIZE].def), "HexSize");
+  check(ctx,
+        hb_set_param_int(ctx, HB_PARAM_INTERVALS_PER_TURN,
+                         engineIntegerOption(OPT_INTERVALS_PER_TURN)),
+        "IntervalsPerTurn");
 }
 
 }  // namespace hbgmsh

@@ -39,6 +39,7 @@ static const param_spec kSpecs[] = {
     {HB_PARAM_RECONNECT_DISTANCE, "reconnect_distance", 0, 1.0, 0, 10, 1, 0, 0},
     {HB_PARAM_SURFACES_FIRST, "surfaces_first", 1, 1, 0, 1, 0, 0, 0},
     {HB_PARAM_SMOOTH_SURFACE_NODES, "smooth_surface_nodes", 1, 1, 0, 1, 0, 0, 0},
+    {HB_PARAM_INTERVALS_PER_TURN, "intervals_per_turn", 1, 48, 0, 1000, 0, 0, 0},
 };
 #define NUM_SPECS ((int)(sizeof kSpecs / sizeof kSpecs[0]))
 
@@ -105,7 +106,7 @@ static void test_names(void **state) {
     assert_string_equal(n, kSpecs[i].name);
   }
   assert_null(hb_param_name((hb_param)0));
-  assert_null(hb_param_name((hb_param)12));
+  assert_null(hb_param_name((hb_param)13)); /* the first key after the last one */
   assert_null(hb_param_name((hb_param)-1));
   assert_null(hb_param_name((hb_param)100000));
 }
@@ -140,7 +141,7 @@ static void test_wrong_type(void **state) {
 
 static void test_unknown_keys(void **state) {
   hb_context *ctx = (hb_context *)*state;
-  const int keys[4] = {0, 12, -1, 100000};
+  const int keys[4] = {0, 13, -1, 100000};
   int i;
   for (i = 0; i < 4; ++i) {
     const hb_param k = (hb_param)keys[i];

@@ -14,10 +14,13 @@ function(hb_cli_test name)
 endfunction()
 
 hb_cli_test(cli_help ARGS "--help" RC 0
-  DEFS "-DSTDOUT_MATCH=--stage.*default.*--init.*--feature-angle.*--iterations.*--tolerance.*--hex-size.*--threads.*--size.*--tets.*--output.*--vtk.*--json.*--png.*--quiet.*--verbose")
+  DEFS "-DSTDOUT_MATCH=--stage.*default.*--init.*--feature-angle.*--iterations.*--tolerance.*--hex-size.*--intervals-per-turn.*default 48.*--threads.*--size.*--tets.*--output.*--vtk.*--json.*--png.*--quiet.*--verbose")
 hb_cli_test(cli_bad_option ARGS "--no-such-option" RC 2
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=unknown option --no-such-option")
 hb_cli_test(cli_bad_value ARGS "--stage@@nowhere" RC 2 DEFS "-DSTDERR_LINES=1")
+# The curvature bound reaches the engine, which checks its range before any meshing.
+hb_cli_test(cli_intervals_per_turn_range ARGS "${_cli_data}/cube.stl@@--intervals-per-turn@@1001@@--quiet" RC 2
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--intervals-per-turn 1001: .*'intervals_per_turn' = 1001 is outside \\[0, 1000\\]")
 hb_cli_test(cli_no_argument ARGS "--quiet" RC 0
   DEFS "-DEXPECT_FILES=cylinder.json@@cylinder_field.vtk"
        "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py" "-DPY_ARGS=cylinder.json")

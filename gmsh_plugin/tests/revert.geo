@@ -39,7 +39,15 @@ Printf("HB_VIEWS %g", PostProcessing.NbViews);
 Save "after_iterations.msh";
 Plugin(HexBlocks).SmoothIterations = 200;
 
-// (d) the control: the same run with valid options changes the model
+// (d) a curvature bound the engine refuses (above its 1000 intervals per turn)
+Printf("HB_CASE turns");
+Plugin(HexBlocks).IntervalsPerTurn = 1001;
+Plugin(HexBlocks).Run;
+Printf("HB_VIEWS %g", PostProcessing.NbViews);
+Save "after_turns.msh";
+Plugin(HexBlocks).IntervalsPerTurn = 48;
+
+// (e) the control: the same run with valid options changes the model
 Printf("HB_CASE success");
 Plugin(HexBlocks).Run;
 Printf("HB_VIEWS %g", PostProcessing.NbViews);

@@ -19,7 +19,7 @@ check("Unknown action" not in log and "Unknown option" not in log,
 # The log of each case: from its HB_CASE marker to the next one.
 parts = re.split(r"^HB_CASE (\w+)$", log, flags=re.M)
 cases = dict(zip(parts[1::2], parts[2::2]))
-check(sorted(cases) == ["end", "hexsize", "iterations", "success", "vtk"],
+check(sorted(cases) == ["end", "hexsize", "iterations", "success", "turns", "vtk"],
       "every case of revert.geo ran (%s)" % sorted(cases))
 
 
@@ -43,6 +43,8 @@ EXPECTED = {
                "parameter 'hex_size' = -1 is outside [0, 1e+300]",
     "iterations": "SmoothIterations failed (parameter value out of range): "
                   "parameter 'smooth_max_iterations' = 2e+06 is outside [0, 1e+06]",
+    "turns": "IntervalsPerTurn failed (parameter value out of range): "
+             "parameter 'intervals_per_turn' = 1001 is outside [0, 1000]",
 }
 for case, message in EXPECTED.items():
     text = cases[case]
@@ -62,7 +64,7 @@ projected = int(p.group(1)) if p else 0
 check(hexes > 0, "vtk: the blocks stage made %d hexahedra before the failure" % hexes)
 check(projected > 0, "vtk: %d boundary nodes were projected onto the CAD before the failure" % projected)
 
-# (d) the control: the same options without a failure change the model, and the comparison sees it.
+# (e) the control: the same options without a failure change the model, and the comparison sees it.
 ok = cases["success"]
 check(not errors(ok) and "HexBlocks: done (4 of 4 stages)" in ok, "success: the valid run ends")
 after = parse_msh("after_success.msh")

@@ -153,6 +153,9 @@ typedef enum hb_param {
                                         hex size; default 1, (0, 10] */
   HB_PARAM_SURFACES_FIRST = 10,      /* int 0/1, fill all surface nodes before the volume; default 1 */
   HB_PARAM_SMOOTH_SURFACE_NODES = 11,/* int 0/1, let surface frames turn about the normal; default 1 */
+  HB_PARAM_INTERVALS_PER_TURN = 12,  /* int, a boundary block edge gets at least turning/(2 pi/N)
+                                        intervals; 0 = no curvature bound (the hex size alone
+                                        decides); default 48, 0..1000 */
   HB_PARAM_ENUM_MIN_ = INT32_MIN,    /* not keys: see HB_STATUS_ENUM_MIN_ */
   HB_PARAM_ENUM_MAX_ = INT32_MAX
 } hb_param;

@@ -48,8 +48,10 @@ Vec3 coons_sample(const GraphCellComplex &c, const std::vector<std::vector<Vec3>
 // sides (by 28% across a face of the cubed sphere), and counting from the sides alone would
 // leave its middle hexes that much larger than asked for. The lines on the boundary (its edges,
 // the boundary faces' middle lines) also bound the count by their turning
-// (curvature_intervals.h): the chords of the boundary quads then lose under 1% of the volume.
-std::vector<int> interval_counts(const GraphCellComplex &c, const SideProjector &surface, double hex_size) {
+// (curvature_intervals.h, max_turn per interval; 0: none): the chords of the boundary quads then
+// lose under 1% of the volume at the default bound.
+std::vector<int> interval_counts(const GraphCellComplex &c, const SideProjector &surface, double hex_size,
+                                 double max_turn) {
   std::vector<int> parent(c.edges.size());
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](int x) {
@@ -72,7 +74,7 @@ std::vector<int> interval_counts(const GraphCellComplex &c, const SideProjector 
     m = std::max(m, length(c.edges[e].polyline));
     if (c.edges[e].on_boundary || c.edges[e].on_curve) {
       int &t = turning[size_t(find(int(e)))];
-      t = std::max(t, curvature_intervals(c.edges[e].polyline, hex_size));
+      t = std::max(t, curvature_intervals(c.edges[e].polyline, hex_size, max_turn));
     }
   }
   for (size_t f = 0; f < c.faces.size(); ++f)
@@ -85,7 +87,8 @@ std::vector<int> interval_counts(const GraphCellComplex &c, const SideProjector 
       }
       const int cls = find(c.faces[f].edges[size_t(axis)]);
       longest[size_t(cls)] = std::max(longest[size_t(cls)], length(mid));
-      if (c.faces[f].on_boundary) turning[size_t(cls)] = std::max(turning[size_t(cls)], curvature_intervals(mid, hex_size));
+      if (c.faces[f].on_boundary)
+        turning[size_t(cls)] = std::max(turning[size_t(cls)], curvature_intervals(mid, hex_size, max_turn));
     }
   std::vector<int> n(c.edges.size());
   for (size_t e = 0; e < c.edges.size(); ++e) {
@@ -259,7 +262,7 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
   std::vector<Index> all_tris(mesh.boundary_tris.size());
   std::iota(all_tris.begin(), all_tris.end(), 0);
   const SideProjector surface(mesh, all_tris);
-  CellNodes nodes(c, interval_counts(c, surface, out.hex_size));
+  CellNodes nodes(c, interval_counts(c, surface, out.hex_size, max_turn_per_interval(params)));
   std::vector<Vec3> &x = out.nodes;
   std::vector<HexNodeClass> &cls = out.node_class;
   x.assign(size_t(nodes.num_nodes()), Vec3::Zero());

@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "blocks/curvature_intervals.h"
 #include "blocks/hex_quality.h"
 #include "blocks/projection_restore.h"
 #include "blocks/stepped_extrusion.h"
@@ -87,7 +88,7 @@ BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, c
   why = build_stepped_layout(ex, tol, lay);
   if (!why.empty()) refuse(axis + why);
   CapQuadMesh quads;
-  why = build_cap_quads(lay.graph, out.hex_size, quads);
+  why = build_cap_quads(lay.graph, out.hex_size, max_turn_per_interval(params), quads);
   if (!why.empty()) refuse(axis + why);
   if (!(quads.min_quality > 0)) refuse(axis + std::string("the quad mesh of the overlay folds"));
 

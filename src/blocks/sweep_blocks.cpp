@@ -89,8 +89,8 @@ std::string check_inner_lines(const SingularityGraph &graph, const OnCap &on_cap
 // outline[0] its loops). Returns the base (0 or 1); throws NotImplemented when neither works.
 // wanted (0 or 1): that cap, or NotImplemented when it has no structure.
 int choose_base_cap(const TetMesh &mesh, const SingularityGraph &graph, const Extrusion caps[2], double reconnect,
-                    double hex_size, int num_inner, const std::vector<char> &skip_points, bool midpoint_split,
-                    int wanted, CapGraph &base, CapQuadMesh &base_quads) {
+                    double hex_size, double max_turn, int num_inner, const std::vector<char> &skip_points,
+                    bool midpoint_split, int wanted, CapGraph &base, CapQuadMesh &base_quads) {
   CapGraph cap[2];
   CapQuadMesh quads[2];
   std::string why[2];
@@ -107,7 +107,7 @@ int choose_base_cap(const TetMesh &mesh, const SingularityGraph &graph, const Ex
       why[c] = std::to_string(num_inner) + " inner singular lines but " + std::to_string(cap[c].num_singular) +
                " singular points on the cap";
     else
-      why[c] = build_cap_quads(cap[c], hex_size, quads[c]);
+      why[c] = build_cap_quads(cap[c], hex_size, max_turn, quads[c]);
     if (why[c].empty() && !(quads[c].min_quality > 0))
       why[c] = "the quad mesh of cap " + std::to_string(c) + " folds (quality " + std::to_string(quads[c].min_quality) + ")";
   }
@@ -212,8 +212,10 @@ std::vector<Vec3> straight_layers(const TetMesh &mesh, const Extrusion &ex, cons
 }
 
 // Curved sweep: each quad node carried along its streamline of grad t; as many layers as the
-// mean streamline length holds hexes.
+// mean streamline length holds hexes, and as the outline's streamlines need to turn by no more
+// than max_turn per layer (0: no such bound).
 std::vector<Vec3> curved_layers(const TetMesh &mesh, const CurvedSweep &sw, const CapQuadMesh &quads, double hex_size,
+                                double max_turn,
                                 const Progress &progress, int &layers, std::vector<Vec3> &unprojected,
                                 std::string &why) {
   const StreamTracer tracer(mesh, sw);
@@ -231,7 +233,7 @@ std::vector<Vec3> curved_layers(const TetMesh &mesh, const CurvedSweep &sw, cons
       return {};
     }
     for (size_t i = 1; i < lines[q].size(); ++i) length += (lines[q][i] - lines[q][i - 1]).norm();
-    if (quads.on_outline[q]) turning = std::max(turning, curvature_intervals(lines[q], hex_size));
+    if (quads.on_outline[q]) turning = std::max(turning, curvature_intervals(lines[q], hex_size, max_turn));
     if (q % 256 == 0) progress.report(0.6 + 0.3 * double(q) / double(nq), "sweep");
   }
   layers = std::max(turning, int(std::lround(length / double(nq) / hex_size)));
@@ -261,6 +263,7 @@ BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph,
   out.hex_size = effective_hex_size(mesh, params);
   if (!(out.hex_size > 0)) fail(Status::InvalidArgument, "mesh_blocks: the hex size must be positive");
   const double reconnect = params.reconnect_distance * out.hex_size;
+  const double max_turn = max_turn_per_interval(params);
   const double tol = 1e-3 * mesh.bbox_diagonal;
   progress.report(0.0, "extrusion");
 
@@ -306,7 +309,7 @@ BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph,
   // With no line to follow, the section's own layout may have blocks of 3, 5, 6 corners: they
   // are split at their sides' midpoints (every block, to keep shared sides alike).
   const int base =
-      choose_base_cap(mesh, graph, caps, reconnect, out.hex_size, num_inner, ignored_points, ignore_lines, base_cap,
+      choose_base_cap(mesh, graph, caps, reconnect, out.hex_size, max_turn, num_inner, ignored_points, ignore_lines, base_cap,
                       cap, quads);
   if (base == 1) {
     if (curved) flip_curved_sweep(sw);
@@ -318,7 +321,7 @@ BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph,
   std::vector<Vec3> layer, unprojected;
   if (curved) {
     why.clear();
-    layer = curved_layers(mesh, sw, quads, out.hex_size, progress, layers, unprojected, why);
+    layer = curved_layers(mesh, sw, quads, out.hex_size, max_turn, progress, layers, unprojected, why);
     if (!why.empty()) not_implemented(graph, why);
   } else {
     layers = std::max(1, int(std::lround(ex.height / out.hex_size)));

@@ -25,7 +25,7 @@ double quad_quality(const std::array<Vec2, 4> &x) {
   return worst;
 }
 
-std::string build_cap_quads(const CapGraph &g, double hex_size, CapQuadMesh &out) {
+std::string build_cap_quads(const CapGraph &g, double hex_size, double max_turn, CapQuadMesh &out) {
   out = CapQuadMesh();
   const size_t ne = g.edges.size();
   // Sides: the half-edges of a face between two consecutive corners.
@@ -81,15 +81,17 @@ std::string build_cap_quads(const CapGraph &g, double hex_size, CapQuadMesh &out
     for (const Side &s : fs) {
       auto &c = class_len[find(s.half_edges.front() / 2)];
       // A curved outline side is divided at least as finely as the tet mesh divides it: the
-      // hexes' chords then lose no more volume than the tets' chords do.
+      // hexes' chords then lose no more volume than the tets' chords do. Like the turning, this
+      // holds the chords' volume loss: with the curvature bound off (max_turn 0, the user asked
+      // for the hex size alone) neither applies.
       const std::vector<Vec2> p = side_poly(s);
       const double len = poly_length(p);
       double need = len;
       const bool outline = g.edges[size_t(s.half_edges.front() / 2)].outline;
-      if (outline && p.size() > 2 && (p.back() - p.front()).norm() < 0.999 * len)
+      if (max_turn > 0 && outline && p.size() > 2 && (p.back() - p.front()).norm() < 0.999 * len)
         need = len * hex_size / std::min(hex_size, len / double(p.size() - 1));
       c.first = std::max(c.first, need);
-      c.second = std::max({1, c.second, outline ? curvature_intervals(p, hex_size) : 1});
+      c.second = std::max({1, c.second, outline ? curvature_intervals(p, hex_size, max_turn) : 1});
     }
   auto count_of = [&](const Side &s) {
     const auto &c = class_len[find(s.half_edges.front() / 2)];

@@ -23,8 +23,9 @@ struct CapQuadMesh {
   double min_quality_unsmoothed = 0, min_quality = 0;  // 2D scaled Jacobian
 };
 
-// Empty string on success.
-std::string build_cap_quads(const CapGraph &g, double hex_size, CapQuadMesh &out);
+// Empty string on success. max_turn: the curvature bound on outline sides
+// (curvature_intervals.h), 0 for none.
+std::string build_cap_quads(const CapGraph &g, double hex_size, double max_turn, CapQuadMesh &out);
 
 // 2D scaled Jacobian of a counter-clockwise quad: min over corners of the sine of the angle.
 double quad_quality(const std::array<Vec2, 4> &x);

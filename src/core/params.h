@@ -19,6 +19,7 @@ struct Params {
   double reconnect_distance = 1.0;  // in hex sizes
   bool surfaces_first = true;
   bool smooth_surface_nodes = true;
+  int intervals_per_turn = 48;      // curvature bound on boundary block edges (blocks/curvature_intervals.h); 0: none
 };
 
 }  // namespace hb
