@@ -54,6 +54,27 @@ const ResultLine kResultLines[] = {
   {4, false, HB_RESULT_HEX_MEAN_SCALED_JACOBIAN, "mean scaled Jacobian"},
 };
 
+// After a successful blocks stage, the block structure in one line: what a user compares with
+// the model (how many blocks, how they share faces, edges and corners) and the hexahedra's
+// quality. Left out when the library lacks one of the counts (an older one).
+void logBlockStructure(const hb_context *ctx)
+{
+  int64_t blocks = 0, faces = 0, edges = 0, vertices = 0, hexes = 0;
+  double minSJ = 0., meanSJ = 0.;
+  if(hb_get_result_int(ctx, HB_RESULT_NUM_BLOCKS, &blocks) != HB_OK ||
+     hb_get_result_int(ctx, HB_RESULT_NUM_BLOCK_FACES, &faces) != HB_OK ||
+     hb_get_result_int(ctx, HB_RESULT_NUM_BLOCK_EDGES, &edges) != HB_OK ||
+     hb_get_result_int(ctx, HB_RESULT_NUM_BLOCK_VERTICES, &vertices) != HB_OK ||
+     hb_get_result_int(ctx, HB_RESULT_NUM_HEXES, &hexes) != HB_OK ||
+     hb_get_result_double(ctx, HB_RESULT_HEX_MIN_SCALED_JACOBIAN, &minSJ) != HB_OK ||
+     hb_get_result_double(ctx, HB_RESULT_HEX_MEAN_SCALED_JACOBIAN, &meanSJ) != HB_OK)
+    return;
+  Msg::Info("HexBlocks: block structure: %lld blocks, %lld block faces, %lld block edges, "
+            "%lld block vertices; %lld hexahedra, scaled Jacobian min %.4f mean %.4f",
+            (long long)blocks, (long long)faces, (long long)edges, (long long)vertices,
+            (long long)hexes, minSJ, meanSJ);
+}
+
 }  // namespace
 
 void logResults(const hb_context *ctx, int stagesDone)
@@ -68,6 +89,7 @@ void logResults(const hb_context *ctx, int stagesDone)
     else if(!l.integer && hb_get_result_double(ctx, l.key, &x) == HB_OK)
       Msg::Info("HexBlocks:   %s: %g", l.label, x);
   }
+  if(stagesDone >= 4) logBlockStructure(ctx);
 }
 
 void copyResults(const hb_context *ctx, int64_t numNodes, Results &r)

@@ -31,7 +31,9 @@ struct Results {
   std::vector<CadNode> hexOnCad;       // per hex node, the CAD entity it was projected onto
 };
 
-// Logs the engine's counters, times and energies of the stages that ran (r.stagesDone).
+// Logs the engine's counters, times and energies of the stages that ran (r.stagesDone) and,
+// when the blocks stage ran, the block structure (blocks, block faces / edges / vertices) and
+// the hexahedra's scaled Jacobian in one line.
 void logResults(const hb_context *ctx, int stagesDone);
 
 // Copies the arrays of the stages that ran (r.stagesDone) into r and checks their shapes;
