@@ -63,9 +63,11 @@ std::string report_json(const Engine &e, const Options &o, const RunSummary &r) 
   j.end_object();
 
   j.key("parameters").begin_object();
-  for (int k = HB_PARAM_NUM_THREADS; k <= HB_PARAM_SMOOTH_SURFACE_NODES; ++k) {
+  // Every key the library knows: they are numbered from 1 without gaps (new ones appended), so
+  // the first one without a name ends the list, and keys added later need no change here.
+  for (int k = HB_PARAM_NUM_THREADS;; ++k) {
     const char *name = hb_param_name(hb_param(k));
-    if (!name) continue;
+    if (!name) break;
     int64_t iv = 0;
     double dv = 0;
     if (hb_get_param_int(e.get(), hb_param(k), &iv) == HB_OK) j.field(name, iv);

@@ -11,6 +11,8 @@ with open(sys.argv[1], encoding="utf-8") as f:
 assert report["num_tets"] > 0, "num_tets is not positive"
 assert report["input"]["num_tets"] == report["num_tets"]
 assert isinstance(report["stages"], list)
+# Every parameter of the library is reported, the last key added too (the default runs: 48).
+assert report["parameters"].get("intervals_per_turn") == 48, report["parameters"]
 modes = sys.argv[2:]
 if "field" in modes:
     names = {s["name"]: s["status"] for s in report["stages"]}
