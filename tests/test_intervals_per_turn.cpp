@@ -16,9 +16,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <vector>
 
 #include "blocks/block_mesh.h"
+#include "blocks/faceting_gap.h"
+#include "blocks/sweep_projector.h"
 #include "field/frame_field.h"
 #include "graph/singularity_graph.h"
 #include "hex_checks.h"
@@ -132,6 +135,39 @@ static void sphere_follows_the_bound(void **) {
   assert_true(t.off.largest_turn > 2 * kPi / 48);
 }
 
+// Coarse hexes on the ball, as a user asks for them: hex size 0.2 (R / 2.5) and no bound. The
+// faceting then loses more than the graph cells' volume check allowed for a missing block (5%),
+// so the check adds back the gap between the boundary quads and the surface (faceting_gap.h):
+// that estimate must account for the loss the hexes really have against the tets.
+static void coarse_sphere_without_the_bound(void **) {
+  const double h = 0.1;
+  Params params;
+  const TetMesh mesh = build_tet_mesh(mesh_shape("sphere", h), params, Progress());
+  const FrameField init = init_field(mesh, params, Progress());
+  const SmoothResult sm = smooth_field(mesh, init, params, Progress());
+  const SingularityGraph graph = extract_graph(mesh, sm.frames, params, Progress());
+  params.hex_size = 0.2;
+  params.intervals_per_turn = 0;
+  const BlockMeshResult b = mesh_blocks(mesh, sm.frames, graph, params, Progress());
+  assert_int_equal(b.num_blocks, 7);
+  double tet_volume = 0, hex_volume_sum = 0;
+  for (const auto &t : mesh.tets) {
+    const Vec3 &o = mesh.points[size_t(t[0])];
+    tet_volume +=
+        (mesh.points[size_t(t[1])] - o).cross(mesh.points[size_t(t[2])] - o).dot(mesh.points[size_t(t[3])] - o) / 6;
+  }
+  for (const auto &hx : b.hexes) hex_volume_sum += hex_volume(b.nodes, hx);
+  std::vector<Index> all(mesh.boundary_tris.size());
+  std::iota(all.begin(), all.end(), 0);
+  const double gap = faceting_gap_volume(b.nodes, b.node_class, b.hexes, SideProjector(mesh, all));
+  const double lost = tet_volume - hex_volume_sum;
+  std::printf("  sphere h %.2f hex size 0.2, no bound: hexes %zu, volume lost %.3e of %.4f (%.2f%%), faceting gap "
+              "estimate %.3e\n",
+              h, b.hexes.size(), lost, tet_volume, 100 * lost / tet_volume, gap);
+  assert_true(lost > 0.05 * tet_volume);  // what the check alone refused
+  assert_true(std::abs(gap - lost) < 0.25 * lost);
+}
+
 // The torus (radii 0.5 and 0.2) at h = 0.1: a ring sweep of its section's 5-block O-grid, cut
 // open into 20 blocks; the bound sets the section's outline intervals and the layers around.
 static void torus_follows_the_bound(void **) {
@@ -142,6 +178,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(sphere_follows_the_bound),
       cmocka_unit_test(torus_follows_the_bound),
+      cmocka_unit_test(coarse_sphere_without_the_bound),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

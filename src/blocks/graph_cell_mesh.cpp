@@ -7,6 +7,7 @@
 
 #include "blocks/arc_length.h"
 #include "blocks/curvature_intervals.h"
+#include "blocks/faceting_gap.h"
 #include "blocks/graph_cells.h"
 #include "blocks/hex_quality.h"
 #include "blocks/sweep_projector.h"
@@ -207,11 +208,10 @@ double corner_orientation(const std::vector<Vec3> &x, const std::array<Index, 8>
 
 // Volume of a hex with its faces split at their centres (24 triangles about the centroid).
 double hex_volume(const std::vector<Vec3> &x, const std::array<Index, 8> &h) {
-  static const int kFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
   Vec3 o = Vec3::Zero();
   for (Index v : h) o += x[size_t(v)] / 8.0;
   double vol = 0;
-  for (const auto &f : kFaces) {
+  for (const auto &f : kHexFaces) {
     Vec3 m = Vec3::Zero();
     for (int k = 0; k < 4; ++k) m += x[size_t(h[size_t(f[k])])] / 4.0;
     for (int k = 0; k < 4; ++k) {
@@ -506,8 +506,10 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
   for (const CellFace &f : c.faces) ++(f.on_boundary ? out.num_boundary_block_faces : out.num_inner_block_faces);
 
   // The cells must fill the domain: a cell the graph missed, or one counted twice, shows here.
-  // The bound leaves room for the faceting of curved boundaries by coarse quads (2.5% on the
-  // sphere at h = R / 5, falling as h^2).
+  // The faceting of curved boundaries by the quads is added back (faceting_gap.h): without the
+  // curvature bound (intervals_per_turn 0) and with a coarse hex size it exceeds any fixed
+  // share (6.7% on the sphere at hex size R / 2.5). The bound leaves room for what that estimate
+  // misses (2.5% on the sphere at h = R / 5 without it, falling as h^2).
   double tet_volume = 0, hex_vol = 0;
   for (const auto &t : mesh.tets) {
     const Vec3 &o = mesh.points[size_t(t[0])];
@@ -515,6 +517,7 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
         (mesh.points[size_t(t[1])] - o).cross(mesh.points[size_t(t[2])] - o).dot(mesh.points[size_t(t[3])] - o) / 6.0;
   }
   for (const auto &h : out.hexes) hex_vol += hex_volume(x, h);
+  hex_vol += faceting_gap_volume(x, out.node_class, out.hexes, surface);
   if (!(std::abs(hex_vol - tet_volume) < 0.05 * tet_volume))
     not_implemented("the " + std::to_string(out.num_blocks) + " cells hold " + std::to_string(hex_vol) +
                     " of the domain's volume " + std::to_string(tet_volume));
