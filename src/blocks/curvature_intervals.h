@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "blocks/arc_length.h"
+#include "core/clamped_count.h"
 #include "core/params.h"
 
 namespace hb {
@@ -44,7 +45,7 @@ double polyline_turning(const std::vector<P> &p, double hex_size) {
   double length = 0;
   for (size_t i = 1; i < p.size(); ++i) length += (p[i] - p[i - 1]).norm();
   if (!(length > 0) || !(hex_size > 0)) return 0.0;
-  const int chords = std::clamp(int(std::ceil(length / hex_size)), 4, 4096);
+  const int chords = clamped_count(std::ceil(length / hex_size), 4, 4096);
   const std::vector<P> q = by_arc_length(p, chords);
   double turning = 0;
   for (size_t i = 1; i + 1 < q.size(); ++i) {

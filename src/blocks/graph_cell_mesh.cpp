@@ -12,6 +12,7 @@
 #include "blocks/hex_quality.h"
 #include "blocks/sweep_projector.h"
 #include "blocks/winslow_block.h"
+#include "core/clamped_count.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
 
@@ -94,7 +95,7 @@ std::vector<int> interval_counts(const GraphCellComplex &c, const SideProjector 
   std::vector<int> n(c.edges.size());
   for (size_t e = 0; e < c.edges.size(); ++e) {
     const int cls = find(int(e));
-    n[e] = std::max(turning[size_t(cls)], int(std::lround(longest[size_t(cls)] / hex_size)));
+    n[e] = std::max(turning[size_t(cls)], clamped_count(std::round(longest[size_t(cls)] / hex_size), 0));
   }
   return n;
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/clamped_count.h"
+
 namespace hb {
 
 namespace {
@@ -19,7 +21,7 @@ AxisGrid axis_grid(const std::vector<double> &planes, double hex_size) {
   AxisGrid a;
   for (size_t s = 0; s + 1 < planes.size(); ++s) {
     const double len = planes[s + 1] - planes[s];
-    const int count = std::max(1, int(std::lround(len / hex_size)));
+    const int count = clamped_count(std::round(len / hex_size), 1);
     for (int c = 0; c < count; ++c) {
       a.coord.push_back(planes[s] + len * c / count);
       a.on_plane.push_back(c == 0);

@@ -15,6 +15,7 @@
 #include "blocks/stepped_overlay.h"
 #include "blocks/sweep_projector.h"
 #include "blocks/sweep_quads.h"
+#include "core/clamped_count.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
 
@@ -98,7 +99,7 @@ BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, c
   progress.report(0.6, "extrusion");
   std::vector<int> first(slabs + 1, 0);
   for (size_t s = 0; s < slabs; ++s)
-    first[s + 1] = first[s] + std::max(1, int(std::lround((ex.levels[s + 1] - ex.levels[s]) / out.hex_size)));
+    first[s + 1] = first[s] + clamped_count(std::round((ex.levels[s + 1] - ex.levels[s]) / out.hex_size), 1);
   const int layers = first[slabs];
   const NodeSlab ns = node_slabs(ex, lay, quads, tol);
   const SideProjector side(mesh, ex.lateral_tris);

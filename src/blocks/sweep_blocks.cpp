@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "blocks/blocks_error.h"
 #include "blocks/curvature_intervals.h"
 #include "blocks/hex_quality.h"
 #include "blocks/hex_untangle.h"
@@ -13,11 +14,11 @@
 #include "blocks/sweep_cap_graph.h"
 #include "blocks/sweep_extrusion.h"
 #include "blocks/sweep_harmonic.h"
+#include "blocks/sweep_projector.h"
 #include "blocks/sweep_quads.h"
-#include "blocks/blocks_error.h"
+#include "core/clamped_count.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
-#include "blocks/sweep_projector.h"
 
 namespace hb {
 
@@ -220,7 +221,7 @@ std::vector<Vec3> curved_layers(const TetMesh &mesh, const CurvedSweep &sw, cons
                                 const Progress &progress, int &layers, std::vector<Vec3> &unprojected,
                                 std::string &why) {
   const StreamTracer tracer(mesh, sw);
-  const int fine = std::max(64, int(std::ceil(8 * mesh.bbox_diagonal / hex_size)));
+  const int fine = clamped_count(std::ceil(8 * mesh.bbox_diagonal / hex_size), 64);
   const size_t nq = quads.nodes.size();
   std::vector<std::vector<Vec3>> lines(nq);
   double length = 0;
@@ -237,7 +238,7 @@ std::vector<Vec3> curved_layers(const TetMesh &mesh, const CurvedSweep &sw, cons
     if (quads.on_outline[q]) turning = std::max(turning, curvature_intervals(lines[q], hex_size, max_turn));
     if (q % 256 == 0) progress.report(0.6 + 0.3 * double(q) / double(nq), "sweep");
   }
-  layers = std::max(turning, int(std::lround(length / double(nq) / hex_size)));
+  layers = std::max(turning, clamped_count(std::round(length / double(nq) / hex_size), 0));
   std::vector<Vec3> layer(size_t(layers + 1) * nq);
   unprojected.assign(layer.size(), Vec3::Zero());
   for (int k = 0; k <= layers; ++k) {
@@ -325,7 +326,7 @@ BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph,
     layer = curved_layers(mesh, sw, quads, out.hex_size, max_turn, progress, layers, unprojected, why);
     if (!why.empty()) not_implemented(graph, why);
   } else {
-    layers = std::max(1, int(std::lround(ex.height / out.hex_size)));
+    layers = clamped_count(std::round(ex.height / out.hex_size), 1);
     layer = straight_layers(mesh, ex, quads, layers, unprojected);
   }
   assemble_sweep(quads, layers, std::move(layer), out);

@@ -10,6 +10,7 @@
 #include "blocks/curvature_intervals.h"
 #include "blocks/sweep_cap_internal.h"
 #include "blocks/winslow_grid.h"
+#include "core/clamped_count.h"
 
 namespace hb {
 
@@ -95,7 +96,7 @@ std::string build_cap_quads(const CapGraph &g, double hex_size, double max_turn,
     }
   auto count_of = [&](const Side &s) {
     const auto &c = class_len[find(s.half_edges.front() / 2)];
-    return std::max(c.second, int(std::lround(c.first / hex_size)));
+    return std::max(c.second, clamped_count(std::round(c.first / hex_size), 0));
   };
 
   // Nodes: graph vertices, then per side its inner points, then block interiors.

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <map>
 
+#include "core/clamped_count.h"
 #include "graph/surface_cross_field.h"
 
 namespace hb {
@@ -63,7 +64,7 @@ class Tracer {
   std::vector<Vec3> trace(int64_t from, Index t, Vec3 x, Vec3 dir, TraceEnd &end) const {
     std::vector<Vec3> poly{x};
     double length = 0.0;
-    const int max_steps = int(4.0 * max_length_ / step_) + 16;
+    const int max_steps = clamped_count(4.0 * max_length_ / step_, 0, 1 << 20) + 16;
     for (int it = 0; it < max_steps && length < max_length_; ++it) {
       auto field = [&](const Vec3 &y, const Vec3 &ref) { return cf_.direction_near(t, cf_.barycentric(t, y), ref); };
       // The first step leaves along the separatrix direction itself: at the singular point the
