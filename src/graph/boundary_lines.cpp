@@ -64,7 +64,10 @@ class Tracer {
   std::vector<Vec3> trace(int64_t from, Index t, Vec3 x, Vec3 dir, TraceEnd &end) const {
     std::vector<Vec3> poly{x};
     double length = 0.0;
-    const int max_steps = clamped_count(4.0 * max_length_ / step_, 0, 1 << 20) + 16;
+    // Also at most 16 steps per boundary triangle (4 per edge length, each triangle crossed up
+    // to 4 times): a degenerate mesh (a huge box, a tiny mean edge) would ask for billions.
+    const double per_triangle = 16.0 * double(cf_.num_triangles());
+    const int max_steps = clamped_count(std::min(4.0 * max_length_ / step_, per_triangle), 0, 1 << 20) + 16;
     for (int it = 0; it < max_steps && length < max_length_; ++it) {
       auto field = [&](const Vec3 &y, const Vec3 &ref) { return cf_.direction_near(t, cf_.barycentric(t, y), ref); };
       // The first step leaves along the separatrix direction itself: at the singular point the
