@@ -25,10 +25,14 @@ UntangleReport untangle_hex_mesh(BlockMeshResult &out, int max_rounds) {
     for (int c = 0; c < 8; ++c) x[size_t(c)] = out.nodes[size_t(out.hexes[h][size_t(c)])];
     return hex_scaled_jacobian(x);
   };
+  // The hexes inverted at the start (they seed the nodes to move) and the worst one.
   std::vector<char> bad(nh, 0);
+  double min_before = std::numeric_limits<double>::max();
   for (size_t h = 0; h < nh; ++h) {
-    bad[h] = sj(h) <= 0.0;
+    const double q = sj(h);
+    bad[h] = q <= 0.0;
     report.inverted_before += bad[h];
+    min_before = std::min(min_before, q);
   }
   report.inverted_after = report.inverted_before;
   if (report.inverted_before == 0) return report;
@@ -71,11 +75,6 @@ UntangleReport untangle_hex_mesh(BlockMeshResult &out, int max_rounds) {
       for (Index v : out.hexes[h]) active[size_t(v)] = 1;
   std::vector<char> moved_ever(nn, 0);
   const std::vector<Vec3> original = out.nodes;
-  const double min_before = [&] {
-    double mn = std::numeric_limits<double>::max();
-    for (size_t h = 0; h < nh; ++h) mn = std::min(mn, sj(h));
-    return mn;
-  }();
   const Vec3 axes[6] = {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)};
   // Compass search on node v for the lowest `cost`, along the axes and `descent(v)`.
   auto search = [&](size_t v, double shortest, const auto &cost, const auto &descent) {
@@ -163,10 +162,7 @@ UntangleReport untangle_hex_mesh(BlockMeshResult &out, int max_rounds) {
       search(v, shortest, shortfall, shortfall_descent);
     }
     int inverted = 0;
-    for (size_t h = 0; h < nh; ++h) {
-      bad[h] = sj(h) <= 0.0;
-      inverted += bad[h];
-    }
+    for (size_t h = 0; h < nh; ++h) inverted += sj(h) <= 0.0;
     report.inverted_after = inverted;
     if (inverted == 0) break;
     std::vector<char> next = active;
