@@ -21,6 +21,7 @@
 
 #include "blocks/block_mesh.h"
 #include "blocks/faceting_gap.h"
+#include "blocks/hex_topology.h"
 #include "blocks/sweep_projector.h"
 #include "field/frame_field.h"
 #include "graph/singularity_graph.h"
@@ -50,12 +51,10 @@ struct Measured {
 // The largest turn of one boundary hex edge, seen from the centre of a ball of radius R: the
 // arc a chord of length l spans is 2 asin(l / 2R).
 double largest_boundary_turn(const BlockMeshResult &b, const Vec3 &centre, double radius) {
-  static const int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
-                                    {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   const double tol = 1e-3 * radius;
   double turn = 0;
   for (const auto &hx : b.hexes)
-    for (const auto &e : kEdges) {
+    for (const auto &e : kHexEdges) {
       const Vec3 &p = b.nodes[size_t(hx[size_t(e[0])])], &q = b.nodes[size_t(hx[size_t(e[1])])];
       // Both ends on the sphere (the faceted one lies within the tets' chord depth of it).
       if (std::abs((p - centre).norm() - radius) > 0.02 * radius + tol ||

@@ -10,18 +10,12 @@
 #include <string>
 
 #include "blocks/block_mesh.h"
+#include "blocks/hex_topology.h"
 #include "core/error.h"
 
 namespace hb {
 
 namespace {
-
-// Position (x, y, z) in {0,1}^3 of each corner of a Gmsh hex, and back.
-constexpr int kCorner[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-int corner_at(int x, int y, int z) {
-  static constexpr int kAt[2][2][2] = {{{0, 4}, {3, 7}}, {{1, 5}, {2, 6}}};
-  return kAt[x][y][z];
-}
 
 using Quad = std::array<Index, 4>;
 using Cell = std::array<Index, 8>;  // a grid cell's nodes, in Gmsh order of the grid's axes
@@ -31,7 +25,7 @@ std::array<int, 4> side(int d, int s) {
   std::array<int, 4> q{};
   int n = 0;
   for (int p = 0; p < 8; ++p)
-    if (kCorner[p][d] == s) q[size_t(n++)] = p;
+    if (kHexCorner[p][d] == s) q[size_t(n++)] = p;
   return q;
 }
 
@@ -97,15 +91,15 @@ class GridWalker {
     if (next_h < 0 || r_.hex_block[size_t(next_h)] != b) return false;
     const Cell &g = r_.hexes[size_t(next_h)];
     for (int p : up) {
-      int x[3] = {kCorner[p][0], kCorner[p][1], kCorner[p][2]};
+      int x[3] = {kHexCorner[p][0], kHexCorner[p][1], kHexCorner[p][2]};
       x[d] = 0;
-      next[size_t(corner_at(x[0], x[1], x[2]))] = cur[size_t(p)];
+      next[size_t(hex_corner_at(x[0], x[1], x[2]))] = cur[size_t(p)];
       const int at = int(std::find(g.begin(), g.end(), cur[size_t(p)]) - g.begin());
       Index beyond = -1;
       for (int f = 0; f < 3 && at < 8; ++f) {
-        int y[3] = {kCorner[at][0], kCorner[at][1], kCorner[at][2]};
+        int y[3] = {kHexCorner[at][0], kHexCorner[at][1], kHexCorner[at][2]};
         y[f] ^= 1;
-        const Index v = g[size_t(corner_at(y[0], y[1], y[2]))];
+        const Index v = g[size_t(hex_corner_at(y[0], y[1], y[2]))];
         if (!std::binary_search(shared.begin(), shared.end(), v)) beyond = v;
       }
       if (beyond < 0) not_a_grid(b, "hex " + std::to_string(next_h) + " does not continue the grid");
@@ -129,13 +123,13 @@ class GridWalker {
     if (holders != 1) not_a_grid(b, "its corner node " + std::to_string(c0) + " lies in " + std::to_string(holders) + " of its hexes");
     // The grid's axes leave c0 along the corner hex's edges; flipping an odd number of the
     // hex's axes would mirror the grid, so two of them are then swapped back.
-    const int *a = kCorner[at];
+    const int *a = kHexCorner[at];
     const bool mirrored = (a[0] + a[1] + a[2]) % 2 == 1;
     Cell first;
     for (int p = 0; p < 8; ++p) {
-      int x = kCorner[p][0], y = kCorner[p][1];
+      int x = kHexCorner[p][0], y = kHexCorner[p][1];
       if (mirrored) std::swap(x, y);
-      first[size_t(p)] = r_.hexes[size_t(h0)][size_t(corner_at(a[0] ^ x, a[1] ^ y, a[2] ^ kCorner[p][2]))];
+      first[size_t(p)] = r_.hexes[size_t(h0)][size_t(hex_corner_at(a[0] ^ x, a[1] ^ y, a[2] ^ kHexCorner[p][2]))];
     }
 
     Grid g;
@@ -176,7 +170,7 @@ class GridWalker {
           cell_hex[id(i, j, k)] = h;
           cell_nodes[id(i, j, k)] = c;
           for (int p = 0; p < 8; ++p) {
-            Index &v = g.at(i + kCorner[p][0], j + kCorner[p][1], k + kCorner[p][2]);
+            Index &v = g.at(i + kHexCorner[p][0], j + kHexCorner[p][1], k + kHexCorner[p][2]);
             if (v >= 0 && v != c[size_t(p)]) not_a_grid(b, "hex " + std::to_string(h) + " does not fit its neighbours");
             v = c[size_t(p)];
           }
@@ -188,7 +182,7 @@ class GridWalker {
       fail(Status::Blocks, "mesh_blocks: block " + std::to_string(b) + " is not a topological cube (its grid meets itself)");
     std::array<Index, 8> want = r_.block_corners[size_t(b)], got;
     for (int p = 0; p < 8; ++p)
-      got[size_t(p)] = g.at({{kCorner[p][0] * g.n[0], kCorner[p][1] * g.n[1], kCorner[p][2] * g.n[2]}});
+      got[size_t(p)] = g.at({{kHexCorner[p][0] * g.n[0], kHexCorner[p][1] * g.n[1], kHexCorner[p][2] * g.n[2]}});
     std::sort(want.begin(), want.end());
     std::sort(got.begin(), got.end());
     if (want != got) not_a_grid(b, "its 8 corners are not the corners of the grid of its hexes");

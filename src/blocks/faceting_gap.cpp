@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <map>
 
+#include "blocks/hex_topology.h"
+
 namespace hb {
 
 double faceting_gap_volume(const std::vector<Vec3> &x, const std::vector<HexNodeClass> &node_class,

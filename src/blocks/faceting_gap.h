@@ -11,11 +11,6 @@
 
 namespace hb {
 
-// A hex's faces (corners 0-3 the bottom, 4-7 the top above them), counter-clockwise seen from
-// outside a positively oriented hex.
-inline constexpr int kHexFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
-                                        {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-
 // Over the boundary quads (hex faces no other hex shares, whose 4 corners are classed on the
 // boundary), the outward area times 2/3 of the offset from the quad's centre to the surface: a
 // paraboloid through a square's four corners stands off it on average by 2/3 of its offset at

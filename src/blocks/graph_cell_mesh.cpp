@@ -10,6 +10,7 @@
 #include "blocks/faceting_gap.h"
 #include "blocks/graph_cells.h"
 #include "blocks/hex_quality.h"
+#include "blocks/hex_topology.h"
 #include "blocks/sweep_projector.h"
 #include "blocks/winslow_block.h"
 #include "core/clamped_count.h"
@@ -23,10 +24,6 @@ namespace {
 [[noreturn]] void not_implemented(const std::string &why) {
   fail(Status::NotImplemented, "blocks from the singularity graph's cells: " + why);
 }
-
-// Corner k of a hex in Gmsh order as (i, j, k) bits.
-constexpr int kCornerBits[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                                   {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
 
 // The point of face f's Coons patch at (i, j) / kSamples, from its edges sampled by arc
 // length at kSamples intervals (samples[e][k] from the edge's v[0]).
@@ -195,14 +192,12 @@ int cell_edge(const GraphCellComplex &c, const Cell &cell, int a, int b) {
 }
 
 double corner_orientation(const std::vector<Vec3> &x, const std::array<Index, 8> &h) {
-  static const int kNeighbour[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7},
-                                       {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
   double s = 0;
   for (int k = 0; k < 8; ++k) {
     const Vec3 &o = x[size_t(h[size_t(k)])];
-    s += (x[size_t(h[size_t(kNeighbour[k][0])])] - o)
-             .cross(x[size_t(h[size_t(kNeighbour[k][1])])] - o)
-             .dot(x[size_t(h[size_t(kNeighbour[k][2])])] - o);
+    s += (x[size_t(h[size_t(kHexNeighbour[k][0])])] - o)
+             .cross(x[size_t(h[size_t(kHexNeighbour[k][1])])] - o)
+             .dot(x[size_t(h[size_t(kHexNeighbour[k][2])])] - o);
   }
   return s;
 }
@@ -421,13 +416,13 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
         g.n[size_t(a)] = nodes.edge_n(e);
       }
       for (int q = 0; q < 8; ++q)
-        for (int a = 0; a < 3; ++a) g.corner_at[size_t(q)][size_t(a)] = kCornerBits[q][a] * g.n[size_t(a)];
+        for (int a = 0; a < 3; ++a) g.corner_at[size_t(q)][size_t(a)] = kHexCorner[q][a] * g.n[size_t(a)];
       for (int a = 0; a < 3; ++a)
         for (int s = 0; s < 2; ++s) {
           std::array<int, 4> want{}, have{};
           int m = 0;
           for (int q = 0; q < 8; ++q)
-            if (kCornerBits[q][a] == s) want[size_t(m++)] = cell.corners[size_t(q)];
+            if (kHexCorner[q][a] == s) want[size_t(m++)] = cell.corners[size_t(q)];
           std::sort(want.begin(), want.end());
           g.face_of_side[size_t(2 * a + s)] = -1;
           for (int f : cell.faces) {
@@ -467,7 +462,7 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
                              u * (1 - v) * X(ni, 0, k) + (1 - u) * v * X(0, nj, k) + u * v * X(ni, nj, k);
           Vec3 corners = Vec3::Zero();
           for (int q = 0; q < 8; ++q) {
-            const int *bit = kCornerBits[q];
+            const int *bit = kHexCorner[q];
             corners += (bit[0] ? u : 1 - u) * (bit[1] ? v : 1 - v) * (bit[2] ? w : 1 - w) *
                        X(bit[0] * ni, bit[1] * nj, bit[2] * nk);
           }

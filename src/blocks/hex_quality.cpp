@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "blocks/blocks_error.h"
+#include "blocks/hex_topology.h"
 #include "blocks/hex_untangle.h"
 #include "blocks/node_hexes.h"
 #include "core/error.h"
@@ -11,14 +12,11 @@
 namespace hb {
 
 double hex_scaled_jacobian(const std::array<Vec3, 8> &x) {
-  // Per corner: its neighbours along the local +u, +v, +w directions (right-handed).
-  static const int kNeighbour[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7},
-                                       {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
   double worst = std::numeric_limits<double>::max();
   for (int c = 0; c < 8; ++c) {
     Mat3 m;
     for (int k = 0; k < 3; ++k) {
-      const Vec3 e = x[kNeighbour[c][k]] - x[c];
+      const Vec3 e = x[kHexNeighbour[c][k]] - x[c];
       const double len = e.norm();
       if (!(len > 0)) return -1.0;  // collapsed edge: as bad as it gets
       m.col(k) = e / len;
@@ -54,11 +52,9 @@ void smooth_hex_mesh(BlockMeshResult &out, int iterations, const BoundaryPull &p
   // Node -> hexes and node -> edge neighbours (from the hexes' 12 edges).
   const NodeHexes incidence(nn, out.hexes);
   const std::vector<Index> &start = incidence.start, &hexes_of = incidence.hexes;
-  static const int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
-                                    {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   std::vector<std::vector<Index>> nbr(nn);
   for (const auto &h : out.hexes)
-    for (const auto &e : kEdges) {
+    for (const auto &e : kHexEdges) {
       nbr[size_t(h[e[0]])].push_back(h[e[1]]);
       nbr[size_t(h[e[1]])].push_back(h[e[0]]);
     }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "blocks/hex_quality.h"
+#include "blocks/hex_topology.h"
 #include "blocks/node_hexes.h"
 
 namespace hb {
@@ -39,8 +40,6 @@ UntangleReport untangle_hex_mesh(BlockMeshResult &out, int max_rounds) {
 
   const NodeHexes incidence(nn, out.hexes);
   const std::vector<Index> &start = incidence.start, &hexes_of = incidence.hexes;
-  static const int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
-                                    {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   auto local_min = [&](size_t v) {
     double mn = std::numeric_limits<double>::max();
     for (Index k = start[v]; k < start[v + 1]; ++k) mn = std::min(mn, sj(size_t(hexes_of[size_t(k)])));
@@ -53,7 +52,7 @@ UntangleReport untangle_hex_mesh(BlockMeshResult &out, int max_rounds) {
     int count = 0;
     for (Index k = start[v]; k < start[v + 1]; ++k) {
       const auto &hx = out.hexes[size_t(hexes_of[size_t(k)])];
-      for (const auto &e : kEdges) {
+      for (const auto &e : kHexEdges) {
         Index w = -1;
         if (size_t(hx[size_t(e[0])]) == v) w = hx[size_t(e[1])];
         if (size_t(hx[size_t(e[1])]) == v) w = hx[size_t(e[0])];
@@ -109,15 +108,13 @@ UntangleReport untangle_hex_mesh(BlockMeshResult &out, int max_rounds) {
   // convex in it: a compass search along its descent direction does not stall in a local
   // minimum, as the scaled Jacobian's minimum (not convex, flat once the worst corner moves
   // elsewhere) does.
-  static const int kNeighbour[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7},
-                                       {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
   double beta = 0;
   auto for_corners = [&](size_t v, const auto &f) {
     for (Index k = start[v]; k < start[v + 1]; ++k) {
       const auto &hx = out.hexes[size_t(hexes_of[size_t(k)])];
       for (int c = 0; c < 8; ++c) {
-        const Index q[4] = {hx[size_t(c)], hx[size_t(kNeighbour[c][0])], hx[size_t(kNeighbour[c][1])],
-                            hx[size_t(kNeighbour[c][2])]};
+        const Index q[4] = {hx[size_t(c)], hx[size_t(kHexNeighbour[c][0])], hx[size_t(kHexNeighbour[c][1])],
+                            hx[size_t(kHexNeighbour[c][2])]};
         const Vec3 &p0 = out.nodes[size_t(q[0])];
         const Vec3 e1 = out.nodes[size_t(q[1])] - p0, e2 = out.nodes[size_t(q[2])] - p0, e3 = out.nodes[size_t(q[3])] - p0;
         f(q, e1, e2, e3, e1.dot(e2.cross(e3)));

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/clamped_count.h"
+
 namespace hb {
 
 ParamLocator::ParamLocator(const TetMesh &mesh, const std::vector<Vec3> &uvw) : mesh_(mesh) {
@@ -28,15 +30,35 @@ ParamLocator::ParamLocator(const TetMesh &mesh, const std::vector<Vec3> &uvw) : 
   // About one tet per cell; boxes grown by a tolerance so that points on a tet's boundary
   // (grid points on block planes) find every tet that touches them.
   const Vec3 ext = (hi - lo).cwiseMax(1e-12);
-  const double cell = std::cbrt(ext.prod() / std::max<Index>(nt, 1));
+  double cell = std::cbrt(ext.prod() / std::max<Index>(nt, 1));
   const double eps = 1e-9 * ext.maxCoeff();
   lo_ = lo - Vec3::Constant(eps);
+  // Cells along axis k at inverse cell size inv, as a double (no int conversion yet).
+  auto cells_along = [&](int k, double inv) { return std::max(1.0, std::ceil((ext[k] + 2 * eps) * inv)); };
+  // While no side of the box is thinner than a cell, each axis rounds up by at most one cell:
+  // at most 8 cells per tet. A side thinner than a cell still takes a whole one, and the two
+  // others then split the box into ever more cells per tet (a slab 1e9 x 1e9 x 1e-9 of one
+  // tet: 1e12 cells; a needle 1e15 long: 1e14 along one axis, beyond an int). There the cells
+  // grow until the grid holds at most 8 per tet (plus a few for tiny meshes) and no axis more
+  // than kMaxCount; a real tet mesh, whose tets are about as thick as the cells, never gets
+  // there, and keeps its grid.
+  const double max_cells = 8.0 * double(std::max<Index>(nt, 1)) + 64.0;
+  auto too_many = [&](double inv) {
+    double total = 1.0;
+    for (int k = 0; k < 3; ++k) {
+      const double n = cells_along(k, inv);
+      if (n > double(kMaxCount)) return true;
+      total *= n;
+    }
+    return total > max_cells;
+  };
+  while (too_many(1.0 / cell)) cell *= 2;
   inv_cell_ = 1.0 / cell;
-  for (int k = 0; k < 3; ++k) dims_[k] = std::max(1, int(std::ceil((ext[k] + 2 * eps) * inv_cell_)));
+  for (int k = 0; k < 3; ++k) dims_[k] = clamped_count(cells_along(k, inv_cell_), 1);
   const int64_t ncells = int64_t(dims_[0]) * dims_[1] * dims_[2];
   auto range = [&](Index t, int k, int &a, int &b) {
-    a = std::clamp(int(std::floor((tlo[t][k] - eps - lo_[k]) * inv_cell_)), 0, dims_[k] - 1);
-    b = std::clamp(int(std::floor((thi[t][k] + eps - lo_[k]) * inv_cell_)), 0, dims_[k] - 1);
+    a = clamped_count(std::floor((tlo[t][k] - eps - lo_[k]) * inv_cell_), 0, dims_[k] - 1);
+    b = clamped_count(std::floor((thi[t][k] + eps - lo_[k]) * inv_cell_), 0, dims_[k] - 1);
   };
   cell_start_.assign(size_t(ncells + 1), 0);
   for (int pass = 0; pass < 2; ++pass) {

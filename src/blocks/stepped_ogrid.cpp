@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "blocks/outline_ray.h"
 #include "blocks/sweep_cap_cuts.h"
 #include "blocks/sweep_cap_internal.h"
 
@@ -25,22 +26,13 @@ struct Hit {
   double pos = 0;  // on a round loop: segment index + fraction along it
 };
 
-// Crossings of the ray from p along unit dir (beyond tol) with polyline q; closed: its last
-// point joins its first.
-void ray_hits(const Vec2 &p, const Vec2 &dir, const std::vector<Vec2> &q, bool closed, double tol, int id,
-              std::vector<Hit> &hits) {
-  const size_t n = closed ? q.size() : q.size() - 1;
-  for (size_t i = 0; i < n; ++i) {
-    const Vec2 &a = q[i], ab = q[(i + 1) % q.size()] - q[i];
-    const double den = cross2(dir, ab);
-    if (std::abs(den) < 1e-14) continue;
-    const double t = cross2(a - p, ab) / den, u = cross2(a - p, dir) / den;  // p + t dir = a + u ab
-    // Within tol of the segment's ends: a ray aimed at an outline corner meets it there, where
-    // round-off may put it just beyond both sides' ends.
-    const double slack = tol / ab.norm();
-    if (t > tol && u >= -slack && u <= 1 + slack)
-      hits.push_back({t, id, p + t * dir, double(i) + std::clamp(u, 0.0, 1.0 - 1e-12)});
-  }
+// Crossings of the ray from p along unit dir (beyond tol) with curve id, polyline q (closed:
+// its last point joins its first), appended to hits. Within tol of a segment's ends still
+// counts: a ray aimed at an outline corner meets it there.
+void add_ray_hits(const Vec2 &p, const Vec2 &dir, const std::vector<Vec2> &q, bool closed, double tol, int id,
+                  std::vector<Hit> &hits) {
+  for (const SegmentHit &h : ray_hits(q, closed, p, dir, tol, tol))
+    hits.push_back({h.t, id, p + h.t * dir, double(h.seg) + std::clamp(h.u, 0.0, 1.0 - 1e-12)});
 }
 
 // Round loop cut at its hits into the arcs between consecutive ones (along the loop).
@@ -229,8 +221,8 @@ std::string add_round_ogrid(const std::vector<std::vector<Vec2>> &loops,
     for (size_t k = 0; k < start.size(); ++k) {
       const Vec2 dir = dirs[k];
       std::vector<Hit> hits;
-      for (int r = 0; r < nr; ++r) ray_hits(start[k], dir, round[size_t(r)], true, tol, r, hits);
-      for (size_t i = 0; i < curves.size(); ++i) ray_hits(start[k], dir, curves[i], false, tol, nr + int(i), hits);
+      for (int r = 0; r < nr; ++r) add_ray_hits(start[k], dir, round[size_t(r)], true, tol, r, hits);
+      for (size_t i = 0; i < curves.size(); ++i) add_ray_hits(start[k], dir, curves[i], false, tol, nr + int(i), hits);
       std::sort(hits.begin(), hits.end(), [](const Hit &x, const Hit &y) { return x.t < y.t; });
       Vec2 from = start[k];
       std::vector<int> crossed(round.size(), 0);

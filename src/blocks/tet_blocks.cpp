@@ -8,14 +8,12 @@
 #include <cmath>
 #include <limits>
 
+#include "blocks/hex_topology.h"
 #include "mesh/spatial_grid.h"
 
 namespace hb {
 
 namespace {
-
-// The 6 tets of a hex around its diagonal 0-6 (Gmsh order).
-constexpr int kHexTets[6][4] = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
 
 // How far inside hex h point p lies: the largest, over the hex's tets, of the smallest
 // barycentric coordinate of p (>= 0 inside).

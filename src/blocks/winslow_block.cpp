@@ -5,19 +5,18 @@
 #include <limits>
 
 #include "blocks/hex_quality.h"
+#include "blocks/hex_topology.h"
 #include "blocks/winslow_grid.h"
 
 namespace hb {
 
 double grid_min_quality(const Grid3 &g) {
-  static const int kOffset[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                                    {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
   double worst = std::numeric_limits<double>::max();
   for (int k = 0; k < g.n[2]; ++k)
     for (int j = 0; j < g.n[1]; ++j)
       for (int i = 0; i < g.n[0]; ++i) {
         std::array<Vec3, 8> c;
-        for (int q = 0; q < 8; ++q) c[size_t(q)] = g.at(i + kOffset[q][0], j + kOffset[q][1], k + kOffset[q][2]);
+        for (int q = 0; q < 8; ++q) c[size_t(q)] = g.at(i + kHexCorner[q][0], j + kHexCorner[q][1], k + kHexCorner[q][2]);
         worst = std::min(worst, hex_scaled_jacobian(c));
       }
   return worst;
