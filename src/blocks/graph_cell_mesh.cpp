@@ -14,6 +14,7 @@
 #include "blocks/sweep_projector.h"
 #include "blocks/winslow_block.h"
 #include "core/clamped_count.h"
+#include "core/disjoint_sets.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
 
@@ -51,14 +52,10 @@ Vec3 coons_sample(const GraphCellComplex &c, const std::vector<std::vector<Vec3>
 // lose under 1% of the volume at the default bound.
 std::vector<int> interval_counts(const GraphCellComplex &c, const SideProjector &surface, double hex_size,
                                  double max_turn) {
-  std::vector<int> parent(c.edges.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
-    return x;
-  };
+  DisjointSets<> classes(c.edges.size());
+  auto find = [&](int x) { return classes.find(x); };
   for (const CellFace &f : c.faces)
-    for (int k = 0; k < 2; ++k) parent[size_t(find(f.edges[size_t(k)]))] = find(f.edges[size_t(k + 2)]);
+    for (int k = 0; k < 2; ++k) classes.unite(f.edges[size_t(k)], f.edges[size_t(k + 2)]);
   auto length = [](const std::vector<Vec3> &p) {
     double l = 0;
     for (size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "blocks/sweep_projector.h"
+#include "core/disjoint_sets.h"
 #include "mesh/spatial_grid.h"
 
 namespace hb {
@@ -22,18 +23,12 @@ namespace {
 
 std::string at(const Vec3 &p) { return format_point(p); }
 
-int find_root(std::vector<int> &parent, int x) {
-  while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
-  return x;
-}
-
 // The graph's points merged within merge_distance (a line's end and the point it reaches are
 // traced separately and meet only approximately); vertex_of[p] is point p's vertex.
 void merge_points(const SingularityGraph &graph, double merge_distance, GraphCellComplex &out,
                   std::vector<int> &vertex_of) {
   const size_t n = graph.points.size();
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets<> merged(n);
   // Two ends of one line are two points however close (a short radial line of the sphere,
   // from an inner point just below the surface): only points no line joins merge.
   std::set<std::pair<size_t, size_t>> joined;
@@ -43,12 +38,12 @@ void merge_points(const SingularityGraph &graph, double merge_distance, GraphCel
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j)
       if ((graph.points[i].position - graph.points[j].position).norm() < merge_distance && !joined.count({i, j}))
-        parent[size_t(find_root(parent, int(i)))] = find_root(parent, int(j));
+        merged.unite(int(i), int(j));
   std::map<int, int> root_vertex;
   vertex_of.assign(n, -1);
   std::vector<int> members;
   for (size_t i = 0; i < n; ++i) {
-    const int r = find_root(parent, int(i));
+    const int r = merged.find(int(i));
     auto it = root_vertex.find(r);
     if (it == root_vertex.end()) {
       it = root_vertex.emplace(r, int(out.vertices.size())).first;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "blocks/outline_ray.h"
+#include "blocks/polyline_cut.h"
 #include "blocks/sweep_cap_cuts.h"
 #include "blocks/sweep_cap_internal.h"
 
@@ -68,13 +69,9 @@ Vec2 cut_curve_at(std::vector<std::vector<Vec2>> &curves, const Vec2 &p, double 
       const Vec2 ab = q[i + 1] - q[i];
       const double u = ab.squaredNorm() > 0 ? std::clamp((p - q[i]).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
       if ((q[i] + u * ab - p).norm() >= tol) continue;
-      std::vector<Vec2> head(q.begin(), q.begin() + long(i) + 1), rest{p};
-      if ((head.back() - p).norm() < tol) head.pop_back();
-      head.push_back(p);
-      for (size_t j = i + 1; j < q.size(); ++j)
-        if ((q[j] - rest.back()).norm() >= tol || j + 1 == q.size()) rest.push_back(q[j]);
-      q = std::move(head);
-      curves.push_back(std::move(rest));
+      PolylineCut cut = cut_polyline(q, i, p, tol);
+      q = std::move(cut.head);
+      curves.push_back(std::move(cut.tail));
       return p;
     }
   }

@@ -4,11 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <numeric>
 
 #include "blocks/outline_ray.h"
+#include "blocks/polyline_cut.h"
 #include "blocks/stepped_ogrid.h"
 #include "blocks/sweep_cap_internal.h"
+#include "core/disjoint_sets.h"
 
 namespace hb {
 
@@ -117,14 +118,9 @@ bool continue_concave_corner(const Vec2 &p, const Vec2 &dir, double tol, std::ve
   } else if ((hit - c.back()).norm() < tol) {
     end = c.back();
   } else {
-    std::vector<Vec2> head(c.begin(), c.begin() + long(best_seg) + 1), rest{hit};
-    if ((head.back() - hit).norm() < tol) head.pop_back();
-    head.push_back(hit);
-    for (size_t j = best_seg + 1; j < c.size(); ++j)
-      if ((c[j] - rest.back()).norm() >= tol || j + 1 == c.size()) rest.push_back(c[j]);
-    if ((rest.back() - hit).norm() < tol) rest.back() = c.back();
-    c = std::move(head);
-    curves.push_back(std::move(rest));
+    PolylineCut cut = cut_polyline(c, best_seg, hit, tol);
+    c = std::move(cut.head);
+    curves.push_back(std::move(cut.tail));
   }
   curves.push_back({p, end});
   return true;
@@ -162,14 +158,10 @@ std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, Stepped
       if ((p - c.front()).norm() < tol || (p - c.back()).norm() < tol) continue;
       size_t seg = 0;
       if (nearest_on(c, p, seg) > side_tol) continue;
-      std::vector<Vec2> head(c.begin(), c.begin() + long(seg) + 1), tail{p};
-      if ((head.back() - p).norm() < tol) head.pop_back();
-      head.push_back(p);
-      for (size_t j = seg + 1; j < c.size(); ++j)
-        if ((c[j] - tail.back()).norm() >= tol || j + 1 == c.size()) tail.push_back(c[j]);
-      if ((tail.back() - p).norm() < tol) return "an outline corner sits at a curve's end and inside it";
-      c = std::move(head);
-      curves.push_back(std::move(tail));
+      PolylineCut cut = cut_polyline(c, seg, p, tol);
+      if ((cut.tail.back() - p).norm() < tol) return "an outline corner sits at a curve's end and inside it";
+      c = std::move(cut.head);
+      curves.push_back(std::move(cut.tail));
     }
   // 3. One curve for the outline pieces several slabs share (same ends, same path within
   // the sagitta).
@@ -229,13 +221,9 @@ std::string build_stepped_layout(const SteppedExtrusion &ex, double tol, Stepped
       e.poly.back() = vpos[size_t(e.v[1])];
       edges.push_back(std::move(e));
     }
-    std::vector<int> parent(vpos.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    auto find = [&](int x) {
-      while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
-      return x;
-    };
-    for (const Edge &e : edges) parent[size_t(find(e.v[0]))] = find(e.v[1]);
+    DisjointSets<> components(vpos.size());
+    auto find = [&](int x) { return components.find(x); };
+    for (const Edge &e : edges) components.unite(e.v[0], e.v[1]);
     // A hole: outlines that touch no other (the leftmost vertex is on the outer ones). The
     // sides through its corners are continued outwards to the first curve they meet, as at a
     // concave corner (a hole's corner is one, seen from the domain around it): a rectangular

@@ -1,10 +1,10 @@
 #include "blocks/sweep_cap_cuts.h"
 
 #include <cmath>
-#include <numeric>
 
 #include "blocks/outline_ray.h"
 #include "blocks/sweep_cap_internal.h"
+#include "core/disjoint_sets.h"
 
 namespace hb {
 
@@ -20,12 +20,8 @@ std::string cut_isolated_holes(const std::vector<std::vector<Vec2>> &loops, cons
                                const std::vector<std::vector<Vec2>> &obstacles, std::vector<CapCut> &cuts) {
   const size_t nl = loops.size();
   // Components of loops joined by cuts; the outer loop's component is the linked one.
-  std::vector<size_t> parent(nl);
-  std::iota(parent.begin(), parent.end(), size_t(0));
-  auto find = [&](size_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  DisjointSets<size_t> joined(nl);
+  auto find = [&](size_t x) { return joined.find(x); };
   std::vector<char> linked = linked_in;
   auto is_linked = [&](size_t l) {
     for (size_t k = 0; k < nl; ++k)
@@ -89,7 +85,7 @@ std::string cut_isolated_holes(const std::vector<std::vector<Vec2>> &loops, cons
         continue;
       }
       cuts.push_back(std::move(cut));
-      parent[find(l)] = find(size_t(hit.loop));
+      joined.unite(l, size_t(hit.loop));
       ++made;
     }
     if (made < 2)

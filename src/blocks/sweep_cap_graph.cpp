@@ -5,11 +5,11 @@
 #include <cstdlib>
 #include <cmath>
 #include <map>
-#include <numeric>
 
 #include "blocks/sweep_cap_cuts.h"
 #include "blocks/sweep_cap_links.h"
 #include "blocks/sweep_cap_internal.h"
+#include "core/disjoint_sets.h"
 
 namespace hb {
 
@@ -145,16 +145,12 @@ std::string build_pass(const TetMesh &mesh, const SingularityGraph &graph, const
   // along its normals (sweep_cap_cuts.h).
   {
     const size_t nl = outline.loops.size();
-    std::vector<int> parent(nl + out.vertices.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    auto find = [&](int x) {
-      while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
-      return x;
-    };
+    DisjointSets<> joined(nl + out.vertices.size());
+    auto find = [&](int x) { return joined.find(x); };
     auto end_node = [&](const Run &r, int e) {
       return r.vertex[size_t(e)] >= 0 ? int(nl) + r.vertex[size_t(e)] : r.spot[size_t(e)].loop;
     };
-    for (const Run &r : runs) parent[size_t(find(end_node(r, 0)))] = find(end_node(r, 1));
+    for (const Run &r : runs) joined.unite(end_node(r, 0), end_node(r, 1));
     size_t outer = 0;
     for (size_t l = 1; l < nl; ++l)
       if (loop_signed_area(outline.loops[l]) > loop_signed_area(outline.loops[outer])) outer = l;
@@ -321,13 +317,9 @@ std::string build_pass(const TetMesh &mesh, const SingularityGraph &graph, const
   }
 
   // Connected?
-  std::vector<int> parent(out.vertices.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
-    return x;
-  };
-  for (const CapEdge &e : out.edges) parent[size_t(find(e.v[0]))] = find(e.v[1]);
+  DisjointSets<> components(out.vertices.size());
+  auto find = [&](int x) { return components.find(x); };
+  for (const CapEdge &e : out.edges) components.unite(e.v[0], e.v[1]);
   for (size_t v = 0; v < out.vertices.size(); ++v)
     if (find(int(v)) != find(0)) return "the block structure of cap " + std::to_string(cap) + " is not connected";
 

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "blocks/outline_ray.h"
 #include "blocks/sweep_cap_internal.h"
+#include "core/disjoint_sets.h"
 
 namespace hb {
 
@@ -109,12 +109,8 @@ void link_isolated_holes(const std::vector<std::vector<Vec2>> &loops, std::vecto
   }
   // Shortest first; a link crossing a shorter one is left out (the shorter wall is cut).
   std::sort(candidates.begin(), candidates.end(), [](const Link &x, const Link &y) { return x.length < y.length; });
-  std::vector<size_t> parent(nl);
-  std::iota(parent.begin(), parent.end(), size_t(0));
-  auto find = [&](size_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  DisjointSets<size_t> joined_by(nl);
+  auto find = [&](size_t x) { return joined_by.find(x); };
   std::vector<Link> kept;
   for (const Link &k : candidates) {
     bool crosses = false;
@@ -137,7 +133,7 @@ void link_isolated_holes(const std::vector<std::vector<Vec2>> &loops, std::vecto
     CapCut cut;
     for (int s = 0; s <= 8; ++s) cut.poly.push_back(k.p + (s / 8.0) * (k.q - k.p));
     cuts.push_back(std::move(cut));
-    parent[find(k.from)] = find(k.to);
+    joined_by.unite(k.from, k.to);
   }
   // A hole's side between two links that turns by more than a ring's quarter (three links
   // leave two 150-degree arcs on a round hole) would be one block side, met by the midpoint

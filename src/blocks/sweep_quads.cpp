@@ -5,12 +5,12 @@
 #include <cstdlib>
 #include <cmath>
 #include <map>
-#include <numeric>
 
 #include "blocks/curvature_intervals.h"
 #include "blocks/sweep_cap_internal.h"
 #include "blocks/winslow_grid.h"
 #include "core/clamped_count.h"
+#include "core/disjoint_sets.h"
 
 namespace hb {
 
@@ -34,13 +34,9 @@ std::string build_cap_quads(const CapGraph &g, double hex_size, double max_turn,
     std::vector<int> half_edges;
   };
   std::vector<std::array<Side, 4>> sides(g.faces.size());
-  std::vector<int> parent(ne);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
-    return x;
-  };
-  auto unite = [&](int a, int b) { parent[size_t(find(a))] = find(b); };
+  DisjointSets<> classes(ne);
+  auto find = [&](int x) { return classes.find(x); };
+  auto unite = [&](int a, int b) { classes.unite(a, b); };
   for (size_t f = 0; f < g.faces.size(); ++f) {
     const CapFace &face = g.faces[f];
     const size_t k = face.half_edges.size();
