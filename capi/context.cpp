@@ -8,6 +8,11 @@ static_assert(int(hb::Status::Cancelled) == HB_ERR_CANCELLED, "engine and ABI st
 static_assert(int(hb::Status::MeshNonManifold) == HB_ERR_MESH_NONMANIFOLD, "engine and ABI status values differ");
 static_assert(int(hb::InitMethod::AdvancingFrontQuadratic) == HB_INIT_ADVANCING_FRONT_QUADRATIC, "init methods differ");
 static_assert(int(hb::SmoothVariables::RelativeEuler) == HB_SMOOTH_RELATIVE_EULER, "smooth variables differ");
+static_assert(int(hb::BlockMethod::Sweep) == HB_BLOCKS_SWEEP && int(hb::BlockMethod::Ring) == HB_BLOCKS_RING &&
+                  int(hb::BlockMethod::GraphCells) == HB_BLOCKS_GRAPH_CELLS &&
+                  int(hb::BlockMethod::Stepped) == HB_BLOCKS_STEPPED && int(hb::BlockMethod::Polycube) == HB_BLOCKS_POLYCUBE &&
+                  int(hb::BlockMethod::BoundaryPolycube) == HB_BLOCKS_BOUNDARY_POLYCUBE,
+              "block methods differ");
 static_assert(int(hb::HexNodeClass::BlockInterior) == HB_HEX_NODE_BLOCK_INTERIOR &&
                   int(hb::HexNodeClass::BlockFace) == HB_HEX_NODE_BLOCK_FACE &&
                   int(hb::HexNodeClass::Surface) == HB_HEX_NODE_SURFACE &&

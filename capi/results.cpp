@@ -79,6 +79,7 @@ Scalar scalar(const hb_context *ctx, hb_result key) {
     case HB_RESULT_NUM_BLOCK_VERTICES:
       return {need(ctx, HB_STAGE_BLOCKS), true, double(ctx->blocks.topology.vertices.size())};
     case HB_RESULT_NUM_REJECTED_BLOCKS: return {rejected(ctx), true, double(ctx->rejected.num_blocks)};
+    case HB_RESULT_BLOCK_METHOD: return {need(ctx, HB_STAGE_BLOCKS), true, double(ctx->blocks.method)};
   }
   return {HB_ERR_UNKNOWN_KEY, false, 0};
 }

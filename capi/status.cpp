@@ -61,4 +61,16 @@ HB_API const char *hb_stage_name(hb_stage stage) {
   return "unknown";
 }
 
+HB_API const char *hb_block_method_name(int method) {
+  switch (method) {
+    case HB_BLOCKS_SWEEP: return "sweep";
+    case HB_BLOCKS_RING: return "ring";
+    case HB_BLOCKS_GRAPH_CELLS: return "graph cells";
+    case HB_BLOCKS_STEPPED: return "stepped extrusion";
+    case HB_BLOCKS_POLYCUBE: return "polycube";
+    case HB_BLOCKS_BOUNDARY_POLYCUBE: return "boundary polycube";
+    default: return "unknown";
+  }
+}
+
 }  // extern "C"

@@ -117,6 +117,8 @@ std::string report_json(const Engine &e, const Options &o, const RunSummary &r) 
   j.key("blocks").begin_object();
   j.field("num_blocks", e.result_int(HB_RESULT_NUM_BLOCKS));
   j.field("num_hexes", e.result_int(HB_RESULT_NUM_HEXES));
+  if (auto m = e.result_int(HB_RESULT_BLOCK_METHOD)) j.field("method", std::string(hb_block_method_name(int(*m))));
+  else j.field("method", e.result_int(HB_RESULT_BLOCK_METHOD));
   // The block complex (faces between two blocks once), and the blocks of a refused structure.
   j.field("num_block_faces", e.result_int(HB_RESULT_NUM_BLOCK_FACES));
   j.field("num_block_edges", e.result_int(HB_RESULT_NUM_BLOCK_EDGES));
@@ -195,6 +197,11 @@ std::string summary_text(const Engine &e, const RunSummary &r) {
                   (long long)h.num_hexes, (long long)h.num_blocks, h.min_sj, h.mean_sj, h.volume_error,
                   h.num_inverted ? " (INVERTED hexes)" : "");
     s += buf;
+  }
+  if (auto m = e.result_int(HB_RESULT_BLOCK_METHOD)) {
+    s += "method  " + std::string(hb_block_method_name(int(*m)));
+    if (*m == HB_BLOCKS_BOUNDARY_POLYCUBE) s += " (the fallback: its blocks follow the boundary, not the field's singular lines)";
+    s += "\n";
   }
   if (!log.message.empty()) s += "note    " + log.message + "\n";
   std::vector<std::string> files;

@@ -10,10 +10,11 @@
 !   if (st /= HB_OK) print *, hb_last_error(ctx)            ! tets(4*t) integer(c_int64_t), 0-based
 !   call hb_destroy(ctx)
 !
-! Every C function is bound under its own name, except the five that return a C string
+! Every C function is bound under its own name, except the six that return a C string
 ! (const char *): their raw bindings are called hb_status_string_c, hb_last_error_c,
-! hb_version_c, hb_stage_name_c and hb_param_name_c (they return type(c_ptr)), and the plain
-! names hb_status_string, hb_last_error, hb_version, hb_stage_name and hb_param_name are
+! hb_version_c, hb_stage_name_c, hb_param_name_c and hb_block_method_name_c (they return
+! type(c_ptr)), and the plain names hb_status_string, hb_last_error, hb_version,
+! hb_stage_name, hb_param_name and hb_block_method_name are
 ! Fortran functions returning character(:), allocatable (hb_param_name gives "" for an
 ! unknown key, where C gives NULL).
 !
@@ -130,6 +131,7 @@ module hexblocks
   integer(c_int), parameter :: HB_RESULT_NUM_BLOCK_EDGES = 37
   integer(c_int), parameter :: HB_RESULT_NUM_BLOCK_VERTICES = 38
   integer(c_int), parameter :: HB_RESULT_NUM_REJECTED_BLOCKS = 39
+  integer(c_int), parameter :: HB_RESULT_BLOCK_METHOD = 40
 
   ! ------------------------------------------------------------------ hb_array
   integer(c_int), parameter :: HB_ARRAY_NODE_KIND = 1
@@ -181,6 +183,12 @@ module hexblocks
   integer(c_int), parameter :: HB_HEX_NODE_SURFACE = 2
   integer(c_int), parameter :: HB_HEX_NODE_CURVE = 3
   integer(c_int), parameter :: HB_HEX_NODE_CORNER = 4
+  integer(c_int), parameter :: HB_BLOCKS_SWEEP = 1
+  integer(c_int), parameter :: HB_BLOCKS_RING = 2
+  integer(c_int), parameter :: HB_BLOCKS_GRAPH_CELLS = 3
+  integer(c_int), parameter :: HB_BLOCKS_STEPPED = 4
+  integer(c_int), parameter :: HB_BLOCKS_POLYCUBE = 5
+  integer(c_int), parameter :: HB_BLOCKS_BOUNDARY_POLYCUBE = 6
 
   ! ------------------------------------------------------------------ progress callback
   ! A Fortran callback: a bind(C) function with this interface, passed as c_funloc(f).
@@ -245,6 +253,12 @@ module hexblocks
       integer(c_int), value :: stage
       type(c_ptr) :: s
     end function hb_stage_name_c
+
+    function hb_block_method_name_c(method) bind(C, name="hb_block_method_name") result(s)
+      import :: c_ptr, c_int
+      integer(c_int), value :: method
+      type(c_ptr) :: s
+    end function hb_block_method_name_c
 
     ! ---------------------------------------------------------------- mesh input
     function hb_set_mesh(ctx, num_nodes, xyz, num_tets, tets) bind(C, name="hb_set_mesh") result(status)
@@ -461,6 +475,13 @@ contains
     character(len=:), allocatable :: s
     s = c_string(hb_stage_name_c(stage))
   end function hb_stage_name
+
+  ! "sweep", "ring", ..., "boundary polycube" (HB_RESULT_BLOCK_METHOD); "unknown" otherwise.
+  function hb_block_method_name(method) result(s)
+    integer(c_int), intent(in) :: method
+    character(len=:), allocatable :: s
+    s = c_string(hb_block_method_name_c(method))
+  end function hb_block_method_name
 
   ! "num_threads", ...; "" for an unknown key.
   function hb_param_name(key) result(s)

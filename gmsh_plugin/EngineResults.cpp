@@ -69,10 +69,17 @@ void logBlockStructure(const hb_context *ctx)
      hb_get_result_double(ctx, HB_RESULT_HEX_MIN_SCALED_JACOBIAN, &minSJ) != HB_OK ||
      hb_get_result_double(ctx, HB_RESULT_HEX_MEAN_SCALED_JACOBIAN, &meanSJ) != HB_OK)
     return;
-  Msg::Info("HexBlocks: block structure: %lld blocks, %lld block faces, %lld block edges, "
+  int64_t method = 0;
+  const char *how = hb_get_result_int(ctx, HB_RESULT_BLOCK_METHOD, &method) == HB_OK ?
+                      hb_block_method_name(int(method)) : "unknown";
+  Msg::Info("HexBlocks: block structure (%s): %lld blocks, %lld block faces, %lld block edges, "
             "%lld block vertices; %lld hexahedra, scaled Jacobian min %.4f mean %.4f",
-            (long long)blocks, (long long)faces, (long long)edges, (long long)vertices,
+            how, (long long)blocks, (long long)faces, (long long)edges, (long long)vertices,
             (long long)hexes, minSJ, meanSJ);
+  if(method == HB_BLOCKS_BOUNDARY_POLYCUBE)
+    Msg::Warning("HexBlocks: no method turned the frame field's singularity graph into blocks; "
+                 "the blocks are the boundary polycube fallback's, which do not follow the field's "
+                 "inner singular lines");
 }
 
 }  // namespace

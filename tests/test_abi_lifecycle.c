@@ -290,8 +290,27 @@ static void test_stage_names(void **state) {
   assert_true(strlen(hb_stage_name((hb_stage)42)) > 0);
 }
 
+/* The block methods' names: distinct, the ones the header spells out, "unknown" outside. */
+static void test_block_method_names(void **state) {
+  const char *n[6];
+  int i, j;
+  (void)state;
+  for (i = 0; i < 6; ++i) {
+    n[i] = hb_block_method_name(HB_BLOCKS_SWEEP + i);
+    assert_non_null(n[i]);
+    assert_string_not_equal(n[i], "unknown");
+  }
+  for (i = 0; i < 6; ++i)
+    for (j = i + 1; j < 6; ++j) assert_string_not_equal(n[i], n[j]);
+  assert_string_equal(hb_block_method_name(HB_BLOCKS_SWEEP), "sweep");
+  assert_string_equal(hb_block_method_name(HB_BLOCKS_BOUNDARY_POLYCUBE), "boundary polycube");
+  assert_string_equal(hb_block_method_name(0), "unknown");
+  assert_string_equal(hb_block_method_name(HB_BLOCKS_BOUNDARY_POLYCUBE + 1), "unknown");
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_block_method_names),
       cmocka_unit_test(test_create_destroy),
       cmocka_unit_test(test_destroy_null),
       cmocka_unit_test(test_many_contexts_are_independent),

@@ -114,9 +114,10 @@ static const key_info kResults[] = {
     {HB_RESULT_NUM_BLOCK_EDGES, 1, HB_STAGE_BLOCKS},
     {HB_RESULT_NUM_BLOCK_VERTICES, 1, HB_STAGE_BLOCKS},
     {HB_RESULT_NUM_REJECTED_BLOCKS, 1, REJECTED_ONLY},
+    {HB_RESULT_BLOCK_METHOD, 1, HB_STAGE_BLOCKS},
 };
 /* The first keys past the last ones the header defines. */
-#define FIRST_UNUSED_RESULT 40
+#define FIRST_UNUSED_RESULT 41
 #define FIRST_UNUSED_ARRAY 32
 #define NUM_RESULTS ((int)(sizeof kResults / sizeof kResults[0]))
 
@@ -1151,6 +1152,8 @@ static void check_blocks(const hb_context *ctx, int64_t num_tets) {
   }
   for (i = 0; i < m; ++i) assert_in_range(cls[i], HB_HEX_NODE_BLOCK_INTERIOR, HB_HEX_NODE_CORNER);
   for (i = 0; i < h; ++i) assert_in_range(block[i], 0, result_int(ctx, HB_RESULT_NUM_BLOCKS) - 1);
+  /* a grid box: the singularity-free field's polycube made the blocks */
+  assert_int_equal(result_int(ctx, HB_RESULT_BLOCK_METHOD), HB_BLOCKS_POLYCUBE);
   {
     /* Block corners: 8 hex nodes per block, each a node of one of that block's hexes. */
     const int64_t *corners;

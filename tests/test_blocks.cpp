@@ -208,22 +208,25 @@ static void tapered_box_is_one_deformed_block(void **) {
   assert_true(c.max_boundary_distance < 1e-6);
 }
 
-// Fields whose lines no method follows yet: a clear NotImplemented, no result. (The sphere
-// and the torus, once here, are the graph cells' cubed sphere and the ring sweep's 20 blocks;
-// the notch and the stepped shaft are stepped extrusions, test_stepped_blocks.cpp.)
-static void singular_fields_are_not_implemented(void **) {
-  // A hole at 45 degrees from the top face to a side face: no two caps that all other faces
-  // join (no sweep), no side parallel to an axis (no stepped extrusion), no cell complex.
-  for (const char *shape : {"slanted_hole"}) {
-    const Run r = run_pipeline(hbtest::mesh_shape(shape, 0.12));
-    std::printf("  %-10s singular faces %lld: status %d: %s\n", shape, (long long)r.graph.num_singular_faces,
-                int(r.status), r.message.c_str());
-    assert_int_equal(int(r.status), int(Status::NotImplemented));
-    assert_true(r.message.find("not implemented yet") != std::string::npos);
-    if (r.graph.num_singular_faces > 0)
-      assert_true(r.message.find("block structures around singular lines are not implemented yet (" +
-                                 std::to_string(r.graph.num_singular_faces) + " singular faces)") != std::string::npos);
-  }
+// Which method made the blocks: the box is the field's polycube, two boxes apart are two
+// components, which no method (the fallback neither) meshes yet: a clear NotImplemented, no
+// result. (The slanted hole, once here, is the boundary polycube fallback's:
+// test_boundary_polycube.cpp.)
+static void two_components_are_not_implemented(void **) {
+  const Run one = run_pipeline(hbtest::structured_box_mesh(3, 3, 3, 1.0, 1.0, 1.0));
+  assert_int_equal(int(one.status), int(Status::Ok));
+  assert_int_equal(int(one.blocks.method), int(BlockMethod::Polycube));
+  MeshInput two = hbtest::structured_box_mesh(3, 3, 3, 1.0, 1.0, 1.0);
+  const MeshInput other = two;
+  const int64_t n = two.num_nodes();
+  for (size_t i = 0; i < other.xyz.size(); i += 3) two.xyz.insert(two.xyz.end(), {other.xyz[i] + 2.0, other.xyz[i + 1], other.xyz[i + 2]});
+  for (int64_t v : other.tets) two.tets.push_back(v + n);
+  const Run r = run_pipeline(two);
+  std::printf("  two boxes: %d components: status %d: %s\n", r.mesh.num_components, int(r.status), r.message.c_str());
+  assert_int_equal(r.mesh.num_components, 2);
+  assert_int_equal(int(r.status), int(Status::NotImplemented));
+  assert_true(r.message.find("2 connected components") != std::string::npos);
+  assert_true(r.message.find("polycube fallback") != std::string::npos);
 }
 
 int main(void) {
@@ -234,7 +237,7 @@ int main(void) {
       cmocka_unit_test(t_prism_is_four_blocks),
       cmocka_unit_test(structured_box_with_hex_size),
       cmocka_unit_test(tapered_box_is_one_deformed_block),
-      cmocka_unit_test(singular_fields_are_not_implemented),
+      cmocka_unit_test(two_components_are_not_implemented),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

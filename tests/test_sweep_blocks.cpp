@@ -154,19 +154,19 @@ static void pent_prism_is_five_blocks(void **) {
   check_prism("pent_prism", 0.08, 5);
 }
 
-// Not an extrusion: still NotImplemented, saying why. (The sphere and the torus, once here, are
-// the graph cells' cubed sphere and the ring sweep; the notch and the stepped shaft, once here,
-// are stepped extrusions: test_stepped_blocks.cpp.) The cube with a hole at 45 degrees from its
-// top face to a side face: its faces are planar, but the hole's wall joins two of them only,
-// so no two caps that every other face joins (no sweep), and the wall is parallel to no axis
-// (no stepped extrusion); the hole's singular lines give no polycube either.
-static void slanted_hole_is_not_implemented(void **) {
+// Not an extrusion. (The sphere and the torus, once here, are the graph cells' cubed sphere
+// and the ring sweep; the notch and the stepped shaft, once here, are stepped extrusions:
+// test_stepped_blocks.cpp.) The cube with a hole at 45 degrees from its top face to a side
+// face: its faces are planar, but the hole's wall joins two of them only, so no two caps that
+// every other face joins (no sweep), and the wall is parallel to no axis (no stepped
+// extrusion); the hole's singular lines give no polycube either. Only the boundary polycube
+// fallback meshes it (test_boundary_polycube.cpp checks that mesh).
+static void slanted_hole_is_no_sweep(void **) {
   const Run r = run_pipeline(hbtest::mesh_shape("slanted_hole", 0.12));
-  std::printf("  slanted_hole: singular faces %lld: status %d: %s\n", (long long)r.graph.num_singular_faces,
-              int(r.status), r.message.c_str());
-  assert_int_equal(int(r.status), int(Status::NotImplemented));
-  assert_true(r.message.find("not an extrusion") != std::string::npos);
-  assert_true(r.message.find("not a stepped extrusion") != std::string::npos);
+  std::printf("  slanted_hole: singular faces %lld: status %d, method %d, %d blocks\n",
+              (long long)r.graph.num_singular_faces, int(r.status), int(r.blocks.method), r.blocks.num_blocks);
+  assert_int_equal(int(r.status), int(Status::Ok));
+  assert_int_equal(int(r.blocks.method), int(BlockMethod::BoundaryPolycube));
 }
 
 // A box with a cylindrical through-hole: a multiply connected cross-section. Its field has 4
@@ -471,7 +471,7 @@ int main(void) {
       cmocka_unit_test(cylinder_is_five_block_o_grid),
       cmocka_unit_test(tri_prism_is_three_blocks),
       cmocka_unit_test(pent_prism_is_five_blocks),
-      cmocka_unit_test(slanted_hole_is_not_implemented),
+      cmocka_unit_test(slanted_hole_is_no_sweep),
       cmocka_unit_test(box_hole_is_twelve_blocks),
       cmocka_unit_test(pipe_is_four_blocks),
       cmocka_unit_test(quarter_bend_is_four_blocks),

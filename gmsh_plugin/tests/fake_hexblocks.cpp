@@ -87,6 +87,7 @@ HB_API const char *hb_stage_name(hb_stage s)
   static const char *names[] = {"none", "mesh", "field", "smooth", "graph", "blocks"};
   return (s >= 0 && s <= 5) ? names[s] : "unknown";
 }
+HB_API const char *hb_block_method_name(int) { return "fake"; }
 HB_API hb_status hb_set_progress_callback(hb_context *c, hb_progress_fn fn, void *user)
 {
   c->fn = fn;

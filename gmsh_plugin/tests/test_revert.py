@@ -73,13 +73,15 @@ check(count_type(after, 5) == hexes and count_type(after, 4) == 0,
 check(views(ok) > 0, "success: %d views added" % views(ok))
 # The block structure line of the successful run: the cylinder's O-grid (a square block and four
 # around it) swept in one layer of blocks has 2 x 8 corners, 2 x 12 cap edges and 8 along the
-# axis, 2 x 5 cap faces and 12 side faces; V - E + F - B = 1 for a ball.
-m = re.search(r"HexBlocks: block structure: (\d+) blocks, (\d+) block faces, (\d+) block edges, "
+# axis, 2 x 5 cap faces and 12 side faces; V - E + F - B = 1 for a ball. The method that made
+# it, in brackets, is the sweep.
+m = re.search(r"HexBlocks: block structure \(([a-z ]+)\): (\d+) blocks, (\d+) block faces, (\d+) block edges, "
               r"(\d+) block vertices; (\d+) hexahedra, scaled Jacobian min ([0-9.]+) mean ([0-9.]+)", ok)
 check(m is not None, "success: the plugin printed the block structure")
 if m:
-    b, f, e, v, nh = (int(m.group(i)) for i in range(1, 6))
-    sj_min, sj_mean = float(m.group(6)), float(m.group(7))
+    check(m.group(1) == "sweep", "success: the blocks' method is '%s'" % m.group(1))
+    b, f, e, v, nh = (int(m.group(i)) for i in range(2, 7))
+    sj_min, sj_mean = float(m.group(7)), float(m.group(8))
     check((b, f, e, v) == (5, 22, 32, 16), "success: blocks, faces, edges, vertices (%d, %d, %d, %d)" % (b, f, e, v))
     check(v - e + f - b == 1, "success: Euler characteristic of the block structure %d" % (v - e + f - b))
     check(nh == hexes, "success: the line's %d hexahedra are the %d made" % (nh, hexes))

@@ -240,6 +240,7 @@ typedef enum hb_result {
   HB_RESULT_NUM_BLOCK_VERTICES = 38,  /* int   blocks: distinct block corners, HB_ARRAY_BLOCK_VERTICES */
   HB_RESULT_NUM_REJECTED_BLOCKS = 39, /* int   the blocks of the rejected structure (see
                                          HB_ARRAY_REJECTED_HEXES); HB_ERR_NO_RESULT when there is none */
+  HB_RESULT_BLOCK_METHOD = 40,        /* int   blocks: the hb_block_method that built the structure */
   HB_RESULT_ENUM_MIN_ = INT32_MIN,    /* not keys: see HB_STATUS_ENUM_MIN_ */
   HB_RESULT_ENUM_MAX_ = INT32_MAX
 } hb_result;
@@ -335,6 +336,22 @@ typedef enum hb_hex_node_class {
   HB_HEX_NODE_CURVE = 3,
   HB_HEX_NODE_CORNER = 4
 } hb_hex_node_class;
+
+/* How hb_mesh_blocks built its block structure: the first method, in this order, that can. The
+   first five follow the frame field (its singular lines are block edges, or it has none); the
+   last is the fallback for a field whose singularity graph none of them turns into blocks: a
+   polycube of the boundary, whose blocks follow the boundary but not the inner singular lines. */
+typedef enum hb_block_method {
+  HB_BLOCKS_SWEEP = 1,             /* a sweep between two caps along the field's lines */
+  HB_BLOCKS_RING = 2,              /* a sweep around a closed ring (a solid torus) */
+  HB_BLOCKS_GRAPH_CELLS = 3,       /* the cells of the singularity graph (a cubed sphere) */
+  HB_BLOCKS_STEPPED = 4,           /* a stepped extrusion: slabs between level planes */
+  HB_BLOCKS_POLYCUBE = 5,          /* a singularity-free field integrated into a polycube map */
+  HB_BLOCKS_BOUNDARY_POLYCUBE = 6  /* the fallback: the boundary labelled with one frame */
+} hb_block_method;
+/* "sweep", "ring", "graph cells", "stepped extrusion", "polycube", "boundary polycube";
+   "unknown" for any other value; never NULL. */
+HB_API const char *hb_block_method_name(int method);
 
 HB_API hb_status hb_get_array_double(const hb_context *ctx, hb_array key, const double **data, int64_t *count);
 HB_API hb_status hb_get_array_int32(const hb_context *ctx, hb_array key, const int32_t **data, int64_t *count);

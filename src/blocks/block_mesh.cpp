@@ -6,13 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "blocks/block_grid.h"
 #include "blocks/blocks_error.h"
 #include "blocks/consistent_frames.h"
 #include "blocks/graph_cell_mesh.h"
-#include "blocks/hex_grid.h"
-#include "blocks/hex_quality.h"
-#include "blocks/param_locator.h"
+#include "blocks/polycube_blocks.h"
 #include "blocks/polycube_map.h"
 #include "blocks/ring_cut.h"
 #include "blocks/stepped_blocks.h"
@@ -27,6 +24,15 @@ namespace hb {
 namespace {
 
 using Method = std::function<BlockMeshResult()>;
+
+// A method whose result says which method it was.
+Method named(BlockMethod which, std::function<BlockMeshResult()> run) {
+  return [which, run = std::move(run)] {
+    BlockMeshResult r = run();
+    r.method = which;
+    return r;
+  };
+}
 
 // Tries the methods in turn: the first one that does not say NotImplemented decides; when
 // they all say it, NotImplemented with their reasons (the empty ones left out) joined.
@@ -46,14 +52,14 @@ BlockMeshResult first_implemented(const std::vector<Method> &methods) {
 // A sweep between two caps, else, for a solid torus, a closed ring sweep.
 std::vector<Method> sweep_methods(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
                                   const Params &params, const Progress &progress) {
-  return {[&] { return mesh_swept_blocks(mesh, graph, params, progress); },
-          [&] {
+  return {named(BlockMethod::Sweep, [&] { return mesh_swept_blocks(mesh, graph, params, progress); }),
+          named(BlockMethod::Ring, [&] {
             if (!is_ring(mesh)) fail(Status::NotImplemented, "");
             return mesh_ring_blocks(mesh, field, graph, params, progress);
-          }};
+          })};
 }
 
-BlockMeshResult build_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
+BlockMeshResult build_field_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
                              const Params &params, const Progress &progress) {
   // Singular lines: sweeps first (between two caps, around a closed ring), whose results the
   // cells must not change; then the blocks the graph's cell complex bounds (the cubed sphere);
@@ -61,8 +67,8 @@ BlockMeshResult build_blocks(const TetMesh &mesh, const FrameField &field, const
   // method that does, so that it changes none of their results).
   if (graph.num_singular_faces > 0) {
     std::vector<Method> methods = sweep_methods(mesh, field, graph, params, progress);
-    methods.push_back([&] { return mesh_graph_cells(mesh, graph, params, progress); });
-    methods.push_back([&] { return mesh_stepped_blocks(mesh, params, progress); });
+    methods.push_back(named(BlockMethod::GraphCells, [&] { return mesh_graph_cells(mesh, graph, params, progress); }));
+    methods.push_back(named(BlockMethod::Stepped, [&] { return mesh_stepped_blocks(mesh, params, progress); }));
     return first_implemented(methods);
   }
   if (mesh.num_components != 1)
@@ -85,7 +91,7 @@ BlockMeshResult build_blocks(const TetMesh &mesh, const FrameField &field, const
     if (e.status() != Status::NotImplemented) throw;
     try {
       std::vector<Method> methods = sweep_methods(mesh, field, graph, params, progress);
-      methods.push_back([&] { return mesh_stepped_blocks(mesh, params, progress); });
+      methods.push_back(named(BlockMethod::Stepped, [&] { return mesh_stepped_blocks(mesh, params, progress); }));
       return first_implemented(methods);
     } catch (const Error &sweep) {
       if (sweep.status() != Status::NotImplemented) throw;
@@ -93,32 +99,28 @@ BlockMeshResult build_blocks(const TetMesh &mesh, const FrameField &field, const
     }
   }
 
-  progress.report(0.5, "block structure");
-  const ParamLocator locator(mesh, map.uvw);
-  double param_volume = 0;
-  for (const auto &t : mesh.tets) {
-    Mat3 j;
-    for (int c = 0; c < 3; ++c) j.col(c) = map.uvw[t[c + 1]] - map.uvw[t[0]];
-    param_volume += j.determinant() / 6.0;
-  }
-  const BlockGrid grid = build_block_grid(map.planes, locator, param_volume);
-
-  progress.report(0.6, "hex mesh");
-  build_hex_grid(grid, out.hex_size, out);
-  out.nodes.resize(out.node_param.size());
-  for (size_t v = 0; v < out.nodes.size(); ++v) {
-    const ParamLocation loc = locator.locate(out.node_param[v]);
-    // Grid nodes lie in the closed parameter domain; beyond round-off is a bug.
-    if (loc.tet < 0 || loc.min_bary < -1e-6)
-      fail(Status::Internal, "mesh_blocks: a hex node falls outside the parameter domain");
-    out.nodes[v] = locator.to_physical(loc);
-    if (v % 4096 == 0) progress.report(0.6 + 0.2 * double(v) / double(out.nodes.size()), "hex mesh");
-  }
-
-  progress.report(0.8, "hex smoothing");
-  smooth_and_measure(out, 10, "hex mesh");
-  progress.report(1.0, "hex mesh");
+  mesh_polycube_map(mesh, map, 0.0, nullptr, progress, out);
+  out.method = BlockMethod::Polycube;
   return out;
+}
+
+// The field's own methods first; when they all refuse, the polycube fallback, whose layout
+// follows the boundary only. Its refusal is added to theirs.
+BlockMeshResult build_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
+                             const Params &params, const Progress &progress) {
+  try {
+    return build_field_blocks(mesh, field, graph, params, progress);
+  } catch (const Error &e) {
+    if (e.status() != Status::NotImplemented) throw;
+    try {
+      BlockMeshResult out = mesh_polycube_fallback(mesh, field, params, progress);
+      out.method = BlockMethod::BoundaryPolycube;
+      return out;
+    } catch (const Error &fallback) {
+      if (fallback.status() != Status::NotImplemented) throw;
+      fail(Status::NotImplemented, std::string(e.what()) + "; " + fallback.what());
+    }
+  }
 }
 
 }  // namespace

@@ -21,6 +21,9 @@ namespace hb {
 // Mirrors hb_hex_node_class of the public header (capi/ checks it at compile time).
 enum class HexNodeClass : int32_t { BlockInterior = 0, BlockFace = 1, Surface = 2, Curve = 3, Corner = 4 };
 
+// Mirrors hb_block_method of the public header.
+enum class BlockMethod : int32_t { None = 0, Sweep = 1, Ring = 2, GraphCells = 3, Stepped = 4, Polycube = 5, BoundaryPolycube = 6 };
+
 struct BlockMeshResult {
   std::vector<Vec3> nodes;                   // hex mesh nodes (physical space)
   std::vector<Vec3> node_param;              // the same nodes in parameter (u, v, w) space
@@ -31,6 +34,7 @@ struct BlockMeshResult {
   // the block's structured grid, in the orientation of its hexes).
   std::vector<std::array<Index, 8>> block_corners;
   int num_blocks = 0;
+  BlockMethod method = BlockMethod::None;   // set by mesh_blocks
   int num_inner_block_faces = 0, num_boundary_block_faces = 0;
   std::array<int, 3> num_planes{{0, 0, 0}};  // block planes per parameter axis
   double hex_size = 0.0;                     // target edge length used

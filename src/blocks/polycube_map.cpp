@@ -4,10 +4,13 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <string>
 
+#include "blocks/param_untangle.h"
 #include "core/error.h"
+#include "core/disjoint_sets.h"
 
 namespace hb {
 
@@ -15,18 +18,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct UnionFind {
-  std::vector<Index> parent;
-  explicit UnionFind(Index n) : parent(n) { std::iota(parent.begin(), parent.end(), Index(0)); }
-  Index find(Index a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  }
-  void unite(Index a, Index b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);  // smallest root: deterministic
-  }
-};
+using NodeSets = DisjointSets<Index>;
 
 // P1 element data: the gradients of the four hat functions and the volume.
 struct Element {
@@ -88,7 +80,7 @@ std::vector<int> surface_axes(const TetMesh &mesh, const std::vector<Mat3> &fram
 // only needs products. It starts from u = x . a_k, exact when the field is constant.
 std::vector<double> solve_coordinate(const TetMesh &mesh, const std::vector<Element> &elems,
                                      const std::vector<Mat3> &tet_axes, const std::vector<Mat3> &frames, int k,
-                                     UnionFind &groups, const std::vector<char> &used, Index fixed) {
+                                     NodeSets &groups, const std::vector<char> &used, Index fixed) {
   const Index n = mesh.num_nodes();
   std::vector<Index> unknown(n, -1);
   Index nu = 0;
@@ -144,9 +136,17 @@ std::vector<double> solve_coordinate(const TetMesh &mesh, const std::vector<Elem
 }  // namespace
 
 PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &frames, double merge_tolerance) {
+  return compute_polycube_map(mesh, frames, mesh.boundary_tri_surface, surface_axes(mesh, frames), merge_tolerance,
+                              false);
+}
+
+PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &frames,
+                                 const std::vector<Index> &tri_chart, const std::vector<int> &chart_axis,
+                                 double merge_tolerance, bool untangle) {
   const Index n = mesh.num_nodes();
+  const Index num_charts = Index(chart_axis.size());
   PolycubeMap map;
-  map.surface_axis = surface_axes(mesh, frames);
+  map.chart_axis = chart_axis;
 
   std::vector<char> used(n, 0);
   std::vector<Element> elems(mesh.tets.size());
@@ -159,15 +159,15 @@ PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &f
   }
   const Index fixed = mesh.tets.front()[0];
 
-  // One representative node per surface; groups[k] merges the nodes of the axis-k surfaces.
-  std::vector<Index> surface_node(mesh.num_surfaces, -1);
-  std::vector<UnionFind> groups(3, UnionFind(n));
+  // One representative node per chart; groups[k] merges the nodes of the axis-k charts.
+  std::vector<Index> chart_node(size_t(num_charts), -1);
+  std::vector<NodeSets> groups(3, NodeSets(size_t(n)));
   for (size_t b = 0; b < mesh.boundary_tris.size(); ++b) {
-    const Index s = mesh.boundary_tri_surface[b];
-    const int k = map.surface_axis[s];
+    const Index s = tri_chart[b];
+    const int k = map.chart_axis[s];
     if (k < 0) continue;
     const auto &t = mesh.boundary_tris[b];
-    if (surface_node[s] < 0) surface_node[s] = t[0];
+    if (chart_node[s] < 0) chart_node[s] = t[0];
     groups[k].unite(t[0], t[1]);
     groups[k].unite(t[0], t[2]);
   }
@@ -175,10 +175,10 @@ PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &f
   map.uvw.assign(n, Vec3::Zero());
   for (int k = 0; k < 3; ++k) {
     std::vector<double> u = solve_coordinate(mesh, elems, tet_axes, frames, k, groups[k], used, fixed);
-    // Surfaces whose planes nearly coincide go on one plane: merge their unknowns, solve again.
+    // Charts whose planes nearly coincide go on one plane: merge their unknowns, solve again.
     std::vector<std::pair<double, Index>> values;
-    for (Index s = 0; s < mesh.num_surfaces; ++s)
-      if (map.surface_axis[s] == k && surface_node[s] >= 0) values.emplace_back(u[surface_node[s]], surface_node[s]);
+    for (Index s = 0; s < num_charts; ++s)
+      if (map.chart_axis[s] == k && chart_node[s] >= 0) values.emplace_back(u[chart_node[s]], chart_node[s]);
     std::sort(values.begin(), values.end());
     bool merged = false;
     for (size_t i = 1; i < values.size(); ++i)
@@ -195,22 +195,32 @@ PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &f
     planes.erase(std::unique(planes.begin(), planes.end()), planes.end());  // merged ones are bit-equal
   }
 
+  if (untangle) {
+    std::vector<int> tri_axis(mesh.boundary_tris.size());
+    for (size_t b = 0; b < tri_axis.size(); ++b) tri_axis[b] = chart_axis[size_t(tri_chart[b])];
+    untangle_param_map(mesh, tri_axis, map.uvw);
+  }
   // The block construction below needs an injective map; a fold means the field is beyond
   // this slice (e.g. a boundary that the frame axes follow only roughly).
-  Index folded = 0;
+  Index folded = 0, worst = -1;
   double min_ratio = 1e300;
   for (size_t t = 0; t < mesh.tets.size(); ++t) {
     const auto &tet = mesh.tets[t];
     Mat3 j;
     for (int c = 0; c < 3; ++c) j.col(c) = map.uvw[tet[c + 1]] - map.uvw[tet[0]];
     const double ratio = j.determinant() / 6.0 / elems[t].volume;
-    min_ratio = std::min(min_ratio, ratio);
+    if (ratio < min_ratio) min_ratio = ratio, worst = Index(t);
     if (!(ratio > 1e-8)) ++folded;
   }
-  if (folded > 0)
+  if (folded > 0) {
+    Vec3 at = Vec3::Zero();
+    for (Index v : mesh.tets[size_t(worst)]) at += mesh.points[size_t(v)] / 4.0;
+    char where[96];
+    std::snprintf(where, sizeof where, ", the worst at (%.3f, %.3f, %.3f)", at.x(), at.y(), at.z());
     fail(Status::NotImplemented, "the polycube parametrization folds (" + std::to_string(folded) +
-                                     " tets inverted or flat, minimum volume ratio " + std::to_string(min_ratio) +
+                                     " tets inverted or flat, minimum volume ratio " + std::to_string(min_ratio) + where +
                                      "): not implemented yet for this field");
+  }
   for (int k = 0; k < 3; ++k)
     if (map.planes[k].size() < 2)
       fail(Status::NotImplemented, "the boundary bounds the domain along only " + std::to_string(map.planes[k].size()) +

@@ -16,8 +16,8 @@ namespace hb {
 
 struct PolycubeMap {
   std::vector<Vec3> uvw;          // per node (0 for nodes no tet uses)
-  std::vector<int> surface_axis;  // per boundary surface: the axis (0..2) it is aligned with
-  // Per axis k, the sorted distinct values of u_k over the surfaces aligned with k (after
+  std::vector<int> chart_axis;    // per chart (boundary surface): the axis (0..2) it is flattened along
+  // Per axis k, the sorted distinct values of u_k over the charts aligned with k (after
   // merging values closer than the tolerance): the block planes.
   std::array<std::vector<double>, 3> planes;
 };
@@ -27,5 +27,13 @@ struct PolycubeMap {
 // Throws Error(NotImplemented) when a surface is aligned with no frame axis within 20 degrees
 // or when the map folds (a tet with non-positive parametric volume).
 PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &frames, double merge_tolerance);
+
+// The same map on any charts of the boundary (the fallback's labelling, polycube_charts.h):
+// tri_chart per boundary triangle, chart_axis per chart (-1: unconstrained). The CAD-surface
+// version above is this one with the surfaces as charts and no untangling. untangle: before
+// the fold check, inner nodes move to turn inverted tets right side up (param_untangle.h).
+PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &frames,
+                                 const std::vector<Index> &tri_chart, const std::vector<int> &chart_axis,
+                                 double merge_tolerance, bool untangle);
 
 }  // namespace hb

@@ -162,4 +162,22 @@ std::string check_conformity(const std::vector<std::array<Index, 8>> &hexes, siz
   return "";
 }
 
+HexMeshReport check_hex_mesh(const hb::BlockMeshResult &b, const hb::TetMesh &mesh) {
+  HexMeshReport r;
+  r.min_sj = b.hexes.empty() ? 0.0 : 1e300;
+  for (const auto &hx : b.hexes) {
+    const double q = scaled_jacobian(b.nodes, hx);
+    r.min_sj = std::min(r.min_sj, q);
+    r.mean_sj += q / double(b.hexes.size());
+  }
+  std::vector<char> on_boundary;
+  r.conformity = check_conformity(b.hexes, b.nodes.size(), on_boundary);
+  r.blocks = check_blocks(b.hexes, b.hex_block, b.num_blocks, b.block_corners);
+  for (size_t v = 0; v < b.nodes.size() && v < b.node_class.size(); ++v)
+    if ((on_boundary[v] != 0) != (int(b.node_class[v]) >= int(hb::HexNodeClass::Surface))) ++r.class_mismatches;
+  r.volume_error = relative_volume_error(b.nodes, b.hexes, mesh);
+  r.boundary_distance = max_boundary_distance(b.nodes, on_boundary, mesh);
+  return r;
+}
+
 }  // namespace hbtest

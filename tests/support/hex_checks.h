@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "blocks/block_mesh.h"
 #include "mesh/tet_mesh.h"
 
 namespace hbtest {
@@ -50,5 +51,16 @@ std::string check_block_corners(const std::vector<std::array<Index, 8>> &hexes, 
 // every block has hexes.
 std::string check_blocks(const std::vector<std::array<Index, 8>> &hexes, const std::vector<int32_t> &hex_block,
                          int num_blocks, const std::vector<std::array<Index, 8>> &block_corners);
+
+// Every check above on one result of mesh_blocks over its tet mesh, measured (nothing
+// asserted): the suites assert what they expect of it.
+struct HexMeshReport {
+  double min_sj = 0, mean_sj = 0;     // scaled_jacobian over the hexes
+  std::string conformity, blocks;     // check_conformity, check_blocks ("" when they hold)
+  size_t class_mismatches = 0;        // nodes on the boundary quads iff of class Surface or above
+  double volume_error = 0;            // relative_volume_error
+  double boundary_distance = 0;       // max_boundary_distance of the boundary quads' nodes
+};
+HexMeshReport check_hex_mesh(const hb::BlockMeshResult &b, const hb::TetMesh &mesh);
 
 }  // namespace hbtest
