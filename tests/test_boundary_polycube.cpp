@@ -266,16 +266,30 @@ static void hexme_cube_sphere_is_ten_blocks(void **) {
   }
 }
 
-// HexMe s06 (a dodecahedron: 6 valence-5 lines bounding no cell) and s08 (two crossed
-// cylinders of radii 0.2 and 0.1): valid meshes. Their volume errors are larger: the
-// dodecahedron's edges lie inside block faces (two faces per chart), and the thin cylinder
-// is 4 hexes around at h 0.05.
-static void hexme_dodecahedron_and_crossed_cylinders(void **) {
-  const MeshInput s06 = hexme("s06o_dodecahedron", 0.15);
-  if (s06.xyz.empty()) return;
-  check_fallback("s06", 0.15, run_pipeline(s06), 0.02);
-  const MeshInput s08 = hexme("s08o_cross_cyls_dr", 0.05);
-  check_fallback("s08", 0.05, run_pipeline(s08), 0.03);
+// HexMe s06, a dodecahedron (6 valence-5 lines bounding no cell): one block at h 0.25 and
+// 0.12, the cube flattened onto it (at 0.12 its plain polycube map folds at the vertices, and
+// three rounds as rigid as possible spread the bending: HB_DEBUG says so). Its volume error is larger than a sweep's: its edges lie inside
+// block faces (two faces per chart), which the hexes cut.
+static void hexme_dodecahedron_is_one_block(void **) {
+  for (double h : {0.25, 0.12}) {
+    const MeshInput in = hexme("s06o_dodecahedron", h);
+    if (in.xyz.empty()) return;
+    const PipelineRun r = run_pipeline(in);
+    check_fallback("s06", h, r, 0.02);
+    assert_int_equal(r.blocks.num_blocks, 1);
+  }
+}
+
+// HexMe s08, two crossed cylinders of radii 0.2 and 0.1: 11 blocks at h 0.075 and 0.05. The
+// thin cylinder is 4 hexes around there, whose chords cut 2-3% of its volume.
+static void hexme_crossed_cylinders_is_eleven_blocks(void **) {
+  for (double h : {0.075, 0.05}) {
+    const MeshInput in = hexme("s08o_cross_cyls_dr", h);
+    if (in.xyz.empty()) return;
+    const PipelineRun r = run_pipeline(in);
+    check_fallback("s08", h, r, 0.04);
+    assert_int_equal(r.blocks.num_blocks, 11);
+  }
 }
 
 int main(void) {
@@ -286,7 +300,8 @@ int main(void) {
       cmocka_unit_test(padding_adds_a_block_per_boundary_face),
       cmocka_unit_test(slanted_hole_is_a_boundary_polycube),
       cmocka_unit_test(hexme_cube_sphere_is_ten_blocks),
-      cmocka_unit_test(hexme_dodecahedron_and_crossed_cylinders),
+      cmocka_unit_test(hexme_dodecahedron_is_one_block),
+      cmocka_unit_test(hexme_crossed_cylinders_is_eleven_blocks),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -1,5 +1,7 @@
 #include "blocks/polycube_blocks.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -83,13 +85,24 @@ BlockMeshResult mesh_polycube_fallback(const TetMesh &mesh, const FrameField &fi
   // covers (tet_blocks) are still found on the caller's mesh.
   const PolycubeRefinement split = refine_for_polycube(mesh, charts.tri_chart, charts.chart_axis);
   const std::vector<Mat3> frames(size_t(split.mesh.num_nodes()), charts.frame);
+  // The plain least squares first; where it folds, 3 rounds as rigid as possible (which
+  // spread a large bending, but move the planes and may fold what the plain map did not).
   PolycubeMap map;
+  PolycubeRelaxation relax;
+  relax.untangle = true;
   try {
-    map = compute_polycube_map(split.mesh, frames, split.tri_chart, charts.chart_axis, out.hex_size / 3.0, true);
-  } catch (const Error &e) {
-    if (e.status() != Status::NotImplemented) throw;
-    fail(Status::NotImplemented, "polycube fallback (" + std::to_string(charts.chart_axis.size()) +
-                                     " charts): " + e.what());
+    map = compute_polycube_map(split.mesh, frames, split.tri_chart, charts.chart_axis, out.hex_size / 3.0, relax);
+  } catch (const Error &plain) {
+    if (plain.status() != Status::NotImplemented) throw;
+    if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "polycube fallback: %s; as rigid as possible\n", plain.what());
+    relax.rigid_iterations = 3;
+    try {
+      map = compute_polycube_map(split.mesh, frames, split.tri_chart, charts.chart_axis, out.hex_size / 3.0, relax);
+    } catch (const Error &rigid) {
+      if (rigid.status() != Status::NotImplemented) throw;
+      fail(Status::NotImplemented, "polycube fallback (" + std::to_string(charts.chart_axis.size()) + " charts): " +
+                                       plain.what() + "; as rigid as possible: " + rigid.what());
+    }
   }
   // Its block edges on smooth parts of the boundary may need the padding layer
   // (boundary_padding.h), half a hex thick: the hexes it squeezes and the new ones start at

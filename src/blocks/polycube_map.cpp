@@ -1,6 +1,7 @@
 #include "blocks/polycube_map.h"
 
 #include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SVD>
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
@@ -137,12 +138,12 @@ std::vector<double> solve_coordinate(const TetMesh &mesh, const std::vector<Elem
 
 PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &frames, double merge_tolerance) {
   return compute_polycube_map(mesh, frames, mesh.boundary_tri_surface, surface_axes(mesh, frames), merge_tolerance,
-                              false);
+                              PolycubeRelaxation());
 }
 
 PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &frames,
                                  const std::vector<Index> &tri_chart, const std::vector<int> &chart_axis,
-                                 double merge_tolerance, bool untangle) {
+                                 double merge_tolerance, const PolycubeRelaxation &relax) {
   const Index n = mesh.num_nodes();
   const Index num_charts = Index(chart_axis.size());
   PolycubeMap map;
@@ -195,7 +196,41 @@ PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &f
     planes.erase(std::unique(planes.begin(), planes.end()), planes.end());  // merged ones are bit-equal
   }
 
-  if (untangle) {
+  for (int it = 0; it < relax.rigid_iterations; ++it) {
+    // Local step: per tet, the rotation nearest its Jacobian (polar decomposition) becomes
+    // its target; global step: the coordinates solved again with the merged charts.
+    for (size_t t = 0; t < mesh.tets.size(); ++t) {
+      Mat3 j;  // rows: grad u_k
+      for (int k = 0; k < 3; ++k) {
+        Vec3 g = Vec3::Zero();
+        for (int i = 0; i < 4; ++i) g += map.uvw[mesh.tets[t][i]][k] * elems[t].grad[i];
+        j.row(k) = g.transpose();
+      }
+      Eigen::JacobiSVD<Mat3> svd(j, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      Mat3 q = svd.matrixU() * svd.matrixV().transpose();
+      if (q.determinant() < 0) {
+        Mat3 u = svd.matrixU();
+        u.col(2) *= -1;
+        q = u * svd.matrixV().transpose();
+      }
+      tet_axes[t] = q.transpose();
+    }
+    for (int k = 0; k < 3; ++k) {
+      const std::vector<double> u = solve_coordinate(mesh, elems, tet_axes, frames, k, groups[k], used, fixed);
+      for (Index v = 0; v < n; ++v) map.uvw[v][k] = u[v];
+    }
+  }
+  if (relax.rigid_iterations > 0)
+    for (int k = 0; k < 3; ++k) {
+      std::vector<double> &planes = map.planes[k];
+      planes.clear();
+      for (Index s = 0; s < num_charts; ++s)
+        if (map.chart_axis[s] == k && chart_node[s] >= 0) planes.push_back(map.uvw[chart_node[s]][k]);
+      std::sort(planes.begin(), planes.end());
+      planes.erase(std::unique(planes.begin(), planes.end()), planes.end());
+    }
+
+  if (relax.untangle) {
     std::vector<int> tri_axis(mesh.boundary_tris.size());
     for (size_t b = 0; b < tri_axis.size(); ++b) tri_axis[b] = chart_axis[size_t(tri_chart[b])];
     untangle_param_map(mesh, tri_axis, map.uvw);

@@ -28,12 +28,22 @@ struct PolycubeMap {
 // or when the map folds (a tet with non-positive parametric volume).
 PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &frames, double merge_tolerance);
 
+// What the fallback adds to the least squares before the fold check.
+struct PolycubeRelaxation {
+  // Local/global rounds (as rigid as possible): each tet's target axes become the rotation
+  // nearest its Jacobian (polar decomposition), then the coordinates are solved again. A
+  // map that must bend far from the frame (a dodecahedron flattened onto a cube) spreads the
+  // bending instead of folding where the charts force it.
+  int rigid_iterations = 0;
+  // Nodes move to turn inverted tets right side up (param_untangle.h).
+  bool untangle = false;
+};
+
 // The same map on any charts of the boundary (the fallback's labelling, polycube_charts.h):
 // tri_chart per boundary triangle, chart_axis per chart (-1: unconstrained). The CAD-surface
-// version above is this one with the surfaces as charts and no untangling. untangle: before
-// the fold check, inner nodes move to turn inverted tets right side up (param_untangle.h).
+// version above is this one with the surfaces as charts and no relaxation.
 PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &frames,
                                  const std::vector<Index> &tri_chart, const std::vector<int> &chart_axis,
-                                 double merge_tolerance, bool untangle);
+                                 double merge_tolerance, const PolycubeRelaxation &relax);
 
 }  // namespace hb
