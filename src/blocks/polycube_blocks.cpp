@@ -104,10 +104,11 @@ BlockMeshResult mesh_polycube_fallback(const TetMesh &mesh, const FrameField &fi
                                        plain.what() + "; as rigid as possible: " + rigid.what());
     }
   }
-  // Its block edges on smooth parts of the boundary may need the padding layer
+  // The boundary quads come from a least-squares map, uneven where charts meet on a smooth
+  // surface: the Surface nodes slide on the boundary while the smoothing evens them. The
+  // block edges on smooth parts of the boundary may need the padding layer
   // (boundary_padding.h), half a hex thick: the hexes it squeezes and the new ones start at
-  // half the size. Its boundary quads come from a least-squares map, uneven where charts meet on a smooth
-  // surface: the Surface nodes slide on the boundary while the smoothing evens them.
+  // half the size.
   std::vector<Index> all_tris(mesh.boundary_tris.size());
   for (size_t b = 0; b < all_tris.size(); ++b) all_tris[b] = Index(b);
   const SideProjector surface(mesh, all_tris);

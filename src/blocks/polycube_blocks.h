@@ -5,7 +5,9 @@
 // structured hexes, mapped back through the piecewise linear inverse -> smoothing.
 //
 // mesh_polycube_fallback: the boundary labelled with one global frame (polycube_charts.h),
-// flattened by the same least squares with that frame as the target gradient everywhere. Its
+// flattened by the same least squares with that frame as the target gradient everywhere, on
+// the tet mesh refined where no such map stays positive (polycube_refine.h), untangled, and
+// solved again as rigid as possible where it still folds (polycube_map.h). Its
 // block layout follows the boundary, not the field's inner singular lines (a polycube has its
 // singularities on the boundary only), so it is tried after every method that does; it is
 // what makes a valid block structure possible on a domain whose singularity graph those methods
