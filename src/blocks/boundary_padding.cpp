@@ -165,18 +165,17 @@ void pad_boundary(BlockMeshResult &out, double thickness) {
   // at the face's first corner across the face, to continue its neighbour's frame: across
   // the neighbour's edge i (nodes i, i+1) node i is at position i + 3 (mod 4).
   const int first = out.num_blocks;
-  std::vector<Index> face_quad(size_t(num_faces), -1);
-  for (size_t q = 0; q < quads.size(); ++q)
-    if (face_quad[size_t(face[q])] < 0) face_quad[size_t(face[q])] = Index(q);
+  std::vector<std::vector<Index>> face_quads(static_cast<size_t>(num_faces));  // ascending
+  for (size_t q = 0; q < quads.size(); ++q) face_quads[size_t(face[q])].push_back(Index(q));
   std::vector<Quad> turned(quads.size());
   std::vector<char> done(quads.size(), 0);
   std::vector<std::array<Index, 8>> corners(static_cast<size_t>(num_faces));
   for (Index p = 0; p < num_faces; ++p) {
-    const auto &bc = out.block_corners[size_t(out.hex_block[size_t(quads[size_t(face_quad[size_t(p)])].hex)])];
+    const std::vector<Index> &mine = face_quads[size_t(p)];
+    const auto &bc = out.block_corners[size_t(out.hex_block[size_t(quads[size_t(mine[0])].hex)])];
     std::vector<Index> face_nodes;
-    for (size_t r = 0; r < quads.size(); ++r)
-      if (face[r] == p)
-        for (Index v : quads[r].nodes) face_nodes.push_back(inner(v));
+    for (Index r : mine)
+      for (Index v : quads[size_t(r)].nodes) face_nodes.push_back(inner(v));
     std::sort(face_nodes.begin(), face_nodes.end());
     Quad c{{-1, -1, -1, -1}};  // the block face's corners (inner copies)
     for (int f = 0; f < 6 && c[0] < 0; ++f) {
@@ -188,9 +187,9 @@ void pad_boundary(BlockMeshResult &out, double thickness) {
     if (c[0] < 0) fail(Status::Internal, "mesh_blocks: a boundary block face has no 4 block corners (padding)");
     const Index c0 = origin[size_t(c[0]) - n];
     Index start = -1;
-    for (size_t r = 0; r < quads.size() && start < 0; ++r)
-      if (face[r] == p && std::find(quads[r].nodes.begin(), quads[r].nodes.end(), c0) != quads[r].nodes.end())
-        start = Index(r);
+    for (Index r : mine)
+      if (start < 0 && std::find(quads[size_t(r)].nodes.begin(), quads[size_t(r)].nodes.end(), c0) != quads[size_t(r)].nodes.end())
+        start = r;
     auto turn = [&](Index q, Index node, int position) {
       const Quad &k = quads[size_t(q)].nodes;
       const int at = int(std::find(k.begin(), k.end(), node) - k.begin());
@@ -217,11 +216,11 @@ void pad_boundary(BlockMeshResult &out, double thickness) {
     std::array<Index, 8> k{{-1, -1, -1, -1, -1, -1, -1, -1}};
     for (Index ci : c) {
       const Index outer_node = origin[size_t(ci) - n];
-      for (size_t r = 0; r < quads.size(); ++r) {
-        if (face[r] != p) continue;
-        const auto it = std::find(turned[r].begin(), turned[r].end(), outer_node);
-        if (it == turned[r].end()) continue;
-        const size_t pos = size_t(it - turned[r].begin());
+      for (Index r : mine) {
+        const Quad &tr = turned[size_t(r)];
+        const auto it = std::find(tr.begin(), tr.end(), outer_node);
+        if (it == tr.end()) continue;
+        const size_t pos = size_t(it - tr.begin());
         if (k[pos + 4] < 0 || k[pos + 4] == outer_node) k[pos + 4] = outer_node, k[pos] = ci;
       }
     }

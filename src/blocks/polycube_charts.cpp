@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include "blocks/chart_axes.h"
 #include "core/error.h"
-#include "core/disjoint_sets.h"
 
 namespace hb {
 
@@ -199,24 +199,16 @@ bool separate_opposites(const TetMesh &mesh, const Boundary &b, const Mat3 &fram
 // through the boundary, would get one u_k at all three corners on top of its own u_i: it
 // collapses to a segment. It takes the axis-k label most frequent around its corners.
 bool absorb_pinched_triangles(const TetMesh &mesh, std::vector<int> &label) {
-  const Index n = mesh.num_nodes();
-  std::vector<DisjointSets<Index>> groups(3, DisjointSets<Index>(size_t(n)));
-  std::vector<std::array<char, 3>> on_axis(size_t(n), std::array<char, 3>{{0, 0, 0}});
-  for (size_t b = 0; b < label.size(); ++b) {
-    const int k = label[b] / 2;
-    const auto &t = mesh.boundary_tris[b];
-    for (Index v : t) on_axis[size_t(v)][size_t(k)] = 1;
-    groups[size_t(k)].unite(t[0], t[1]);
-    groups[size_t(k)].unite(t[0], t[2]);
-  }
+  std::vector<int> tri_axis(label.size());
+  for (size_t b = 0; b < label.size(); ++b) tri_axis[b] = label[b] / 2;
+  ChartAxes axes = chart_axes(mesh, tri_axis);
   bool changed = false;
   for (size_t b = 0; b < label.size(); ++b) {
     const auto &t = mesh.boundary_tris[b];
     for (int k = 0; k < 3; ++k) {
       if (k == label[b] / 2) continue;
       bool pinched = true;
-      for (Index v : t)
-        pinched = pinched && on_axis[size_t(v)][size_t(k)] && groups[size_t(k)].find(v) == groups[size_t(k)].find(t[0]);
+      for (Index v : t) pinched = pinched && axes.joined(k, v, t[0]);
       if (!pinched) continue;
       std::array<int, 2> votes{{0, 0}};
       for (Index v : t)

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include "blocks/chart_axes.h"
 #include "core/error.h"
-#include "core/disjoint_sets.h"
 #include "mesh/mesh_input.h"
 
 namespace hb {
@@ -18,28 +18,6 @@ Triple sorted(Triple t) {
   return t;
 }
 
-// Per node, the axes of the charts around it; per axis, the nodes joined through its charts
-// (the polycube map gives them one u_k).
-struct ChartAxes {
-  std::vector<std::array<char, 3>> on_axis;
-  std::vector<DisjointSets<Index>> groups;
-};
-
-ChartAxes chart_axes(const TetMesh &mesh, const std::vector<Index> &tri_chart, const std::vector<int> &chart_axis) {
-  const Index n = mesh.num_nodes();
-  ChartAxes a{std::vector<std::array<char, 3>>(size_t(n), std::array<char, 3>{{0, 0, 0}}),
-              std::vector<DisjointSets<Index>>(3, DisjointSets<Index>(size_t(n)))};
-  for (size_t b = 0; b < mesh.boundary_tris.size(); ++b) {
-    const int k = chart_axis[size_t(tri_chart[b])];
-    if (k < 0) continue;
-    const auto &t = mesh.boundary_tris[b];
-    for (Index v : t) a.on_axis[size_t(v)][size_t(k)] = 1;
-    a.groups[size_t(k)].unite(t[0], t[1]);
-    a.groups[size_t(k)].unite(t[0], t[2]);
-  }
-  return a;
-}
-
 // Inner edges whose ends lie, for some axis k, on axis-k charts joined through the boundary.
 std::vector<std::array<Index, 2>> find_chords(const TetMesh &mesh, ChartAxes &a) {
   std::vector<std::array<Index, 2>> chords;
@@ -47,7 +25,7 @@ std::vector<std::array<Index, 2>> find_chords(const TetMesh &mesh, ChartAxes &a)
     if (mesh.edge_boundary_tris[e][0] >= 0) continue;  // a boundary edge
     const Index u = mesh.edges[e][0], v = mesh.edges[e][1];
     for (size_t k = 0; k < 3; ++k)
-      if (a.on_axis[size_t(u)][k] && a.on_axis[size_t(v)][k] && a.groups[k].find(u) == a.groups[k].find(v)) {
+      if (a.joined(int(k), u, v)) {
         chords.push_back(mesh.edges[e]);
         break;
       }
@@ -111,7 +89,9 @@ struct Splitter {
 
 PolycubeRefinement refine_for_polycube(const TetMesh &mesh, const std::vector<Index> &tri_chart,
                                        const std::vector<int> &chart_axis) {
-  ChartAxes axes = chart_axes(mesh, tri_chart, chart_axis);
+  std::vector<int> tri_axis(mesh.boundary_tris.size());
+  for (size_t b = 0; b < tri_axis.size(); ++b) tri_axis[b] = chart_axis[size_t(tri_chart[b])];
+  ChartAxes axes = chart_axes(mesh, tri_axis);
   const std::vector<std::array<Index, 2>> chords = find_chords(mesh, axes);
   const std::vector<Index> corner_tris = find_corner_triangles(mesh, axes);
 
