@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "blocks/blocks_error.h"
+#include "blocks/structure/blocks_error.h"
 #include "capi/context.h"
 #include "core/timer.h"
 

@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "blocks/block_mesh.h"
-#include "blocks/block_topology.h"
-#include "blocks/blocks_error.h"
-#include "blocks/hex_quality.h"
-#include "blocks/tet_blocks.h"
+#include "blocks/structure/block_topology.h"
+#include "blocks/structure/blocks_error.h"
+#include "blocks/hexing/hex_quality.h"
+#include "blocks/structure/tet_blocks.h"
 #include "core/error.h"
 #include "core/timer.h"
 #include "hex_checks.h"

@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "blocks/block_mesh.h"
-#include "blocks/block_topology.h"
-#include "blocks/boundary_padding.h"
-#include "blocks/param_untangle.h"
-#include "blocks/polycube_charts.h"
-#include "blocks/polycube_refine.h"
+#include "blocks/structure/block_topology.h"
+#include "blocks/hexing/boundary_padding.h"
+#include "blocks/methods/polycube/param_untangle.h"
+#include "blocks/methods/boundary_polycube/polycube_charts.h"
+#include "blocks/methods/boundary_polycube/polycube_refine.h"
 #include "field/frame_field.h"
 #include "hex_checks.h"
 #include "pipeline_run.h"

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "blocks/graph_cells.h"
+#include "blocks/methods/graph_cells/graph_cells.h"
 #include "hex_checks.h"
 #include "pipeline_run.h"
 #include "test_shapes.h"

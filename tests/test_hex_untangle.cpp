@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "blocks/hex_untangle.h"
+#include "blocks/hexing/hex_untangle.h"
 
 #include "cmocka_cpp.h"  // last: it drops cmocka's fail() macro
 

@@ -20,9 +20,9 @@
 #include <vector>
 
 #include "blocks/block_mesh.h"
-#include "blocks/faceting_gap.h"
-#include "blocks/hex_topology.h"
-#include "blocks/sweep_projector.h"
+#include "blocks/hexing/faceting_gap.h"
+#include "blocks/structure/hex_topology.h"
+#include "blocks/hexing/sweep_projector.h"
 #include "field/frame_field.h"
 #include "graph/singularity_graph.h"
 #include "hex_checks.h"

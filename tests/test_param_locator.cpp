@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "blocks/param_locator.h"
+#include "blocks/hexing/param_locator.h"
 
 #include "cmocka_cpp.h"  // last: it drops cmocka's fail() macro
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "blocks/block_mesh.h"
-#include "blocks/projection_restore.h"
-#include "blocks/stepped_blocks.h"
+#include "blocks/hexing/projection_restore.h"
+#include "blocks/methods/stepped/stepped_blocks.h"
 #include "core/error.h"
 #include "field/frame_field.h"
 #include "graph/singularity_graph.h"

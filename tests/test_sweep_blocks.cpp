@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "blocks/block_mesh.h"
-#include "blocks/sweep_blocks.h"
-#include "blocks/sweep_extrusion.h"
-#include "blocks/ring_cut.h"
+#include "blocks/methods/sweep/sweep_blocks.h"
+#include "blocks/planar/sweep_extrusion.h"
+#include "blocks/methods/ring/ring_cut.h"
 #include "core/error.h"
 #include "field/frame_field.h"
 #include "graph/singularity_graph.h"

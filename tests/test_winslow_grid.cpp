@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "blocks/winslow_block.h"
-#include "blocks/winslow_grid.h"
+#include "blocks/hexing/winslow_block.h"
+#include "blocks/hexing/winslow_grid.h"
 
 #include "cmocka_cpp.h"  // last: it drops cmocka's fail() macro
 

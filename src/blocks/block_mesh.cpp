@@ -6,16 +6,16 @@
 #include <string>
 #include <vector>
 
-#include "blocks/blocks_error.h"
-#include "blocks/consistent_frames.h"
-#include "blocks/graph_cell_mesh.h"
-#include "blocks/polycube_blocks.h"
-#include "blocks/polycube_map.h"
-#include "blocks/ring_cut.h"
-#include "blocks/stepped_blocks.h"
-#include "blocks/sweep_blocks.h"
-#include "blocks/sweep_ring.h"
-#include "blocks/tet_blocks.h"
+#include "blocks/structure/blocks_error.h"
+#include "blocks/methods/polycube/consistent_frames.h"
+#include "blocks/methods/graph_cells/graph_cell_mesh.h"
+#include "blocks/methods/boundary_polycube/polycube_blocks.h"
+#include "blocks/methods/polycube/polycube_map.h"
+#include "blocks/methods/ring/ring_cut.h"
+#include "blocks/methods/stepped/stepped_blocks.h"
+#include "blocks/methods/sweep/sweep_blocks.h"
+#include "blocks/methods/ring/sweep_ring.h"
+#include "blocks/structure/tet_blocks.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
 

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "blocks/block_topology.h"
+#include "blocks/structure/block_topology.h"
 #include "core/params.h"
 #include "core/progress.h"
 #include "field/frame_field.h"

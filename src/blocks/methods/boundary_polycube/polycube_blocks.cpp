@@ -1,0 +1,124 @@
+#include "blocks/methods/boundary_polycube/polycube_blocks.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "blocks/hexing/block_grid.h"
+#include "blocks/hexing/boundary_padding.h"
+#include "blocks/hexing/hex_grid.h"
+#include "blocks/hexing/hex_quality.h"
+#include "blocks/hexing/param_locator.h"
+#include "blocks/methods/boundary_polycube/polycube_charts.h"
+#include "blocks/methods/boundary_polycube/polycube_refine.h"
+#include "blocks/hexing/sweep_projector.h"
+#include "core/error.h"
+#include "graph/boundary_lines.h"
+
+namespace hb {
+
+void mesh_polycube_map(const TetMesh &mesh, const PolycubeMap &map, double padding, const BoundaryPull &pull,
+                       const Progress &progress, BlockMeshResult &out) {
+  progress.report(0.5, "block structure");
+  const ParamLocator locator(mesh, map.uvw);
+  double param_volume = 0;
+  for (const auto &t : mesh.tets) {
+    Mat3 j;
+    for (int c = 0; c < 3; ++c) j.col(c) = map.uvw[t[c + 1]] - map.uvw[t[0]];
+    param_volume += j.determinant() / 6.0;
+  }
+  const BlockGrid grid = build_block_grid(map.planes, locator, param_volume);
+
+  progress.report(0.6, "hex mesh");
+  build_hex_grid(grid, out.hex_size, out);
+  out.nodes.resize(out.node_param.size());
+  for (size_t v = 0; v < out.nodes.size(); ++v) {
+    const ParamLocation loc = locator.locate(out.node_param[v]);
+    // Grid nodes lie in the closed parameter domain; beyond round-off is a bug.
+    if (loc.tet < 0 || loc.min_bary < -1e-6)
+      fail(Status::Internal, "mesh_blocks: a hex node falls outside the parameter domain");
+    out.nodes[v] = locator.to_physical(loc);
+    if (v % 4096 == 0) progress.report(0.6 + 0.2 * double(v) / double(out.nodes.size()), "hex mesh");
+  }
+
+  progress.report(0.8, "hex smoothing");
+  const int iterations = pull ? 20 : 10;
+  if (!(padding > 0)) {
+    smooth_and_measure(out, iterations, "hex mesh", pull);
+  } else {
+    // Padding helps where block edges cross smooth surfaces and hurts where a thin feature
+    // leaves it no room: both meshes are smoothed, the one with the better worst hex is kept.
+    BlockMeshResult padded = out;
+    pad_boundary(padded, padding);
+    bool padded_ok = true;
+    try {
+      smooth_and_measure(padded, iterations, "padded hex mesh", pull);
+    } catch (const Error &e) {
+      if (e.status() != Status::Blocks) throw;
+      padded_ok = false;
+    }
+    try {
+      smooth_and_measure(out, iterations, "hex mesh", pull);
+    } catch (const Error &e) {
+      if (e.status() != Status::Blocks || !padded_ok) throw;
+      out = std::move(padded);
+      padded_ok = false;
+    }
+    if (padded_ok && padded.min_scaled_jacobian > out.min_scaled_jacobian) out = std::move(padded);
+  }
+  progress.report(1.0, "hex mesh");
+}
+
+BlockMeshResult mesh_polycube_fallback(const TetMesh &mesh, const FrameField &field, const Params &params,
+                                       const Progress &progress) {
+  if (mesh.num_components != 1)
+    fail(Status::NotImplemented, "polycube fallback: the mesh has " + std::to_string(mesh.num_components) +
+                                     " connected components");
+  BlockMeshResult out;
+  out.hex_size = effective_hex_size(mesh, params);
+  if (!(out.hex_size > 0)) fail(Status::InvalidArgument, "mesh_blocks: the hex size must be positive");
+  progress.report(0.0, "polycube labelling");
+  const PolycubeCharts charts = label_polycube_charts(mesh, field, out.hex_size);
+  progress.report(0.1, "polycube parametrization");
+  // The map and the hexes are made on the refined mesh (polycube_refine.h); the tets each block
+  // covers (tet_blocks) are still found on the caller's mesh.
+  const PolycubeRefinement split = refine_for_polycube(mesh, charts.tri_chart, charts.chart_axis);
+  const std::vector<Mat3> frames(size_t(split.mesh.num_nodes()), charts.frame);
+  // The plain least squares first; where it folds, 3 rounds as rigid as possible (which
+  // spread a large bending, but move the planes and may fold what the plain map did not).
+  PolycubeMap map;
+  PolycubeRelaxation relax;
+  relax.untangle = true;
+  try {
+    map = compute_polycube_map(split.mesh, frames, split.tri_chart, charts.chart_axis, out.hex_size / 3.0, relax);
+  } catch (const Error &plain) {
+    if (plain.status() != Status::NotImplemented) throw;
+    if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "polycube fallback: %s; as rigid as possible\n", plain.what());
+    relax.rigid_iterations = 3;
+    try {
+      map = compute_polycube_map(split.mesh, frames, split.tri_chart, charts.chart_axis, out.hex_size / 3.0, relax);
+    } catch (const Error &rigid) {
+      if (rigid.status() != Status::NotImplemented) throw;
+      fail(Status::NotImplemented, "polycube fallback (" + std::to_string(charts.chart_axis.size()) + " charts): " +
+                                       plain.what() + "; as rigid as possible: " + rigid.what());
+    }
+  }
+  // The boundary quads come from a least-squares map, uneven where charts meet on a smooth
+  // surface: the Surface nodes slide on the boundary while the smoothing evens them. The
+  // block edges on smooth parts of the boundary may need the padding layer
+  // (boundary_padding.h), half a hex thick: the hexes it squeezes and the new ones start at
+  // half the size.
+  std::vector<Index> all_tris(mesh.boundary_tris.size());
+  for (size_t b = 0; b < all_tris.size(); ++b) all_tris[b] = Index(b);
+  const SideProjector surface(mesh, all_tris);
+  mesh_polycube_map(split.mesh, map, 0.5 * out.hex_size,
+                    [&](size_t, Vec3 &p) {
+                      p = surface.onto_surface(p);
+                      return true;
+                    },
+                    progress, out);
+  return out;
+}
+
+}  // namespace hb

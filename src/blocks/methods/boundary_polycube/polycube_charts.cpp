@@ -1,0 +1,272 @@
+#include "blocks/methods/boundary_polycube/polycube_charts.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "blocks/methods/boundary_polycube/chart_axes.h"
+#include "core/error.h"
+
+namespace hb {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kNoLabel = -1;
+
+// Direction of label L (2k: +a_k, 2k+1: -a_k).
+Vec3 direction(const Mat3 &frame, int label) {
+  const Vec3 a = frame.col(label / 2);
+  return label % 2 == 0 ? a : Vec3(-a);
+}
+
+struct Boundary {
+  std::vector<Vec3> normal;                        // unit outward normal per triangle
+  std::vector<double> area;                        // per triangle
+  std::vector<std::array<Index, 3>> neighbour;     // across each edge, -1 at none
+  std::vector<std::array<double, 3>> edge_length;  // of those edges
+};
+
+Boundary boundary_of(const TetMesh &mesh) {
+  const size_t nb = mesh.boundary_tris.size();
+  Boundary b;
+  b.normal.resize(nb);
+  b.area.resize(nb);
+  b.neighbour.resize(nb);
+  b.edge_length.resize(nb);
+  for (size_t t = 0; t < nb; ++t) {
+    const auto &v = mesh.boundary_tris[t];
+    const Vec3 c = (mesh.points[v[1]] - mesh.points[v[0]]).cross(mesh.points[v[2]] - mesh.points[v[0]]);
+    b.area[t] = 0.5 * c.norm();
+    b.normal[t] = b.area[t] > 0 ? Vec3(c.normalized()) : Vec3::Zero();
+    const auto &fe = mesh.face_edges[size_t(mesh.boundary_faces[t])];
+    for (int i = 0; i < 3; ++i) {
+      const Index e = fe[size_t(i)];
+      const auto &pair = mesh.edge_boundary_tris[size_t(e)];
+      b.neighbour[t][size_t(i)] = pair[0] == Index(t) ? pair[1] : pair[0];
+      const auto &ev = mesh.edges[size_t(e)];
+      b.edge_length[t][size_t(i)] = (mesh.points[ev[1]] - mesh.points[ev[0]]).norm();
+    }
+  }
+  return b;
+}
+
+// How well the boundary follows a frame: the area-weighted cubic harmonic sum_k (n . a_k)^4,
+// 1 where a face is aligned with an axis and 1/3 at the worst orientation.
+double alignment(const Boundary &b, const Mat3 &frame) {
+  double s = 0;
+  for (size_t t = 0; t < b.normal.size(); ++t) {
+    const Vec3 p = frame.transpose() * b.normal[t];
+    s += b.area[t] * (std::pow(p.x(), 4) + std::pow(p.y(), 4) + std::pow(p.z(), 4));
+  }
+  return s;
+}
+
+// The global frame: the best-aligned among the identity and up to 256 field frames at boundary
+// nodes spread evenly by index (the field is normal-aligned there, so flat CAD faces propose
+// their own axes). Deterministic: the first best wins.
+Mat3 choose_frame(const TetMesh &mesh, const FrameField &field, const Boundary &b) {
+  std::vector<Index> nodes;
+  for (const auto &t : mesh.boundary_tris) nodes.insert(nodes.end(), t.begin(), t.end());
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  Mat3 best = Mat3::Identity();
+  double best_score = alignment(b, best);
+  const size_t stride = std::max<size_t>(1, nodes.size() / 256);
+  for (size_t i = 0; i < nodes.size(); i += stride) {
+    const Mat3 f = to_matrix(field[size_t(nodes[i])]);
+    const double s = alignment(b, f);
+    if (s > best_score) best_score = s, best = f;
+  }
+  return best;
+}
+
+// Iterated conditional modes on fidelity (1 - n . d) plus compactness: the share of the
+// triangle's perimeter that borders another label, weighted by kCompactness. Labels a triangle
+// faces away from are never taken.
+void smooth_labels(const Boundary &b, const Mat3 &frame, std::vector<int> &label) {
+  constexpr double kCompactness = 0.3;
+  for (int sweep = 0; sweep < 20; ++sweep) {
+    bool changed = false;
+    for (size_t t = 0; t < label.size(); ++t) {
+      const double perimeter = b.edge_length[t][0] + b.edge_length[t][1] + b.edge_length[t][2];
+      if (!(perimeter > 0)) continue;
+      int best = label[t];
+      double best_cost = 1e300;
+      for (int l = 0; l < 6; ++l) {
+        const double nd = b.normal[t].dot(direction(frame, l));
+        if (!(nd > 0)) continue;
+        double border = 0;
+        for (int i = 0; i < 3; ++i) {
+          const Index o = b.neighbour[t][size_t(i)];
+          if (o >= 0 && label[size_t(o)] != l) border += b.edge_length[t][size_t(i)];
+        }
+        const double cost = (1 - nd) + kCompactness * border / perimeter;
+        if (cost < best_cost - 1e-12) best_cost = cost, best = l;
+      }
+      if (best != label[t]) label[t] = best, changed = true;
+    }
+    if (!changed) return;
+  }
+}
+
+// Connected regions of one label across triangle edges; returns the chart count.
+Index find_charts(const Boundary &b, const std::vector<int> &label, std::vector<Index> &chart) {
+  chart.assign(label.size(), -1);
+  Index n = 0;
+  std::vector<Index> stack;
+  for (size_t s = 0; s < label.size(); ++s) {
+    if (chart[s] >= 0) continue;
+    chart[s] = n;
+    stack.assign(1, Index(s));
+    while (!stack.empty()) {
+      const Index t = stack.back();
+      stack.pop_back();
+      for (Index o : b.neighbour[size_t(t)])
+        if (o >= 0 && chart[size_t(o)] < 0 && label[size_t(o)] == label[s]) {
+          chart[size_t(o)] = n;
+          stack.push_back(o);
+        }
+    }
+    ++n;
+  }
+  return n;
+}
+
+// Charts smaller than min_area take the neighbouring label they share the longest border with
+// (among labels the chart faces on average). Returns whether a label changed.
+bool absorb_small_charts(const Boundary &b, const Mat3 &frame, double min_area, std::vector<int> &label) {
+  std::vector<Index> chart;
+  const Index n = find_charts(b, label, chart);
+  std::vector<double> area(size_t(n), 0.0);
+  std::vector<std::array<double, 6>> border(size_t(n), std::array<double, 6>{});
+  std::vector<std::array<double, 6>> facing(size_t(n), std::array<double, 6>{});
+  for (size_t t = 0; t < label.size(); ++t) {
+    const size_t c = size_t(chart[t]);
+    area[c] += b.area[t];
+    for (int l = 0; l < 6; ++l) facing[c][size_t(l)] += b.area[t] * b.normal[t].dot(direction(frame, l));
+    for (int i = 0; i < 3; ++i) {
+      const Index o = b.neighbour[t][size_t(i)];
+      if (o >= 0 && chart[size_t(o)] != chart[t]) border[c][size_t(label[size_t(o)])] += b.edge_length[t][size_t(i)];
+    }
+  }
+  std::vector<int> to(size_t(n), kNoLabel);
+  for (size_t c = 0; c < size_t(n); ++c) {
+    if (!(area[c] < min_area)) continue;
+    double longest = 0;
+    for (int l = 0; l < 6; ++l)
+      if (border[c][size_t(l)] > longest && facing[c][size_t(l)] > 0) longest = border[c][size_t(l)], to[c] = l;
+  }
+  bool changed = false;
+  for (size_t t = 0; t < label.size(); ++t)
+    if (to[size_t(chart[t])] != kNoLabel) label[t] = to[size_t(chart[t])], changed = true;
+  return changed;
+}
+
+// Where +k and -k meet at a node, the side with less area around that node takes, triangle by
+// triangle, its best label of another axis. Returns whether a label changed.
+bool separate_opposites(const TetMesh &mesh, const Boundary &b, const Mat3 &frame, std::vector<int> &label) {
+  bool changed = false;
+  for (Index v = 0; v < mesh.num_nodes(); ++v) {
+    for (int k = 0; k < 3; ++k) {
+      double plus = 0, minus = 0;
+      for (Index i = mesh.node_btri_offsets[size_t(v)]; i < mesh.node_btri_offsets[size_t(v) + 1]; ++i) {
+        const size_t t = size_t(mesh.node_btris[size_t(i)]);
+        if (label[t] == 2 * k) plus += b.area[t];
+        if (label[t] == 2 * k + 1) minus += b.area[t];
+      }
+      if (!(plus > 0 && minus > 0)) continue;
+      const int loser = plus < minus ? 2 * k : 2 * k + 1;
+      for (Index i = mesh.node_btri_offsets[size_t(v)]; i < mesh.node_btri_offsets[size_t(v) + 1]; ++i) {
+        const size_t t = size_t(mesh.node_btris[size_t(i)]);
+        if (label[t] != loser) continue;
+        int best = kNoLabel;
+        double best_nd = -2;
+        for (int l = 0; l < 6; ++l) {
+          const double nd = b.normal[t].dot(direction(frame, l));
+          if (l / 2 != k && nd > best_nd) best_nd = nd, best = l;
+        }
+        label[t] = best;
+        changed = true;
+      }
+    }
+  }
+  return changed;
+}
+
+// A triangle of axis i whose three corners all lie on the charts of another axis k, joined
+// through the boundary, would get one u_k at all three corners on top of its own u_i: it
+// collapses to a segment. It takes the axis-k label most frequent around its corners.
+bool absorb_pinched_triangles(const TetMesh &mesh, std::vector<int> &label) {
+  std::vector<int> tri_axis(label.size());
+  for (size_t b = 0; b < label.size(); ++b) tri_axis[b] = label[b] / 2;
+  ChartAxes axes = chart_axes(mesh, tri_axis);
+  bool changed = false;
+  for (size_t b = 0; b < label.size(); ++b) {
+    const auto &t = mesh.boundary_tris[b];
+    for (int k = 0; k < 3; ++k) {
+      if (k == label[b] / 2) continue;
+      bool pinched = true;
+      for (Index v : t) pinched = pinched && axes.joined(k, v, t[0]);
+      if (!pinched) continue;
+      std::array<int, 2> votes{{0, 0}};
+      for (Index v : t)
+        for (Index i = mesh.node_btri_offsets[size_t(v)]; i < mesh.node_btri_offsets[size_t(v) + 1]; ++i) {
+          const int l = label[size_t(mesh.node_btris[size_t(i)])];
+          if (l / 2 == k) ++votes[size_t(l % 2)];
+        }
+      label[b] = 2 * k + (votes[1] > votes[0] ? 1 : 0);
+      changed = true;
+      break;
+    }
+  }
+  return changed;
+}
+
+}  // namespace
+
+PolycubeCharts label_polycube_charts(const TetMesh &mesh, const FrameField &field, double hex_size) {
+  if (mesh.boundary_tris.empty()) fail(Status::InvalidArgument, "mesh_blocks: the mesh has no boundary");
+  const Boundary b = boundary_of(mesh);
+  PolycubeCharts out;
+  out.frame = choose_frame(mesh, field, b);
+
+  std::vector<int> &label = out.tri_label;
+  label.assign(b.normal.size(), 0);
+  for (size_t t = 0; t < label.size(); ++t) {
+    double best = -2;
+    for (int l = 0; l < 6; ++l) {
+      const double nd = b.normal[t].dot(direction(out.frame, l));
+      if (nd > best) best = nd, label[t] = l;
+    }
+  }
+  smooth_labels(b, out.frame, label);
+
+  // Cleaning rounds: each pass can undo the other's work at a few triangles, so they alternate
+  // until neither changes anything.
+  bool clean = false;
+  for (int round = 0; round < 30 && !clean; ++round) {
+    const bool absorbed = absorb_small_charts(b, out.frame, hex_size * hex_size, label);
+    const bool separated = separate_opposites(mesh, b, out.frame, label);
+    const bool unpinched = !absorbed && !separated && absorb_pinched_triangles(mesh, label);
+    clean = !absorbed && !separated && !unpinched;
+  }
+  if (!clean)
+    fail(Status::NotImplemented, "polycube fallback: the boundary labelling did not settle (small or opposite "
+                                 "charts keep reappearing)");
+
+  const Index n = find_charts(b, label, out.tri_chart);
+  out.chart_axis.assign(size_t(n), -1);
+  double aligned = 0, total = 0;
+  const double cos20 = std::cos(20.0 * kPi / 180.0);
+  for (size_t t = 0; t < label.size(); ++t) {
+    out.chart_axis[size_t(out.tri_chart[t])] = label[t] / 2;
+    total += b.area[t];
+    if (b.normal[t].dot(direction(out.frame, label[t])) > cos20) aligned += b.area[t];
+  }
+  out.aligned_fraction = total > 0 ? aligned / total : 0.0;
+  return out;
+}
+
+}  // namespace hb
