@@ -11,7 +11,8 @@ static_assert(int(hb::SmoothVariables::RelativeEuler) == HB_SMOOTH_RELATIVE_EULE
 static_assert(int(hb::BlockMethod::Sweep) == HB_BLOCKS_SWEEP && int(hb::BlockMethod::Ring) == HB_BLOCKS_RING &&
                   int(hb::BlockMethod::GraphCells) == HB_BLOCKS_GRAPH_CELLS &&
                   int(hb::BlockMethod::Stepped) == HB_BLOCKS_STEPPED && int(hb::BlockMethod::Polycube) == HB_BLOCKS_POLYCUBE &&
-                  int(hb::BlockMethod::BoundaryPolycube) == HB_BLOCKS_BOUNDARY_POLYCUBE,
+                  int(hb::BlockMethod::BoundaryPolycube) == HB_BLOCKS_BOUNDARY_POLYCUBE &&
+                  int(hb::BlockMethod::TetSplit) == HB_BLOCKS_TET_SPLIT,
               "block methods differ");
 static_assert(int(hb::HexNodeClass::BlockInterior) == HB_HEX_NODE_BLOCK_INTERIOR &&
                   int(hb::HexNodeClass::BlockFace) == HB_HEX_NODE_BLOCK_FACE &&

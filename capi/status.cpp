@@ -69,6 +69,7 @@ HB_API const char *hb_block_method_name(int method) {
     case HB_BLOCKS_STEPPED: return "stepped extrusion";
     case HB_BLOCKS_POLYCUBE: return "polycube";
     case HB_BLOCKS_BOUNDARY_POLYCUBE: return "boundary polycube";
+    case HB_BLOCKS_TET_SPLIT: return "tet split";
     default: return "unknown";
   }
 }

@@ -189,6 +189,7 @@ module hexblocks
   integer(c_int), parameter :: HB_BLOCKS_STEPPED = 4
   integer(c_int), parameter :: HB_BLOCKS_POLYCUBE = 5
   integer(c_int), parameter :: HB_BLOCKS_BOUNDARY_POLYCUBE = 6
+  integer(c_int), parameter :: HB_BLOCKS_TET_SPLIT = 7
 
   ! ------------------------------------------------------------------ progress callback
   ! A Fortran callback: a bind(C) function with this interface, passed as c_funloc(f).
@@ -476,7 +477,7 @@ contains
     s = c_string(hb_stage_name_c(stage))
   end function hb_stage_name
 
-  ! "sweep", "ring", ..., "boundary polycube" (HB_RESULT_BLOCK_METHOD); "unknown" otherwise.
+  ! "sweep", "ring", ..., "boundary polycube", "tet split" (HB_RESULT_BLOCK_METHOD); "unknown" otherwise.
   function hb_block_method_name(method) result(s)
     integer(c_int), intent(in) :: method
     character(len=:), allocatable :: s

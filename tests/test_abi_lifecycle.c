@@ -292,20 +292,21 @@ static void test_stage_names(void **state) {
 
 /* The block methods' names: distinct, the ones the header spells out, "unknown" outside. */
 static void test_block_method_names(void **state) {
-  const char *n[6];
+  const char *n[7];
   int i, j;
   (void)state;
-  for (i = 0; i < 6; ++i) {
+  for (i = 0; i < 7; ++i) {
     n[i] = hb_block_method_name(HB_BLOCKS_SWEEP + i);
     assert_non_null(n[i]);
     assert_string_not_equal(n[i], "unknown");
   }
-  for (i = 0; i < 6; ++i)
-    for (j = i + 1; j < 6; ++j) assert_string_not_equal(n[i], n[j]);
+  for (i = 0; i < 7; ++i)
+    for (j = i + 1; j < 7; ++j) assert_string_not_equal(n[i], n[j]);
   assert_string_equal(hb_block_method_name(HB_BLOCKS_SWEEP), "sweep");
   assert_string_equal(hb_block_method_name(HB_BLOCKS_BOUNDARY_POLYCUBE), "boundary polycube");
   assert_string_equal(hb_block_method_name(0), "unknown");
-  assert_string_equal(hb_block_method_name(HB_BLOCKS_BOUNDARY_POLYCUBE + 1), "unknown");
+  assert_string_equal(hb_block_method_name(HB_BLOCKS_TET_SPLIT), "tet split");
+  assert_string_equal(hb_block_method_name(HB_BLOCKS_TET_SPLIT + 1), "unknown");
 }
 
 int main(void) {

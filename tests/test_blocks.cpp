@@ -208,11 +208,11 @@ static void tapered_box_is_one_deformed_block(void **) {
   assert_true(c.max_boundary_distance < 1e-6);
 }
 
-// Which method made the blocks: the box is the field's polycube, two boxes apart are two
-// components, which no method (the fallback neither) meshes yet: a clear NotImplemented, no
-// result. (The slanted hole, once here, is the boundary polycube fallback's:
-// test_boundary_polycube.cpp.)
-static void two_components_are_not_implemented(void **) {
+// Which method made the blocks: the box is the field's polycube; two boxes apart are two
+// components, which no field method and no polycube lays out: the tet split does, four blocks
+// per tet, and the hex mesh is valid, conforming and of the tets' volume. (The slanted hole,
+// once here, is the boundary polycube fallback's: test_boundary_polycube.cpp.)
+static void two_components_get_the_tet_split(void **) {
   const Run one = run_pipeline(hbtest::structured_box_mesh(3, 3, 3, 1.0, 1.0, 1.0));
   assert_int_equal(int(one.status), int(Status::Ok));
   assert_int_equal(int(one.blocks.method), int(BlockMethod::Polycube));
@@ -222,11 +222,17 @@ static void two_components_are_not_implemented(void **) {
   for (size_t i = 0; i < other.xyz.size(); i += 3) two.xyz.insert(two.xyz.end(), {other.xyz[i] + 2.0, other.xyz[i + 1], other.xyz[i + 2]});
   for (int64_t v : other.tets) two.tets.push_back(v + n);
   const Run r = run_pipeline(two);
-  std::printf("  two boxes: %d components: status %d: %s\n", r.mesh.num_components, int(r.status), r.message.c_str());
+  std::printf("  two boxes: %d components: status %d: %s, %d blocks, %zu hexes\n", r.mesh.num_components,
+              int(r.status), r.message.c_str(), r.blocks.num_blocks, r.blocks.hexes.size());
   assert_int_equal(r.mesh.num_components, 2);
-  assert_int_equal(int(r.status), int(Status::NotImplemented));
-  assert_true(r.message.find("2 connected components") != std::string::npos);
-  assert_true(r.message.find("polycube fallback") != std::string::npos);
+  assert_int_equal(int(r.status), int(Status::Ok));
+  assert_int_equal(int(r.blocks.method), int(BlockMethod::TetSplit));
+  assert_int_equal(r.blocks.num_blocks, 4 * r.mesh.num_tets());
+  const hbtest::HexMeshReport c = hbtest::check_hex_mesh(r.blocks, r.mesh);
+  assert_string_equal(c.conformity.c_str(), "");
+  assert_string_equal(c.blocks.c_str(), "");
+  assert_true(c.min_sj > 0.2);
+  assert_true(c.volume_error < 1e-12);
 }
 
 int main(void) {
@@ -237,7 +243,7 @@ int main(void) {
       cmocka_unit_test(t_prism_is_four_blocks),
       cmocka_unit_test(structured_box_with_hex_size),
       cmocka_unit_test(tapered_box_is_one_deformed_block),
-      cmocka_unit_test(two_components_are_not_implemented),
+      cmocka_unit_test(two_components_get_the_tet_split),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -259,7 +259,7 @@ static void slanted_hole_is_a_boundary_polycube(void **) {
 static void hexme_cube_sphere_is_ten_blocks(void **) {
   for (double h : {0.15, 0.1}) {
     const MeshInput in = hexme("s05o_cube_sphere", h);
-    if (in.xyz.empty()) return;
+    if (in.xyz.empty()) skip();
     const PipelineRun r = run_pipeline(in);
     check_fallback("s05", h, r, 0.01);
     assert_int_equal(r.blocks.num_blocks, 10);
@@ -273,7 +273,7 @@ static void hexme_cube_sphere_is_ten_blocks(void **) {
 static void hexme_dodecahedron_is_one_block(void **) {
   for (double h : {0.25, 0.12}) {
     const MeshInput in = hexme("s06o_dodecahedron", h);
-    if (in.xyz.empty()) return;
+    if (in.xyz.empty()) skip();
     const PipelineRun r = run_pipeline(in);
     check_fallback("s06", h, r, 0.02);
     assert_int_equal(r.blocks.num_blocks, 1);
@@ -285,7 +285,7 @@ static void hexme_dodecahedron_is_one_block(void **) {
 static void hexme_crossed_cylinders_is_eleven_blocks(void **) {
   for (double h : {0.075, 0.05}) {
     const MeshInput in = hexme("s08o_cross_cyls_dr", h);
-    if (in.xyz.empty()) return;
+    if (in.xyz.empty()) skip();
     const PipelineRun r = run_pipeline(in);
     check_fallback("s08", h, r, 0.04);
     assert_int_equal(r.blocks.num_blocks, 11);

@@ -173,7 +173,7 @@ static MeshInput hexme(const char *model, double h) {
 static void tetrahedron_is_four_blocks(void **) {
   for (double h : {0.15, 0.1}) {
     const MeshInput in = hexme("s04o_tetrahedron", h);
-    if (in.xyz.empty()) return;
+    if (in.xyz.empty()) skip();
     PipelineRun r;
     assert_true(check_blocks_of("s04", h, in, 4, 6, 12, r) < 1e-9);
   }
@@ -185,7 +185,7 @@ static void tetrahedron_is_four_blocks(void **) {
 static void cube_sphere_meshes_or_says_why(void **) {
   const double h = 0.15;
   const MeshInput in = hexme("s05o_cube_sphere", h);
-  if (in.xyz.empty()) return;
+  if (in.xyz.empty()) skip();
   const PipelineRun r = run_pipeline(in);
   std::printf("  s05 h %.2f: %d tets, graph %zu points %zu lines (%lld turning points): status %d %s\n", h,
               r.mesh.num_tets(), r.graph.points.size(), r.graph.lines.size(), (long long)r.graph.num_turning_points,

@@ -339,17 +339,23 @@ typedef enum hb_hex_node_class {
 
 /* How hb_mesh_blocks built its block structure: the first method, in this order, that can. The
    first five follow the frame field (its singular lines are block edges, or it has none); the
-   last is the fallback for a field whose singularity graph none of them turns into blocks: a
-   polycube of the boundary, whose blocks follow the boundary but not the inner singular lines. */
+   sixth is the fallback for a field whose singularity graph none of them turns into blocks: a
+   polycube of the boundary, whose blocks follow the boundary but not the inner singular lines.
+   The last is the route of last resort, valid on every tet mesh: four convex blocks per tet,
+   whose faces keep every surface, curve and corner of the mesh; it follows neither the field
+   nor the boundary's axes, and its hexes are as good as the tets they come from. It runs where
+   every other method refuses, and where the boundary polycube builds a mesh with a lower
+   minimum scaled Jacobian than its own (the better of the two is kept). */
 typedef enum hb_block_method {
   HB_BLOCKS_SWEEP = 1,             /* a sweep between two caps along the field's lines */
   HB_BLOCKS_RING = 2,              /* a sweep around a closed ring (a solid torus) */
   HB_BLOCKS_GRAPH_CELLS = 3,       /* the cells of the singularity graph (a cubed sphere) */
   HB_BLOCKS_STEPPED = 4,           /* a stepped extrusion: slabs between level planes */
   HB_BLOCKS_POLYCUBE = 5,          /* a singularity-free field integrated into a polycube map */
-  HB_BLOCKS_BOUNDARY_POLYCUBE = 6  /* the fallback: the boundary labelled with one frame */
+  HB_BLOCKS_BOUNDARY_POLYCUBE = 6, /* the fallback: the boundary labelled with one frame */
+  HB_BLOCKS_TET_SPLIT = 7          /* the last resort: every tet split into four hex blocks */
 } hb_block_method;
-/* "sweep", "ring", "graph cells", "stepped extrusion", "polycube", "boundary polycube";
+/* "sweep", "ring", "graph cells", "stepped extrusion", "polycube", "boundary polycube", "tet split";
    "unknown" for any other value; never NULL. */
 HB_API const char *hb_block_method_name(int method);
 

@@ -13,6 +13,7 @@
 #include "blocks/methods/polycube/polycube_map.h"
 #include "blocks/methods/ring/ring_cut.h"
 #include "blocks/methods/stepped/stepped_blocks.h"
+#include "blocks/methods/tet_split/tet_split_blocks.h"
 #include "blocks/methods/sweep/sweep_blocks.h"
 #include "blocks/methods/ring/sweep_ring.h"
 #include "blocks/structure/tet_blocks.h"
@@ -104,23 +105,25 @@ BlockMeshResult build_field_blocks(const TetMesh &mesh, const FrameField &field,
   return out;
 }
 
-// The field's own methods first; when they all refuse, the polycube fallback, whose layout
-// follows the boundary only. Its refusal is added to theirs.
+// The field's own methods first; when they all refuse, the boundary polycube, whose layout
+// follows the boundary only, and the tet split, which never refuses: the polycube's mesh is
+// kept when its worst hex is at least as good as the split's.
 BlockMeshResult build_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
                              const Params &params, const Progress &progress) {
   try {
     return build_field_blocks(mesh, field, graph, params, progress);
   } catch (const Error &e) {
     if (e.status() != Status::NotImplemented) throw;
-    try {
-      BlockMeshResult out = mesh_polycube_fallback(mesh, field, params, progress);
-      out.method = BlockMethod::BoundaryPolycube;
-      return out;
-    } catch (const Error &fallback) {
-      if (fallback.status() != Status::NotImplemented) throw;
-      fail(Status::NotImplemented, std::string(e.what()) + "; " + fallback.what());
-    }
   }
+  BlockMeshResult split = mesh_tet_split_blocks(mesh, params, progress);
+  try {
+    BlockMeshResult polycube = mesh_polycube_fallback(mesh, field, params, progress);
+    polycube.method = BlockMethod::BoundaryPolycube;
+    if (polycube.min_scaled_jacobian >= split.min_scaled_jacobian) return polycube;
+  } catch (const Error &fallback) {
+    if (fallback.status() != Status::NotImplemented && fallback.status() != Status::Blocks) throw;
+  }
+  return split;
 }
 
 }  // namespace

@@ -22,7 +22,8 @@ namespace hb {
 enum class HexNodeClass : int32_t { BlockInterior = 0, BlockFace = 1, Surface = 2, Curve = 3, Corner = 4 };
 
 // Mirrors hb_block_method of the public header.
-enum class BlockMethod : int32_t { None = 0, Sweep = 1, Ring = 2, GraphCells = 3, Stepped = 4, Polycube = 5, BoundaryPolycube = 6 };
+enum class BlockMethod : int32_t { None = 0, Sweep = 1, Ring = 2, GraphCells = 3, Stepped = 4, Polycube = 5, BoundaryPolycube = 6,
+                                   TetSplit = 7 };
 
 struct BlockMeshResult {
   std::vector<Vec3> nodes;                   // hex mesh nodes (physical space)

@@ -1,0 +1,121 @@
+#include "blocks/hexing/raise_worst_hexes.h"
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+#include "blocks/structure/hex_topology.h"
+#include "blocks/structure/node_hexes.h"
+
+namespace hb {
+
+namespace {
+
+class WorstHexRaiser {
+ public:
+  WorstHexRaiser(BlockMeshResult &out, const BoundaryPull &pull)
+      : out_(out), pull_(pull), incidence_(out.nodes.size(), out.hexes) {}
+
+  double sj(size_t h) const {
+    std::array<Vec3, 8> x;
+    for (size_t c = 0; c < 8; ++c) x[c] = out_.nodes[size_t(out_.hexes[h][c])];
+    return hex_scaled_jacobian(x);
+  }
+
+  double local_min(size_t v) const {
+    double mn = std::numeric_limits<double>::max();
+    for (Index k = incidence_.start[v]; k < incidence_.start[v + 1]; ++k)
+      mn = std::min(mn, sj(size_t(incidence_.hexes[size_t(k)])));
+    return mn;
+  }
+
+  bool movable(size_t v) const {
+    const HexNodeClass c = out_.node_class[v];
+    if (c == HexNodeClass::BlockInterior || c == HexNodeClass::BlockFace) return true;
+    Vec3 probe = out_.nodes[v];
+    return c == HexNodeClass::Surface && pull_ && pull_(v, probe);
+  }
+
+  // Shortest edge at v and the mean of its edge neighbours.
+  void edges_at(size_t v, double &shortest, Vec3 &mean) const {
+    shortest = std::numeric_limits<double>::max();
+    mean = Vec3::Zero();
+    int count = 0;
+    for (Index k = incidence_.start[v]; k < incidence_.start[v + 1]; ++k) {
+      const auto &hx = out_.hexes[size_t(incidence_.hexes[size_t(k)])];
+      for (const auto &e : kHexEdges) {
+        const bool first = size_t(hx[size_t(e[0])]) == v, second = size_t(hx[size_t(e[1])]) == v;
+        if (!first && !second) continue;
+        const Vec3 &w = out_.nodes[size_t(hx[size_t(first ? e[1] : e[0])])];
+        shortest = std::min(shortest, (w - out_.nodes[v]).norm());
+        mean += w;
+        ++count;
+      }
+    }
+    if (count) mean /= double(count);
+  }
+
+  // Compass search on v's worst hex; true when v moved.
+  bool search(size_t v) {
+    double shortest;
+    Vec3 mean;
+    edges_at(v, shortest, mean);
+    if (!(shortest > 0) || !(shortest < std::numeric_limits<double>::max())) return false;
+    const bool on_surface = out_.node_class[v] == HexNodeClass::Surface;
+    double best = local_min(v);
+    bool moved = false;
+    for (double step = 0.25 * shortest; step >= shortest / 32.0; step *= 0.5) {
+      for (bool improved = true; improved;) {
+        improved = false;
+        const Vec3 to_mean = mean - out_.nodes[v];
+        const Vec3 dirs[7] = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(),
+                              Vec3::UnitZ(), -Vec3::UnitZ(),
+                              to_mean.norm() > 0 ? Vec3(to_mean.normalized()) : Vec3::Zero()};
+        for (const Vec3 &d : dirs) {
+          if (d.squaredNorm() == 0) continue;
+          const Vec3 old = out_.nodes[v];
+          Vec3 candidate = old + step * d;
+          if (on_surface && !pull_(v, candidate)) continue;
+          out_.nodes[v] = candidate;
+          const double q = local_min(v);
+          if (q > best + 1e-9) {
+            best = q;
+            improved = moved = true;
+          } else {
+            out_.nodes[v] = old;
+          }
+        }
+      }
+    }
+    return moved;
+  }
+
+  int run(double threshold, int passes) {
+    int moved = 0;
+    for (int pass = 0; pass < passes; ++pass) {
+      std::vector<char> active(out_.nodes.size(), 0);
+      for (size_t h = 0; h < out_.hexes.size(); ++h)
+        if (sj(h) < threshold)
+          for (Index v : out_.hexes[h]) active[size_t(v)] = 1;
+      int moved_now = 0;
+      for (size_t v = 0; v < out_.nodes.size(); ++v)
+        if (active[v] && movable(v)) moved_now += search(v);
+      moved += moved_now;
+      if (moved_now == 0) break;
+    }
+    return moved;
+  }
+
+ private:
+  BlockMeshResult &out_;
+  const BoundaryPull &pull_;
+  const NodeHexes incidence_;
+};
+
+}  // namespace
+
+int raise_worst_hexes(BlockMeshResult &out, double threshold, int passes, const BoundaryPull &pull) {
+  return WorstHexRaiser(out, pull).run(threshold, passes);
+}
+
+}  // namespace hb

@@ -1,0 +1,62 @@
+#include "blocks/methods/tet_split/smooth_boundary_points.h"
+
+namespace hb {
+
+namespace {
+
+// The unit normal at node v of the surface that boundary triangle t lies on: the node's own
+// normal on a surface node, else (curve and corner nodes, on several surfaces) the side normal
+// nearest the triangle's, else the triangle's.
+Vec3 normal_at(const TetMesh &mesh, Index v, Index t) {
+  const auto &tri = mesh.boundary_tris[size_t(t)];
+  Vec3 n_tri = (mesh.points[size_t(tri[1])] - mesh.points[size_t(tri[0])])
+                   .cross(mesh.points[size_t(tri[2])] - mesh.points[size_t(tri[0])]);
+  if (n_tri.norm() > 0) n_tri.normalize();
+  if (mesh.node_kind[size_t(v)] == NodeKind::Surface && mesh.node_normal[size_t(v)].norm() > 0)
+    return mesh.node_normal[size_t(v)];
+  if (mesh.node_kind[size_t(v)] == NodeKind::Curve) {
+    const auto &sides = mesh.node_side_normals[size_t(v)];
+    const Vec3 &best = sides[0].dot(n_tri) >= sides[1].dot(n_tri) ? sides[0] : sides[1];
+    if (best.norm() > 0) return best;
+  }
+  return n_tri;
+}
+
+// Unit tangent of the curve at its node v, oriented along d; d itself where the node has none
+// (a corner).
+Vec3 tangent_at(const TetMesh &mesh, Index v, const Vec3 &d) {
+  const Vec3 &t = mesh.node_tangent[size_t(v)];
+  if (mesh.node_kind[size_t(v)] != NodeKind::Curve || !(t.norm() > 0)) return d;
+  return t.dot(d) >= 0 ? t : Vec3(-t);
+}
+
+}  // namespace
+
+Vec3 boundary_edge_midpoint(const TetMesh &mesh, Index e) {
+  const Index a = mesh.edges[size_t(e)][0], b = mesh.edges[size_t(e)][1];
+  const Vec3 &pa = mesh.points[size_t(a)], &pb = mesh.points[size_t(b)];
+  const Vec3 mid = 0.5 * (pa + pb), ab = pb - pa;
+  const double len = ab.norm();
+  if (!(len > 0)) return mid;
+  if (mesh.edge_curve[size_t(e)] >= 0) {
+    const Vec3 d = ab / len;
+    return mid + len * (tangent_at(mesh, a, d) - tangent_at(mesh, b, d)) / 8.0;
+  }
+  const Index t = mesh.edge_boundary_tris[size_t(e)][0];
+  if (t < 0) return mid;
+  const Vec3 na = normal_at(mesh, a, t), nb = normal_at(mesh, b, t);
+  return mid + (-ab.dot(na) * na + ab.dot(nb) * nb) / 8.0;
+}
+
+Vec3 boundary_triangle_centre(const TetMesh &mesh, Index t, const std::array<Vec3, 3> &edge_midpoints) {
+  const auto &tri = mesh.boundary_tris[size_t(t)];
+  Vec3 centroid = Vec3::Zero(), lift = Vec3::Zero();
+  for (size_t k = 0; k < 3; ++k) {
+    const Vec3 &p = mesh.points[size_t(tri[k])], &q = mesh.points[size_t(tri[(k + 1) % 3])];
+    centroid += p / 3.0;
+    lift += (edge_midpoints[k] - 0.5 * (p + q)) / 3.0;
+  }
+  return centroid + (4.0 / 3.0) * lift;
+}
+
+}  // namespace hb

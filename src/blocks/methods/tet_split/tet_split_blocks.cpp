@@ -1,0 +1,28 @@
+#include "blocks/methods/tet_split/tet_split_blocks.h"
+
+#include "blocks/hexing/mesh_block_structure.h"
+#include "blocks/methods/tet_split/tet_split_structure.h"
+#include "core/error.h"
+#include "graph/boundary_lines.h"
+
+namespace hb {
+
+// The boundary points on the smooth surface first; where that folds a block (a very coarse
+// mesh of a curved part), on the facets, where every block is convex.
+BlockMeshResult mesh_tet_split_blocks(const TetMesh &mesh, const Params &params, const Progress &progress) {
+  const double hex_size = effective_hex_size(mesh, params);
+  BlockMeshResult out;
+  for (const bool lift : {true, false}) {
+    progress.report(0.0, "tet split block structure");
+    try {
+      mesh_block_structure(mesh, tet_split_structure(mesh, lift), hex_size, true, progress, out);
+      break;
+    } catch (const Error &e) {
+      if (e.status() != Status::Blocks || !lift) throw;
+    }
+  }
+  out.method = BlockMethod::TetSplit;
+  return out;
+}
+
+}  // namespace hb
