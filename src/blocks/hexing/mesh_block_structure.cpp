@@ -15,11 +15,14 @@ namespace hb {
 
 namespace {
 
-// Hexes below this scaled Jacobian get their nodes moved to raise them: Verdict's lower bound
-// of acceptable hexes is 0.5, and hexes above it are left to the smoothing.
-constexpr double kRaiseBelow = 0.5;
-// L-BFGS iterations of the shape optimisation: the energy's decrease levels off well before.
-constexpr int kShapeIterations = 200;
+// Hexes below this scaled Jacobian get their nodes moved to raise them: published all-hex
+// meshes report minima about 0.2-0.3, and each hex raised this way can lower its neighbours'
+// mean, so the pass is kept to the hexes that set the minimum (on the tet split of a torus,
+// 0.5 instead gives the same minimum, 0.348 against 0.334, a lower mean and 4 times the time).
+constexpr double kRaiseBelow = 0.35;
+// L-BFGS iterations of the shape optimisation: on the tet split of a torus (15k hexes) the mean
+// scaled Jacobian is 0.540 before, 0.558 after 20 iterations, 0.564 after 50, 0.566 after 200.
+constexpr int kShapeIterations = 30;
 
 // One projector per plane surface that has hex nodes: a node slides on its own surface only,
 // so that it never crosses a feature curve onto the neighbouring surface, and only where the
