@@ -16,10 +16,6 @@
 #include "discreteFace.h"
 #include "discreteVertex.h"
 
-namespace {
-
-// Entities without an exact geometry of their own: projecting onto them would only move the
-// node onto another faceted approximation.
 bool exactGeometry(GEntity *e)
 {
   switch(e->geomType()) {
@@ -39,6 +35,8 @@ bool exactGeometry(GEntity *e)
   return !dynamic_cast<discreteVertex *>(e) && !dynamic_cast<discreteEdge *>(e) &&
          !dynamic_cast<discreteFace *>(e);
 }
+
+namespace {
 
 const int kHexEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
                               {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};

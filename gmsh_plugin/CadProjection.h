@@ -40,6 +40,11 @@ CadProjectionStats projectOnCad(GModel *m, std::vector<double> &xyz, const std::
                                 const std::vector<int32_t> &nodeClass,
                                 const std::vector<int32_t> &entityTag, std::vector<CadNode> &out);
 
+// False for entities without an exact geometry of their own (discrete, partition, ghost,
+// boundary-layer entities): projecting onto them would only move a node onto another faceted
+// approximation, and they have no parametrisation to classify a node with.
+bool exactGeometry(GEntity *e);
+
 // Verdict's hex scaled Jacobian (minimum over the corners of the determinant of the three
 // normalised edge vectors), Gmsh node order; -1 for a hex with a zero-length edge.
 double hexScaledJacobian(const double *xyz, const int64_t *hex);

@@ -52,7 +52,7 @@ Results runEngine(const MeshData &d, int stageWanted, int numThreads)
   setProgressCallback(ctx.get(), ps);
   setEngineParameters(ctx.get(), numThreads);
 
-  const int64_t n = (int64_t)d.nodes.size(), nt = (int64_t)(d.tets.size() / 4);
+  const int64_t n = (int64_t)(d.xyz.size() / 3), nt = (int64_t)(d.tets.size() / 4);
   check(ctx.get(), hb_set_mesh(ctx.get(), n, d.xyz.data(), nt, d.tets.data()), "hb_set_mesh");
   if(d.classified) {
     check(ctx.get(), hb_set_node_classification(ctx.get(), d.dim.data(), d.tag.data()),

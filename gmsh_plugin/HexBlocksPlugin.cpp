@@ -17,16 +17,21 @@
 
 #include "CadProjection.h"
 #include "CommandLine.h"  // GetGmshVersion()
+#include "Context.h"
 #include "EngineRun.h"
 #include "GModel.h"
 #include "GmshMessage.h"
 #include "GmshVersion.h"
+#include "GRegion.h"
 #include "HexBlocksAbi.h"
+#include "HexBoundary.h"
 #include "ModelCommit.h"
 #include "ModelInput.h"
 #include "PluginError.h"
 #include "PluginOptions.h"
+#include "PreviousRun.h"
 #include "ProgressAndCancel.h"
+#include "VolumeReplace.h"
 #include "VtkOutput.h"
 
 #define HB_STR2(x) #x
@@ -51,6 +56,24 @@ void projectHexNodes(GModel *m, Results &r)
             "for the quality; min scaled Jacobian %g -> %g",
             s.projected, s.candidates, s.maxDistance, s.notCad, s.failed, s.tooFar, s.reverted,
             s.minJacobianBefore, s.minJacobianAfter);
+}
+
+// The plugin's one error. With the API (General.AbortOnError = 2) Msg::Error throws, which is
+// how Gmsh reports a failed plugin to an API caller (gmsh::plugin::run turns it into its own
+// "Unknown plugin or plugin action": the reason is the error before it, README.md). In a batch
+// run of the gmsh program a failure ends gmsh (ExitOnError), so that the script's Save does not
+// write the tetrahedra as if they were the result.
+void reportFailure(const std::string &error, bool committing)
+{
+  Msg::Error("Plugin(HexBlocks): %s; %s", error.c_str(),
+             committing ? "the model may be partly changed" : "the model is unchanged");
+  const StringXNumber &exitOpt = HexBlocksOptions_Number[OPT_EXIT_ON_ERROR];
+  if(CTX::instance()->batch != 0 && exitOpt.def != 0.) {
+    Msg::Error("Plugin(HexBlocks): no hexahedral mesh was made; gmsh stops here (exit code 1) "
+               "so that the script's later commands do not save another mesh as the result "
+               "(Plugin(HexBlocks).ExitOnError = 0 lets the script go on)");
+    Msg::Exit(1);
+  }
 }
 
 }  // namespace
@@ -81,7 +104,7 @@ extern "C" GMSH_Plugin *GMSH_RegisterPlugin()
 
 void GMSH_HexBlocksMismatchPlugin::run()
 {
-  Msg::Error("Plugin(HexBlocks) is disabled: %s", _reason.c_str());
+  reportFailure("disabled: " + _reason, false);
 }
 
 std::string GMSH_HexBlocksPlugin::getShortHelp() const
@@ -92,7 +115,8 @@ std::string GMSH_HexBlocksPlugin::getShortHelp() const
 std::string GMSH_HexBlocksPlugin::getHelp() const
 {
   return "Plugin(HexBlocks) runs the HexBlocks pipeline on the tetrahedra of the current "
-         "model (every volume, or the volume `Volume'), using the CAD classification of the "
+         "model (its volume, or the volume `VolumeTag'; a model of several meshed volumes is "
+         "refused), using the CAD classification of the "
          "mesh nodes, boundary triangles and curve segments when the surface mesh matches the "
          "boundary of the tetrahedra.\n\n"
          "The stages are: 1 frame field initialisation (`InitMethod'), 2 smoothing "
@@ -101,15 +125,22 @@ std::string GMSH_HexBlocksPlugin::getHelp() const
          "this version of HexBlocks stops the pipeline with a warning.\n\n"
          "Results: with `CreateViews', three vector views of the frame axes (node data), a "
          "view of the singular lines (value: valence) and, when hexahedra are made, a view of "
-         "the block id of each hexahedron. The hexahedra go into a new discrete volume with its "
-         "own nodes; with `KeepTets' = 0 the tetrahedra are then deleted. With `ProjectOnCAD', their "
+         "the block id of each hexahedron, all hidden (the mesh shows first). With `KeepTets' = 0 "
+         "(the default) the hexahedra replace the tetrahedra in their volume, its surfaces get "
+         "the boundary quadrangles, its curves their edges as lines and its points the corner "
+         "nodes, so that the model's physical groups hold the hex mesh; with `KeepTets' = 1 "
+         "the hexahedra go into a new discrete volume with its own nodes beside the "
+         "tetrahedra. Running the plugin again replaces its previous result. With "
+         "Mesh.ElementOrder > 1 the hex mesh is raised to that order. With `ProjectOnCAD', their "
          "boundary nodes are moved onto the exact CAD surfaces, curves and points (and classified "
          "there with their parameters) where the entity is not discrete, the move is below a "
          "quarter of the local hexahedron size and no hexahedron gets worse than the worst one "
          "before. `VTKFile' also writes "
          "the results to a legacy VTK file. `NumThreads' = 0 uses General.NumThreads.\n\n"
          "The model is changed only when every stage asked for has succeeded; on an error it "
-         "is left untouched. Ctrl-C (SIGINT) while the engine runs cancels it the same way.";
+         "is left untouched and the plugin reports one Gmsh error; in a batch run of gmsh "
+         "(`ExitOnError' = 1) gmsh then exits with code 1. Ctrl-C (SIGINT) while the engine "
+         "runs cancels it the same way.";
 }
 
 int GMSH_HexBlocksPlugin::getNbOptions() const { return OPT_NUMBER_COUNT; }
@@ -123,40 +154,77 @@ StringXString *GMSH_HexBlocksPlugin::getOptionStr(int iopt)
   return (iopt >= 0 && iopt < OPT_STRING_COUNT) ? &HexBlocksOptions_String[iopt] : nullptr;
 }
 
+namespace {
+
+// The engine's blocks may cross the surface between two volumes: rather than merging the
+// volumes into one hex mesh that keeps neither, such a model is refused.
+void refuseSeveralVolumes(const MeshData &d)
+{
+  if(d.regions.size() < 2) return;
+  std::string tags;
+  for(GRegion *gr : d.regions) tags += (tags.empty() ? "" : ", ") + std::to_string(gr->tag());
+  throw PluginError(format(
+    "the model has %zu volumes with tetrahedra (%s); HexBlocks cannot yet keep its blocks "
+    "inside each volume, and merging them would lose the volumes, their interface and their "
+    "physical groups: convert one volume at a time with VolumeTag (volumes that share no "
+    "surface), or fuse the volumes into one (BooleanUnion) for one hex mesh",
+    d.regions.size(), tags.c_str()));
+}
+
+// The run itself; a failure is a PluginError (or any exception) that run() reports.
+void runPlugin(bool &committing)
+{
+  const int stage = (int)integerOption(OPT_STAGE, 1, 4);
+  CommitOptions co;
+  co.createViews = integerOption(OPT_CREATE_VIEWS, 0, 1) != 0;
+  co.keepTets = integerOption(OPT_KEEP_TETS, 0, 1) != 0;
+  const bool projectCad = integerOption(OPT_PROJECT_ON_CAD, 0, 1) != 0;
+  const int volume = (int)integerOption(OPT_VOLUME_TAG, -1, 2147483647);
+  integerOption(OPT_EXIT_ON_ERROR, 0, 1);
+  int threads = (int)integerOption(OPT_NUM_THREADS, 0, 1024);
+  if(threads == 0) threads = std::max(1, Msg::GetMaxThreads());
+  const std::string vtkFile = HexBlocksOptions_String[OPT_VTK_FILE].def;
+
+  GModel *m = GModel::current();
+  if(!m) throw PluginError("no current model");
+  const MeshData *previous = co.keepTets ? nullptr : previousInput(m, volume);
+  const MeshData d = previous ? *previous : readModel(m, volume);
+  if(previous)
+    Msg::Info("HexBlocks: volume %d holds the previous run's hexahedra: running again on the "
+              "tetrahedra they replaced; the new result replaces them",
+              d.regions.front()->tag());
+  refuseSeveralVolumes(d);
+  if(stage == 4 && !co.keepTets && !previous) checkReplaceable(d.regions.front());
+  co.order = std::max(CTX::instance()->mesh.order, d.order);
+  Results r;
+  {
+    const SigintCancel cancelOnCtrlC;
+    r = runEngine(d, stage, threads);
+  }
+  if(r.haveHexes && projectCad) projectHexNodes(m, r);
+  HexBoundary boundary;
+  if(r.haveHexes && !co.keepTets) boundary = findHexBoundary(m, d, r);
+  if(!vtkFile.empty()) {
+    writeVtk(vtkFile, d, r);
+    Msg::Info("HexBlocks: wrote '%s'", vtkFile.c_str());
+  }
+  committing = true;
+  commit(m, d, r, boundary, co);
+  if(r.notImplemented.empty())
+    Msg::Info("HexBlocks: done (%d of %d stages)", r.stagesDone, stage);
+  else
+    Msg::Info("HexBlocks: done (%d of %d stages, the %s stage is not implemented)", r.stagesDone,
+              stage, r.notImplemented.c_str());
+}
+
+}  // namespace
+
 void GMSH_HexBlocksPlugin::run()
 {
   std::string error;
   bool committing = false;
   try {
-    const int stage = (int)integerOption(OPT_STAGE, 1, 4);
-    const bool createViews = integerOption(OPT_CREATE_VIEWS, 0, 1) != 0;
-    const bool keepTets = integerOption(OPT_KEEP_TETS, 0, 1) != 0;
-    const bool projectCad = integerOption(OPT_PROJECT_ON_CAD, 0, 1) != 0;
-    const int volume = (int)integerOption(OPT_VOLUME, -1, 2147483647);
-    int threads = (int)integerOption(OPT_NUM_THREADS, 0, 1024);
-    if(threads == 0) threads = std::max(1, Msg::GetMaxThreads());
-    const std::string vtkFile = HexBlocksOptions_String[OPT_VTK_FILE].def;
-
-    GModel *m = GModel::current();
-    if(!m) throw PluginError("no current model");
-    const MeshData d = readModel(m, volume);
-    Results r;
-    {
-      const SigintCancel cancelOnCtrlC;
-      r = runEngine(d, stage, threads);
-    }
-    if(r.haveHexes && projectCad) projectHexNodes(m, r);
-    if(!vtkFile.empty()) {
-      writeVtk(vtkFile, d, r);
-      Msg::Info("HexBlocks: wrote '%s'", vtkFile.c_str());
-    }
-    committing = true;
-    commit(m, d, r, createViews, keepTets);
-    if(r.notImplemented.empty())
-      Msg::Info("HexBlocks: done (%d of %d stages)", r.stagesDone, stage);
-    else
-      Msg::Info("HexBlocks: done (%d of %d stages, the %s stage is not implemented)",
-                r.stagesDone, stage, r.notImplemented.c_str());
+    runPlugin(committing);
     return;
   } catch(const PluginError &e) {
     error = e.what();
@@ -171,8 +239,5 @@ void GMSH_HexBlocksPlugin::run()
   } catch(...) {
     error = "unknown exception";
   }
-  // Outside every try: with General.AbortOnError=2 (the API's default) Msg::Error throws,
-  // which is how Gmsh reports a failed plugin to an API caller.
-  Msg::Error("Plugin(HexBlocks): %s; %s", error.c_str(),
-             committing ? "the model may be partly changed" : "the model is unchanged");
+  reportFailure(error, committing);
 }

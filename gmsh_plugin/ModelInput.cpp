@@ -49,6 +49,7 @@ MeshData readModel(GModel *m, int volumeTag)
                                "purely tetrahedral mesh",
                                gr->tag()));
     d.regions.push_back(gr);
+    d.order = std::max(d.order, gr->tetrahedra.front()->getPolynomialOrder());
   }
   if(volumeTag >= 0 && !volumeFound)
     throw PluginError(format("the model has no volume %d", volumeTag));

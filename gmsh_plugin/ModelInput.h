@@ -17,7 +17,8 @@ namespace hbgmsh {
 
 struct MeshData {
   std::vector<GRegion *> regions;
-  std::vector<MVertex *> nodes;       // index -> Gmsh node
+  std::vector<MVertex *> nodes;       // index -> Gmsh node; empty for a remembered input
+                                      // (PreviousRun), whose nodes are gone
   std::vector<double> xyz;            // 3 per node
   std::vector<int64_t> tets;          // 4 per tet, 0-based
   std::vector<int32_t> dim, tag;      // CAD classification per node
@@ -26,6 +27,7 @@ struct MeshData {
   std::vector<int64_t> seg;           // feature segments, 2 each
   std::vector<int32_t> segTag;
   bool classified = false;            // tri/dim/tag/seg are consistent and passed to the engine
+  int order = 1;                      // the tetrahedra's order (only their corners are read)
   std::size_t numBoundaryFaces = 0;
 };
 

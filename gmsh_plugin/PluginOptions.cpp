@@ -28,14 +28,22 @@ StringXNumber HexBlocksOptions_Number[OPT_NUMBER_COUNT] = {
    "Threads used by HexBlocks; 0 = Gmsh's own thread count (General.NumThreads)"},
   {GMSH_FULLRC, "CreateViews", nullptr, 1.,
    "1: show the results as views (frame axes, singular lines, block ids); 0: no views"},
-  {GMSH_FULLRC, "KeepTets", nullptr, 1.,
-   "1: keep the tetrahedra; 0: delete them once the hexahedral volume has been created"},
-  {GMSH_FULLRC, "Volume", nullptr, -1.,
-   "Tag of the volume to convert; -1 = every volume meshed with tetrahedra"},
+  {GMSH_FULLRC, "KeepTets", nullptr, 0.,
+   "0: the hexahedra replace the tetrahedra in their volume, the boundary quadrangles the "
+   "triangles of its surfaces, with the model's physical groups; 1: keep the tetrahedra and put "
+   "the hexahedra into a new volume of their own"},
+  {GMSH_FULLRC, "VolumeTag", nullptr, -1.,
+   "Tag of the volume to convert; -1 = every volume meshed with tetrahedra (one at most until "
+   "HexBlocks keeps its blocks inside each volume of a multi-volume model)"},
   {GMSH_FULLRC, "ProjectOnCAD", nullptr, 1.,
    "1: move the boundary nodes of the hexahedra onto the exact CAD surfaces, curves and points "
    "(where the entity is not discrete, the move is small and no hexahedron gets worse than the "
    "worst one before); 0: keep them on the faceted boundary of the tetrahedra"},
+  {GMSH_FULLRC, "ExitOnError", nullptr, 1.,
+   "1: in a batch run of the gmsh program (gmsh file.geo -, -3, ...) a failure ends gmsh with "
+   "exit code 1 right after the error, so that the script's later commands (Save) do not write "
+   "a result that is not the hexahedral mesh; 0: the script goes on (gmsh still exits with 1). "
+   "The GUI and the API never exit"},
 };
 
 StringXString HexBlocksOptions_String[OPT_STRING_COUNT] = {

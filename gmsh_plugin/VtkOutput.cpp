@@ -32,7 +32,7 @@ void writeVtk(const std::string &path, const MeshData &d, const Results &r)
   }
   else {
     // The tetrahedra with the frame axes, and the singular lines as extra poly-lines.
-    const std::size_t n = d.nodes.size(), nt = d.tets.size() / 4;
+    const std::size_t n = d.xyz.size() / 3, nt = d.tets.size() / 4;
     const std::size_t L = r.haveGraph ? r.lineOffsets.size() - 1 : 0;
     const std::size_t lp = r.haveGraph ? r.lineXyz.size() / 3 : 0;
     out << "POINTS " << n + lp << " double\n";

@@ -79,3 +79,12 @@ hb_gmsh_test(gmsh_cad_projection ENV ${_env_real}
   COMMAND ${HB_SYSTEM_PYTHON} ${_src}/test_cad_projection.py)
 hb_gmsh_test(gmsh_sigint_cancel ENV ${_env_real}
   COMMAND ${HB_SYSTEM_PYTHON} ${_src}/test_sigint.py)
+# (10) a hex mesh a solver can use: batch (.msh, .inp, a second run, a refused model's exit code)
+hb_gmsh_test(gmsh_solver_mesh ENV ${_env_real}
+  COMMAND ${HB_SYSTEM_PYTHON} ${_src}/test_solver_mesh.py)
+# (11) the same through the Python API, Mesh.ElementOrder = 2, the logger recipe for the reason
+hb_gmsh_test(gmsh_solver_mesh_api ENV ${_env_real}
+  COMMAND ${HB_SYSTEM_PYTHON} ${_src}/test_solver_mesh_api.py)
+# (12) every plugin option set from a .geo (the names read from PluginOptions.cpp)
+hb_gmsh_test(gmsh_geo_options ENV ${_env_real} "HB_PLUGIN_OPTIONS=${PROJECT_SOURCE_DIR}/gmsh_plugin/PluginOptions.cpp"
+  COMMAND ${HB_SYSTEM_PYTHON} ${_src}/test_geo_options.py)

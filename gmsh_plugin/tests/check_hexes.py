@@ -1,6 +1,6 @@
 """Runs hexes.geo through hexblocks-gmsh and checks the saved hexes with the Gmsh API:
-their number, positive volumes (scaled Jacobian > 0), a physical group holding only hexes, and
-a hex volume equal to the tet volume."""
+their number, positive volumes (scaled Jacobian > 0), the part's own physical group holding only hexes
+(the tetrahedra replaced), and a hex volume equal to the part's."""
 import os
 import sys
 
@@ -62,14 +62,15 @@ sj = [scaled_jacobian(h) for h in hexes]
 print("info: scaled Jacobian min %.3f mean %.3f" % (min(sj), sum(sj) / len(sj)))
 check(min(sj) > 0, "every hex has a positive volume (min scaled Jacobian %.3f)" % min(sj))
 groups = [(d, t, gmsh.model.getPhysicalName(d, t)) for d, t in gmsh.model.getPhysicalGroups(3)]
-hex_groups = [g for g in groups if g[2] == "HexBlocks"]
-check(len(hex_groups) == 1, "one physical group 'HexBlocks' (%s)" % groups)
+hex_groups = [g for g in groups if g[2] == "solid"]
+check(len(groups) == 1 and len(hex_groups) == 1, "the model's one physical volume 'solid' (%s)" % groups)
 for ent in gmsh.model.getEntitiesForPhysicalGroup(3, hex_groups[0][1]):
     types, _, _ = gmsh.model.mesh.getElements(3, ent)
-    check(list(types) == [5], "the HexBlocks group holds hexahedra only (%s)" % list(types))
+    check(list(types) == [5], "the 'solid' group holds hexahedra only (%s)" % list(types))
+check(not tets, "the tetrahedra were replaced (KeepTets = 0)")
 vh = sum(hex_volume(h) for h in hexes)
-vt = sum(abs(det(sub(t[1], t[0]), sub(t[2], t[0]), sub(t[3], t[0]))) / 6 for t in tets)
-print("info: hex volume %.6f, tet volume %.6f" % (vh, vt))
-check(abs(vh - vt) < 0.01 * vt, "hex volume within 1% of the tet volume")
+vt = 0.5 - 0.125  # hexes.geo: the 1 x 1 x 0.5 box less a 0.5 x 0.5 x 0.5 corner
+print("info: hex volume %.6f, the part's volume %.6f" % (vh, vt))
+check(abs(vh - vt) < 0.01 * vt, "hex volume within 1% of the part's volume")
 gmsh.finalize()
 print("ok")

@@ -1,6 +1,6 @@
 // The whole pipeline on an L-shaped prism in a .geo script: the saved file must hold the hexes.
-// A physical volume is set on purpose: the plugin must then give the hexes a physical group of
-// their own, or Save (Mesh.SaveAll = 0) would drop them.
+// A physical volume is set on purpose: the hexes replace the tets in volume 1 and so are in it
+// (Save, with Mesh.SaveAll = 0, writes only elements of physical groups).
 SetFactory("OpenCASCADE");
 Box(1) = {0, 0, 0, 1, 1, 0.5};
 Box(2) = {0.5, 0.5, -1, 1, 1, 3};

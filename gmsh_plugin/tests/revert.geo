@@ -14,6 +14,7 @@ Plugin(HexBlocks).Stage = 4;
 Plugin(HexBlocks).ProjectOnCAD = 1;
 Plugin(HexBlocks).CreateViews = 1;
 Plugin(HexBlocks).KeepTets = 0;  // a run that got as far as the model would delete the tets
+Plugin(HexBlocks).ExitOnError = 0;  // the script goes on after each failure (gmsh exits with 1)
 
 // (a) the hexahedra made and projected onto the CAD, then the VTK file cannot be opened
 Printf("HB_CASE vtk");

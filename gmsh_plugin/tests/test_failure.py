@@ -17,9 +17,9 @@ box(0.5)
 expect_failure("Stage = 7", "option Stage = 7", Stage=7)
 expect_failure("Stage = 1.5", "option Stage = 1.5", Stage=1.5)
 expect_failure("KeepTets = 2", "option KeepTets = 2", Stage=2, KeepTets=2)
-expect_failure("Volume = 99", "no volume 99", KeepTets=1, Volume=99)
+expect_failure("VolumeTag = 99", "no volume 99", KeepTets=1, VolumeTag=99)
 # A value the engine refuses (its own range check, reported with hb_last_error's message).
-expect_failure("SmoothIterations = -5", "SmoothIterations failed", Volume=-1, SmoothIterations=-5)
+expect_failure("SmoothIterations = -5", "SmoothIterations failed", VolumeTag=-1, SmoothIterations=-5)
 gmsh.plugin.setNumber("HexBlocks", "SmoothIterations", 200)
 # An unwritable VTK file: the engine ran, but nothing is added.
 expect_failure("VTKFile in a missing directory", "cannot open the VTK file",

@@ -79,8 +79,14 @@ after = snapshot()
 vols = [t for d, t in after["entities"] if d == 3]
 nhex, positive = hex_volume_signs(max(vols))
 check(nhex == 27 and positive, "27 hexahedra, all positive after reversal")
-check(4 not in after["elements"], "KeepTets=0: tetrahedra deleted")
-check(len(gmsh.model.mesh.getNodes(3, 1)[0]) == 0, "KeepTets=0: the tet volume's own nodes deleted")
+check(4 not in after["elements"] and 2 not in after["elements"],
+      "KeepTets=0: tetrahedra and triangles deleted")
+check(vols == [1], "KeepTets=0: the hexahedra are in the box's own volume")
+# This stand-in gives no node entities: every node stays in the volume, and each boundary
+# quadrangle goes to the surface of the nearest boundary triangle.
+check(len(gmsh.model.mesh.getNodes(3, 1)[0]) == 64, "KeepTets=0: the volume owns the 64 hex nodes")
+quads = [len(gmsh.model.mesh.getElementsByType(3, s)[0]) for _, s in gmsh.model.getEntities(2)]
+check(quads == [9] * 6, "KeepTets=0: 9 boundary quadrangles on each of the 6 surfaces (%s)" % quads)
 new = [t for t in after["views"] if t not in before["views"]]
 kind = gmsh.view.getListData(new[0])[0]
 check(list(kind) == ["VP"], "frame views are list-based once the tetrahedra are gone")
@@ -113,7 +119,7 @@ check(snapshot() == before, "no view, entity or element added although the field
 gmsh.model.add("size")
 box(0.5)
 os.environ["HB_FAKE_MODE"] = ""
-ok, log = run_plugin(Stage=4, Volume=1, HexSize=0.25)
+ok, log = run_plugin(Stage=4, VolumeTag=1, HexSize=0.25)
 nhex, _ = hex_volume_signs(max(t for d, t in gmsh.model.getEntities(3)))
 check(ok and nhex == 64, "HexSize reaches the engine (64 hexahedra)")
 gmsh.finalize()

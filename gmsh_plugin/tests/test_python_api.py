@@ -31,12 +31,13 @@ else:
         vectors.append([list(data[i]) for i in order])
     check_frames(vectors, "python api")
 
-# Options persist and a second run (Stage=1) adds three more views.
+# Options persist and a second run (Stage=1) replaces the first run's three views by its own.
 ok, log = run_plugin(Stage=1)
 check(ok, "second run (Stage=1) without error")
 again = snapshot()
-expect = 3 if stages_done(1, log) >= 1 else 0
-check(len(again["views"]) == len(after["views"]) + expect, "second run added %d views" % expect)
+renewed = [t for t in again["views"] if t not in after["views"]]
+check(len(again["views"]) == len(after["views"]) and len(renewed) == len(new),
+      "the second run replaced the first run's %d views" % len(new))
 
 # Stage=3 on a cylinder: the singular line view exists once the graph stage runs and finds lines.
 gmsh.model.add("cylinder")

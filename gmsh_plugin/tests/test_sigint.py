@@ -1,5 +1,6 @@
 """Test (8): Ctrl-C (SIGINT) while the engine runs cancels HexBlocks, not gmsh: one error message,
-the model unchanged (the script goes on and saves no hexahedra), well before the stage would end.
+the model unchanged (with ExitOnError = 0 the script goes on and saves no hexahedra; by default
+a batch gmsh would stop there, see test_solver_mesh.py), well before the stage would end.
 Gmsh 4.8.4 has no abort signal a plugin could see (README.md, "Cancelling")."""
 import os
 import signal
@@ -16,6 +17,7 @@ Mesh 3;
 Plugin(HexBlocks).Stage = 4;
 Plugin(HexBlocks).NumThreads = 2;
 Plugin(HexBlocks).SmoothIterations = 100000;
+Plugin(HexBlocks).ExitOnError = 0;
 Plugin(HexBlocks).Run;
 Save "after.msh";
 """

@@ -1,0 +1,178 @@
+// See VolumeReplace.h.
+#include "VolumeReplace.h"
+
+#include <algorithm>
+#include <set>
+#include <vector>
+
+#include "CadProjection.h"
+#include "GEdge.h"
+#include "GFace.h"
+#include "GModel.h"
+#include "GRegion.h"
+#include "GVertex.h"
+#include "MHexahedron.h"
+#include "MLine.h"
+#include "MPoint.h"
+#include "MQuadrangle.h"
+#include "MVertex.h"
+#include "PluginError.h"
+
+namespace hbgmsh {
+
+namespace {
+
+// The volume's surfaces, their curves and the curves' points: what its mesh lies on.
+struct Closure {
+  std::set<GFace *> faces;
+  std::set<GEdge *> edges;
+  std::set<GVertex *> vertices;
+  bool has(GEntity *e) const
+  {
+    switch(e->dim()) {
+    case 2: return faces.count(static_cast<GFace *>(e)) > 0;
+    case 1: return edges.count(static_cast<GEdge *>(e)) > 0;
+    case 0: return vertices.count(static_cast<GVertex *>(e)) > 0;
+    default: return false;
+    }
+  }
+};
+
+Closure closureOf(GRegion *gr)
+{
+  Closure c;
+  for(GFace *gf : gr->faces()) {
+    c.faces.insert(gf);
+    for(GEdge *ge : gf->edges()) c.edges.insert(ge);
+    for(GVertex *gv : gf->vertices()) c.vertices.insert(gv);
+  }
+  for(GEdge *ge : c.edges)
+    for(GVertex *gv : ge->vertices()) c.vertices.insert(gv);
+  return c;
+}
+
+bool meshed(GEntity *e) { return e->getNumMeshElements() > 0 || !e->mesh_vertices.empty(); }
+
+// The node's entity: the engine's classification where the closure has that entity, the CAD
+// entity it was projected onto where that one is in the closure, the volume otherwise.
+GEntity *ownerOf(GModel *m, GRegion *gr, const Closure &c, const Results &r, std::size_t i)
+{
+  if(i < r.hexOnCad.size() && r.hexOnCad[i].entity && c.has(r.hexOnCad[i].entity))
+    return r.hexOnCad[i].entity;
+  const int tag = r.hexEntity.empty() ? -1 : r.hexEntity[i];
+  GEntity *e = nullptr;
+  switch(r.hexClass[i]) {
+  case HB_HEX_NODE_SURFACE: e = m->getFaceByTag(tag); break;
+  case HB_HEX_NODE_CURVE: e = m->getEdgeByTag(tag); break;
+  case HB_HEX_NODE_CORNER: e = m->getVertexByTag(tag); break;
+  default: break;
+  }
+  return (e && c.has(e)) ? e : gr;
+}
+
+// A node on its entity, with the parameters Gmsh's meshers give theirs (the projection's, or the
+// entity's own inverse map) where the entity has an exact geometry.
+MVertex *makeNode(GEntity *e, const Results &r, std::size_t i)
+{
+  const double x = r.hexXyz[3 * i], y = r.hexXyz[3 * i + 1], z = r.hexXyz[3 * i + 2];
+  const bool projected = i < r.hexOnCad.size() && r.hexOnCad[i].entity == e;
+  if(e->dim() == 2 && exactGeometry(e)) {
+    SPoint2 uv = projected ? SPoint2(r.hexOnCad[i].u, r.hexOnCad[i].v) :
+                             static_cast<GFace *>(e)->parFromPoint(SPoint3(x, y, z));
+    return new MFaceVertex(x, y, z, e, uv.x(), uv.y());
+  }
+  if(e->dim() == 1 && exactGeometry(e)) {
+    const double u =
+      projected ? r.hexOnCad[i].u : static_cast<GEdge *>(e)->parFromPoint(SPoint3(x, y, z));
+    return new MEdgeVertex(x, y, z, e, u);
+  }
+  return new MVertex(x, y, z, e);
+}
+
+}  // namespace
+
+void checkReplaceable(GRegion *gr)
+{
+  if(!gr->embeddedFaces().empty() || !gr->embeddedEdges().empty() ||
+     !gr->embeddedVertices().empty())
+    throw PluginError(format("volume %d has embedded surfaces, curves or points, which HexBlocks "
+                             "cannot keep in a hexahedral mesh; remove them, or set KeepTets = 1",
+                             gr->tag()));
+  const Closure c = closureOf(gr);
+  for(GFace *gf : c.faces)
+    for(GRegion *other : gf->regions())
+      if(other != gr && meshed(other))
+        throw PluginError(format(
+          "volume %d shares surface %d with volume %d, whose mesh would lose its nodes when "
+          "the surface gets the hexahedra's quadrangles; HexBlocks does not mesh several "
+          "volumes conformingly yet: convert a model of one volume (or fuse the volumes), or "
+          "set KeepTets = 1",
+          gr->tag(), gf->tag(), other->tag()));
+  for(GEdge *ge : c.edges)
+    for(GFace *gf : ge->faces())
+      if(!c.faces.count(gf) && meshed(gf))
+        throw PluginError(format("curve %d of volume %d also bounds surface %d, which is not on "
+                                 "the volume and keeps its mesh; set KeepTets = 1",
+                                 ge->tag(), gr->tag(), gf->tag()));
+  for(GVertex *gv : c.vertices)
+    for(GEdge *ge : gv->edges())
+      if(!c.edges.count(ge) && meshed(ge))
+        throw PluginError(format("point %d of volume %d also ends curve %d, which is not on the "
+                                 "volume and keeps its mesh; set KeepTets = 1",
+                                 gv->tag(), gr->tag(), ge->tag()));
+}
+
+ReplaceCounts replaceVolumeMesh(GModel *m, GRegion *gr, const Results &r, const HexBoundary &b)
+{
+  const Closure c = closureOf(gr);
+  gr->deleteMesh();
+  for(GFace *gf : c.faces) gf->deleteMesh();
+  for(GEdge *ge : c.edges) ge->deleteMesh();
+  for(GVertex *gv : c.vertices) gv->deleteMesh();
+
+  ReplaceCounts n;
+  const std::size_t nv = r.hexXyz.size() / 3;
+  std::vector<MVertex *> v(nv);
+  for(std::size_t i = 0; i < nv; i++) {
+    GEntity *e = ownerOf(m, gr, c, r, i);
+    v[i] = makeNode(e, r, i);
+    e->mesh_vertices.push_back(v[i]);
+    n.onCad += e != gr;
+  }
+  n.nodes = nv;
+  const int64_t *h = r.hexes.data();
+  for(std::size_t k = 0; k < r.hexes.size() / 8; k++, h += 8) {
+    auto *hex =
+      new MHexahedron(v[h[0]], v[h[1]], v[h[2]], v[h[3]], v[h[4]], v[h[5]], v[h[6]], v[h[7]]);
+    if(hex->getVolumeSign() < 0) {
+      hex->reverse();
+      n.reversed++;
+    }
+    gr->hexahedra.push_back(hex);
+  }
+  n.hexes = gr->hexahedra.size();
+  for(const BoundaryQuad &q : b.quads) {
+    GFace *gf = m->getFaceByTag(q.surface);
+    if(!gf || !c.faces.count(gf)) continue;
+    gf->quadrangles.push_back(new MQuadrangle(v[q.v[0]], v[q.v[1]], v[q.v[2]], v[q.v[3]]));
+    n.quads++;
+  }
+  for(const BoundaryEdge &e : b.edges) {
+    GEdge *ge = m->getEdgeByTag(e.curve);
+    if(!ge || !c.edges.count(ge)) continue;
+    ge->lines.push_back(new MLine(v[e.a], v[e.b]));
+    n.lines++;
+  }
+  for(const BoundaryPoint &p : b.points) {
+    GVertex *gv = m->getVertexByTag(p.point);
+    if(!gv || !c.vertices.count(gv)) continue;
+    gv->points.push_back(new MPoint(v[p.node]));
+    n.points++;
+  }
+  gr->deleteVertexArrays();
+  for(GFace *gf : c.faces) gf->deleteVertexArrays();
+  for(GEdge *ge : c.edges) ge->deleteVertexArrays();
+  return n;
+}
+
+}  // namespace hbgmsh

@@ -1,0 +1,33 @@
+// The hexahedra replacing the tetrahedra in the user's own volume entity (KeepTets = 0): the
+// volume gets the hexahedra, each of its surfaces the boundary quadrangles on it, each curve the
+// quadrangles' edges along it, each point its corner node; the nodes are shared and owned the way
+// Gmsh's own meshers own them (a boundary node by its surface, curve or point), so the model's
+// physical groups hold the hex mesh and a later Mesh 1/2/3 re-meshes it like Gmsh's own.
+#pragma once
+
+#include "GmshConfig.h"
+
+#include <cstddef>
+
+#include "EngineResults.h"
+#include "HexBoundary.h"
+#include "ModelInput.h"
+
+class GModel;
+class GRegion;
+
+namespace hbgmsh {
+
+// Before the engine runs: throws a PluginError when the mesh of the volume's surfaces, curves or
+// points is also used by a meshed entity outside it (a neighbour volume, a free surface), which
+// replacing it would leave with deleted nodes.
+void checkReplaceable(GRegion *gr);
+
+struct ReplaceCounts {
+  std::size_t hexes = 0, quads = 0, lines = 0, points = 0, nodes = 0, onCad = 0, reversed = 0;
+};
+
+// Deletes the mesh of gr and of its surfaces, curves and points and puts the hex mesh there.
+ReplaceCounts replaceVolumeMesh(GModel *m, GRegion *gr, const Results &r, const HexBoundary &b);
+
+}  // namespace hbgmsh

@@ -1,0 +1,78 @@
+"""Test (11): the solver mesh through the Python API. The plugin's result in the model itself
+(hexahedra in the part's volume and groups, quadrangles on every surface), a second run replacing
+the first, Mesh.ElementOrder = 2 giving 27-node hexahedra, and a refused two-volume model: the
+exception, the reason read back with the gmsh.logger recipe of README.md, the model unchanged."""
+from gmshapi import gmsh, run_plugin, snapshot
+from hbtest import check
+from solver_mesh import check_groups, check_solver_mesh
+
+
+def part(order=1):
+    gmsh.model.add("part%d" % order)
+    occ = gmsh.model.occ
+    occ.addBox(0, 0, 0, 1, 1, 0.5, 1)
+    occ.addBox(0.5, 0.5, -1, 1, 1, 3, 2)
+    occ.cut([(3, 1)], [(3, 2)])
+    occ.synchronize()
+    gmsh.model.addPhysicalGroup(3, [1], 1)
+    gmsh.model.setPhysicalName(3, 1, "solid")
+    bottom = [t for d, t in gmsh.model.getEntitiesInBoundingBox(-0.1, -0.1, -0.1, 1.1, 1.1, 0.01, 2)]
+    walls = [t for d, t in gmsh.model.getEntities(2) if t not in bottom]
+    gmsh.model.setPhysicalName(2, gmsh.model.addPhysicalGroup(2, bottom), "bottom")
+    gmsh.model.setPhysicalName(2, gmsh.model.addPhysicalGroup(2, walls), "walls")
+    gmsh.option.setNumber("Mesh.MeshSizeMax", 0.12 if order == 1 else 0.2)
+    gmsh.option.setNumber("Mesh.ElementOrder", order)
+    gmsh.model.mesh.generate(3)
+
+
+GROUPS = {(3, "solid"): [1], (2, "bottom"): None, (2, "walls"): None}
+gmsh.initialize()
+part()
+ok, log = run_plugin(NumThreads=2)
+check(ok, "the plugin ran with its defaults")
+n1 = check_solver_mesh("API", [1])
+check_groups("API", GROUPS)
+nviews = len(gmsh.view.getTags())
+check(nviews >= 4, "frame and block views (%d)" % nviews)
+ok, log = run_plugin(HexSize=0.2)
+n2 = check_solver_mesh("API, second run", [1])
+check(ok and n2 != n1, "the second run replaced the first (%d -> %d hexahedra)" % (n1, n2))
+check_groups("API, second run", GROUPS)
+check(len(gmsh.view.getTags()) == nviews, "the second run's views replaced the first's (%d)"
+      % len(gmsh.view.getTags()))
+check(all(gmsh.option.getNumber("View[%d].Visible" % i) == 0 for i in range(nviews)),
+      "the views are hidden: the mesh shows first")
+
+gmsh.plugin.setNumber("HexBlocks", "HexSize", 0)
+part(order=2)
+ok, log = run_plugin()
+check(ok and "raising the hexahedral mesh to order 2" in log, "Mesh.ElementOrder = 2: the run raised the order")
+check_solver_mesh("API, order 2", [1], order=2)
+
+# Two volumes sharing a surface: refused, the reason in the log, the model unchanged.
+gmsh.model.add("two")
+gmsh.option.setNumber("Mesh.ElementOrder", 1)
+gmsh.model.occ.addBox(0, 0, 0, 1, 1, 1)
+gmsh.model.occ.addBox(1, 0, 0, 1, 1, 1)
+gmsh.model.occ.fragment([(3, 1)], [(3, 2)])
+gmsh.model.occ.synchronize()
+gmsh.option.setNumber("Mesh.MeshSizeMax", 0.3)
+gmsh.model.mesh.generate(3)
+before = snapshot()
+# The README's recipe: gmsh.plugin.run raises "Unknown plugin or plugin action"; the reason is
+# the plugin's error, read from the logger.
+gmsh.logger.start()
+try:
+    gmsh.plugin.run("HexBlocks")
+    raised = None
+except Exception as e:
+    raised = str(e)
+reason = [l for l in gmsh.logger.get() if l.startswith("Error: Plugin(HexBlocks)")]
+gmsh.logger.stop()
+print("info: exception %r, reason %s" % (raised, reason))
+check(raised is not None, "two volumes: gmsh.plugin.run raised")
+check(len(reason) == 1 and "2 volumes with tetrahedra" in reason[0] and "VolumeTag" in reason[0],
+      "two volumes: the logger holds the reason and what to try")
+check(snapshot() == before, "two volumes: the model is unchanged")
+gmsh.finalize()
+print("solver mesh API test passed")
