@@ -34,10 +34,19 @@ def hex_faces_and_edges(hexes):
     return faces, edges
 
 
+def feature(dim, tag):
+    """A curve between two surfaces, or a point where three curves meet: not a seam of a closed
+    surface or the seam's end on a circle, where the hex mesh has no edge or node of its own."""
+    import gmsh
+    up = set(gmsh.model.getAdjacencies(dim, tag)[0])
+    return len(up) >= (2 if dim == 1 else 3)
+
+
 def check_solver_mesh(what, volumes, order=1, saved=False):
     """volumes: the volume tags that must hold the hexahedra; saved: the model was read from a
     file, which holds the curves' and points' elements only where they are in a physical group
-    (Mesh.SaveAll = 0). Returns the number of hexahedra."""
+    (Mesh.SaveAll = 0). Feature curves and corners must hold lines and a node, every other curve
+    and point may. Returns the number of hexahedra."""
     import gmsh
     ents = gmsh.model.getEntities()
     check(sorted(t for d, t in ents if d == 3) == sorted(volumes),
@@ -62,11 +71,11 @@ def check_solver_mesh(what, volumes, order=1, saved=False):
             check(all(frozenset(x) in boundary for x in q),
                   "%s: every quadrangle of surface %d is a boundary face of a hexahedron" % (what, t))
             quads += q
-        elif d == 1 and (e or not saved):
+        elif d == 1 and (e or (not saved and feature(d, t))):
             lines = [x[:2] for ty in e for x in e[ty]]
             check(lines and set(e) <= LINE and all(frozenset(x) in edges for x in lines),
                   "%s: curve %d holds %d lines, each an edge of a hexahedron" % (what, t, len(lines)))
-        elif d == 0 and (e or not saved):
+        elif d == 0 and (e or (not saved and feature(d, t))):
             check(len(e.get(15, [])) == 1, "%s: point %d holds its corner node" % (what, t))
     check(len(quads) == len(boundary) and len(set(frozenset(q) for q in quads)) == len(quads),
           "%s: the %d quadrangles are the hexahedra's %d boundary faces, each once"

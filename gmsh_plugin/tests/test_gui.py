@@ -41,3 +41,7 @@ for y in range(0, h, 7):  # filtered rows still differ when the picture does
     colours.add(raw[y * stride:(y + 1) * stride])
 check(w >= 200 and h >= 200 and len(colours) > 10,
       "a %dx%d picture with content (%d distinct sampled rows)" % (w, h, len(colours)))
+views = [int(x) for x in __import__("re").findall(r"HB_NUM_VIEWS (\d+)", log)]
+visible = [int(x) for x in __import__("re").findall(r"HB_VISIBLE_VIEWS (\d+)", log)]
+check(views and views[0] >= 4 and visible == [0],
+      "the %s views exist and are hidden (%s visible): the hex mesh shows first" % (views, visible))

@@ -1,6 +1,6 @@
 """Test (11): the solver mesh through the Python API. The plugin's result in the model itself
 (hexahedra in the part's volume and groups, quadrangles on every surface), a second run replacing
-the first, Mesh.ElementOrder = 2 giving 27-node hexahedra, and a refused two-volume model: the
+the first, a box with a hole, Mesh.ElementOrder = 2 giving 27-node hexahedra, and a refused two-volume model: the
 exception, the reason read back with the gmsh.logger recipe of README.md, the model unchanged."""
 from gmshapi import gmsh, run_plugin, snapshot
 from hbtest import check
@@ -44,6 +44,22 @@ check(all(gmsh.option.getNumber("View[%d].Visible" % i) == 0 for i in range(nvie
       "the views are hidden: the mesh shows first")
 
 gmsh.plugin.setNumber("HexBlocks", "HexSize", 0)
+# A box with a hole (a curved surface, curves closed on themselves): the hole's group too.
+gmsh.model.add("hole")
+gmsh.model.occ.addBox(0, 0, 0, 2, 2, 0.5, 1)
+gmsh.model.occ.addCylinder(1, 1, -1, 0, 0, 3, 0.4, 2)
+gmsh.model.occ.cut([(3, 1)], [(3, 2)])
+gmsh.model.occ.synchronize()
+hole = [t for _, t in gmsh.model.getEntitiesInBoundingBox(0.5, 0.5, -0.1, 1.5, 1.5, 0.6, 2)]
+gmsh.model.setPhysicalName(3, gmsh.model.addPhysicalGroup(3, [1]), "solid")
+gmsh.model.setPhysicalName(2, gmsh.model.addPhysicalGroup(2, hole), "hole")
+gmsh.option.setNumber("Mesh.MeshSizeMax", 0.1)
+gmsh.model.mesh.generate(3)
+ok, log = run_plugin()
+check(ok, "box with a hole: the plugin ran")
+check_solver_mesh("box with a hole", [1])
+check_groups("box with a hole", {(3, "solid"): [1], (2, "hole"): hole})
+
 part(order=2)
 ok, log = run_plugin()
 check(ok and "raising the hexahedral mesh to order 2" in log, "Mesh.ElementOrder = 2: the run raised the order")
