@@ -58,6 +58,14 @@ target_link_options(hexblocks PRIVATE
   -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/hexblocks.map -Wl,--no-undefined)
 set_property(TARGET hexblocks APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/hexblocks.map)
 
+# The build keeps its debug information (RelWithDebInfo); what is installed is stripped, as
+# `cmake --install --strip` would (libhexblocks.so is about 105 MB with it). This rule comes
+# first, so that it applies to every install rule after it, in this directory and below.
+option(HB_INSTALL_STRIP "strip the installed libraries and programs" ON)
+if(HB_INSTALL_STRIP)
+  install(CODE "set(CMAKE_INSTALL_DO_STRIP TRUE)")
+endif()
+
 install(TARGETS hexblocks EXPORT hexblocksTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

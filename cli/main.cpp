@@ -33,11 +33,12 @@ void warn(const hbcli::Options &o, const std::string &msg) {
   if (!o.quiet) std::fprintf(stderr, "%s: warning: %s\n", kProgram, msg.c_str());
 }
 
-// 0, or 3 when the stage asked for explicitly is not implemented; 1 on failure.
-int exit_code_for(const hbcli::Options &o, const hbcli::RunLog &log) {
+// 0 when the product asked for (the hex mesh, or the stage given with --stage) was made; 3 when
+// a stage before it is not implemented for this input; 1 on failure.
+int exit_code_for(const hbcli::RunLog &log) {
   switch (log.stop) {
     case hbcli::StopReason::Completed: return 0;
-    case hbcli::StopReason::NotImplemented: return o.stage_explicit ? 3 : 0;
+    case hbcli::StopReason::NotImplemented: return 3;
     case hbcli::StopReason::Cancelled: return 130;
     case hbcli::StopReason::Failed: return 1;
   }
@@ -84,18 +85,26 @@ int run(int argc, char **argv) {
     return fail(1, e.what());
   }
   for (const auto &w : input.warnings) warn(opt, w);
+  // The blocks may cross the surface between two volumes: rather than one hex mesh that keeps
+  // neither volume, no hex mesh.
+  if (input.num_input_volumes > 1 && opt.stage >= StopStage::Blocks)
+    return fail(1, "the input has " + std::to_string(input.num_input_volumes) +
+                       " volumes; HexBlocks cannot yet keep its blocks inside each volume, and merging them would "
+                       "lose the volumes and their interface: fuse them into one volume, or mesh each volume from "
+                       "a file of its own (--stage graph still shows the frame field of all of them)");
 
   ProgressBar bar(!opt.quiet && ProgressBar::stderr_is_terminal());
   RunLog log;
   log = run_pipeline(engine, input, opt, bar);
   for (const auto &w : log.warnings) warn(opt, w);
   log.warnings.insert(log.warnings.begin(), param_warnings.begin(), param_warnings.end());
-  int code = exit_code_for(opt, log);
+  int code = exit_code_for(log);
   if (!log.message.empty()) {
     if (log.stop == StopReason::Failed) std::fprintf(stderr, "%s: error: %s\n", kProgram, log.message.c_str());
     else if (code != 0) std::fprintf(stderr, "%s: %s\n", kProgram, log.message.c_str());
     // with exit code 0 the summary on stdout says it
   }
+  if (opt.verbose && !log.detail.empty()) std::fprintf(stderr, "%s: the library's reason: %s\n", kProgram, log.detail.c_str());
 
   RunSummary summary;
   summary.input_path = opt.input;
@@ -135,7 +144,7 @@ int run(int argc, char **argv) {
     std::string why;
     if (written.msh_file.empty() && written.field_vtk.empty()) {
       warn(opt, "--png skipped: no hex mesh yet (add --vtk to draw the tets)");
-    } else if (render_png(draw, prefix + ".png", opt.verbose, why)) {
+    } else if (render_png(draw, prefix + ".png", input.xyz, opt.verbose, why)) {
       summary.extra_files.push_back(prefix + ".png");
     } else {
       warn(opt, "--png skipped: " + why);

@@ -78,8 +78,11 @@ std::string help_text(const char *program) {
       "  --tets N             target number of tets instead of --size (one remesh at most)\n"
       "\n"
       "Outputs (PREFIX defaults to the input's base name, in the current directory):\n"
-      "  -o, --output PREFIX  prefix of every file written (default: input base name)\n"
-      "                       PREFIX.msh        hex mesh, Gmsh 4.1 ASCII, whenever hexes exist\n"
+      "  -o, --output PREFIX  prefix of every file written (default: input base name);\n"
+      "                       -o NAME.msh is the same as -o NAME\n"
+      "                       PREFIX.msh        hex mesh, Gmsh 4.1 ASCII, whenever hexes exist:\n"
+      "                                         hexes per input volume, boundary quads per input\n"
+      "                                         surface, one physical group each\n"
       "  --vtk                PREFIX_field.vtk  frames (axis1/2/3) and node kind on the tets\n"
       "                       PREFIX_graph.vtk  singular lines and points\n"
       "                       PREFIX_hex.vtk    hexes with their scaled Jacobian (default off)\n"
@@ -92,13 +95,13 @@ std::string help_text(const char *program) {
       "  -h, --help           this text\n"
       "  --version            versions of the tool and of the library\n"
       "\n"
-      "Stages not implemented by the library: the tool says \"stage X is not implemented yet;\n"
-      "stopping after Y\", writes what exists and exits 0 when --stage was not given (the\n"
-      "default is \"as far as the library goes\"); when --stage asked for X or a later stage,\n"
-      "it exits 3.\n"
+      "A stage the library cannot do for this input: the tool says \"no hex mesh: the X stage\n"
+      "cannot handle this model yet (stopped after Y); try ...\", writes what exists and exits 3\n"
+      "(with --stage, only when X is the stage asked for or one before it).\n"
       "\n"
-      "Exit status: 0 success, 1 error (input, meshing, engine), 2 bad command line,\n"
-      "3 the stage asked for with --stage is not implemented by the library, 130 interrupted\n"
+      "Exit status: 0 the hex mesh (or the stage given with --stage) was made, 1 error (input,\n"
+      "meshing, engine), 2 bad command line, 3 no hex mesh (or not the stage given with\n"
+      "--stage): a stage the library cannot do for this input, 130 interrupted\n"
       "(Ctrl-C cancels the running stage and still writes what the earlier stages made).\n";
 }
 
@@ -219,6 +222,8 @@ ParseResult parse_options(int argc, char **argv, Options &opt, std::string &erro
         if (!take()) return ParseResult::Error;
         if (value.empty()) return bad("a file prefix");
         opt.output = value;
+        // "-o NAME.msh" names the mesh file: the prefix of every file is NAME.
+        if (value.size() > 4 && value.compare(value.size() - 4, 4, ".msh") == 0) opt.output.resize(value.size() - 4);
       } else {
         error = "unknown option " + name + " (see --help)";
         return ParseResult::Error;

@@ -2,42 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
+#include "boundary_quads.h"
 #include "hex_quality.h"
 #include "write_msh.h"
 #include "write_vtk.h"
 
 namespace hbcli {
 namespace {
-
-// Input volume of each block: the volume of the tet holding the centroid of the block's
-// first hex (nearest tet centroid if none holds it). Only used with several input volumes.
-std::vector<int32_t> block_volumes(const TetInput &m, const double *hxyz, const int64_t *hexes, int64_t nh,
-                                   const int32_t *block) {
-  std::map<int32_t, int64_t> first;  // block -> first hex
-  for (int64_t h = 0; h < nh; ++h) first.emplace(block ? block[h] : 0, h);
-  std::map<int32_t, int32_t> vol_of;
-  for (const auto &bf : first) {
-    double c[3] = {0, 0, 0};
-    for (int k = 0; k < 8; ++k)
-      for (int d = 0; d < 3; ++d) c[d] += hxyz[3 * hexes[8 * bf.second + k] + d] / 8.0;
-    int32_t best = m.tet_volume.empty() ? 1 : m.tet_volume[0];
-    double best_d = 1e300;
-    for (int64_t t = 0; t < m.num_tets(); ++t) {
-      const int64_t *tv = &m.tets[size_t(4 * t)];
-      double g[3] = {0, 0, 0};
-      for (int k = 0; k < 4; ++k)
-        for (int d = 0; d < 3; ++d) g[d] += m.xyz[size_t(3 * tv[k] + d)] / 4.0;
-      const double dist = (g[0] - c[0]) * (g[0] - c[0]) + (g[1] - c[1]) * (g[1] - c[1]) + (g[2] - c[2]) * (g[2] - c[2]);
-      if (dist < best_d) { best_d = dist; best = m.tet_volume[size_t(t)]; }
-    }
-    vol_of[bf.first] = best;
-  }
-  std::vector<int32_t> out(static_cast<size_t>(nh));
-  for (int64_t h = 0; h < nh; ++h) out[size_t(h)] = vol_of[block ? block[h] : 0];
-  return out;
-}
 
 // Hexes with their scaled Jacobian (computed here), block ids and node classes, as VTK.
 void write_hex_vtk(const std::string &path, const Engine::Array<double> &hx, const Engine::Array<int64_t> &hexes,
@@ -151,9 +123,14 @@ Written write_outputs(const Engine &e, const TetInput &m, const Options &o, cons
       mesh.group.resize(size_t(nh));
       for (int64_t h = 0; h < nh; ++h) mesh.group[size_t(h)] = block[h] + 1;  // physical tags > 0
       mesh.group_prefix = "block";
-    } else if (m.num_input_volumes > 1) {
-      mesh.group = block_volumes(m, hx.data, hexes.data, nh, block);
+    } else if (!m.tet_volume.empty()) {
+      mesh.group.assign(size_t(nh), m.tet_volume[0]);  // one input volume (main.cpp refuses more)
     }
+    const auto nent = e.array_int32(HB_ARRAY_HEX_NODE_ENTITY);
+    const SurfaceQuads boundary = boundary_quads(hx.data, hexes.data, nh, ncl.count == nn ? ncl.data : nullptr,
+                                                 nent.count == nn ? nent.data : nullptr, m);
+    mesh.quads = &boundary.quads;
+    mesh.quad_surface = &boundary.surface;
     w.msh_file = prefix + ".msh";
     write_msh41(w.msh_file, mesh);
     w.files.push_back(w.msh_file);

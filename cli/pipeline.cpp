@@ -121,8 +121,11 @@ RunLog run_pipeline(Engine &e, TetInput &m, const Options &o, ProgressBar &bar) 
       log.stop = StopReason::NotImplemented;
       // The engine says why (which kind of domain or field it cannot handle yet, and where).
       const char *why = hb_last_error(e.get());
-      log.message = std::string("stage ") + stage_label(stage) + " is not implemented yet; stopping after " + after +
-                    (why && *why ? std::string(" (") + why + ")" : std::string());
+      log.message = std::string("no hex mesh: the ") + stage_label(stage) +
+                    " stage cannot handle this model yet (stopped after " + after +
+                    "); try a finer --size or another --feature-angle" +
+                    (why && *why ? "; --verbose shows the library's reason" : "");
+      log.detail = why ? why : "";
     } else if (s == HB_ERR_CANCELLED || ProgressBar::interrupted()) {
       log.stop = StopReason::Cancelled;
       log.message = std::string("stage ") + stage_label(stage) + " cancelled; stopping after " + after;

@@ -33,7 +33,8 @@ struct RunLog {
   hb_stage last_done = HB_STAGE_NONE;    // last stage that succeeded
   StopReason stop = StopReason::Completed;
   hb_stage stop_stage = HB_STAGE_NONE;   // the stage that was not implemented / failed
-  std::string message;                   // the line to print about the stop
+  std::string message;                   // the line to print about the stop: what, and what to try
+  std::string detail;                    // the library's own reason (shown with --verbose)
   bool classification_used = false;
   double peak_rss_mb_input = 0;          // after reading and tetrahedralizing
   std::vector<std::string> warnings;

@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -37,9 +39,30 @@ std::string absolute(const std::string &p) {
   return std::string(buf) + "/" + p;
 }
 
+// Gmsh fits the x and y extents of the model into the window before rotating it
+// (drawContext::initProjection); rotated, a tall model leaves the window. Any rotation of the
+// model stays inside the sphere of its bounding box's diagonal around the centre Gmsh rotates it
+// about: the scale that fits that sphere, 1 when the model fits as it is.
+double whole_model_scale(const std::vector<double> &xyz, double window_h_over_w) {
+  if (xyz.size() < 3) return 1;
+  double lo[3], hi[3];
+  for (int d = 0; d < 3; ++d) lo[d] = hi[d] = xyz[size_t(d)];
+  for (size_t i = 0; i + 2 < xyz.size(); i += 3)
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], xyz[i + size_t(d)]);
+      hi[d] = std::max(hi[d], xyz[i + size_t(d)]);
+    }
+  const double dx = hi[0] - lo[0], dy = hi[1] - lo[1], dz = hi[2] - lo[2];
+  const double diag = std::sqrt(dx * dx + dy * dy + dz * dz);
+  const double width = std::max(dx, dy / window_h_over_w), height = std::max(dy, dx * window_h_over_w);
+  if (!(diag > 0) || !(std::min(width, height) > 0)) return 1;
+  return std::min(1.0, std::min(width, height) / diag);
+}
+
 }  // namespace
 
-bool render_png(const std::vector<std::string> &files, const std::string &png, bool verbose, std::string &why) {
+bool render_png(const std::vector<std::string> &files, const std::string &png, const std::vector<double> &xyz,
+                bool verbose, std::string &why) {
   const std::string xvfb = find_in_path("xvfb-run"), gmsh = find_in_path("gmsh");
   if (xvfb.empty()) { why = "xvfb-run is not installed (apt-get install xvfb)"; return false; }
   if (gmsh.empty()) { why = "the gmsh program is not installed (apt-get install gmsh)"; return false; }
@@ -59,6 +82,11 @@ bool render_png(const std::vector<std::string> &files, const std::string &png, b
       "General.RotationZ = -30;\nMesh.ColorCarousel = 0;\nMesh.Lines = 1;\nMesh.LineWidth = 2;\n"
       "Mesh.Color.Lines = {220, 20, 20};\nMesh.Color.Tetrahedra = {225, 225, 225};\n"
       "Mesh.Color.Hexahedra = {90, 160, 230};\n";
+  const double scale = whole_model_scale(xyz, 900.0 / 1200.0);
+  char zoom[160];
+  std::snprintf(zoom, sizeof zoom, "General.ScaleX = %.6g;\nGeneral.ScaleY = %.6g;\nGeneral.ScaleZ = %.6g;\n", scale,
+                scale, scale);
+  script += zoom;
   script += hexes ? "Mesh.VolumeFaces = 1;\nMesh.VolumeEdges = 1;\n" : "Mesh.VolumeFaces = 0;\nMesh.VolumeEdges = 1;\nMesh.Light = 0;\n";
   script += "Draw;\nPrint \"" + out + "\";\nExit;\n";
   const bool wrote = write(fd, script.data(), script.size()) == ssize_t(script.size());

@@ -1,6 +1,8 @@
-// A small writer of Gmsh MSH 4.1 ASCII files: nodes, one element type, one volume entity
-// (and physical group) per group id.
+// A small writer of Gmsh MSH 4.1 ASCII files: nodes, one volume element type with one volume
+// entity (and physical group) per group id, and optionally the boundary quadrangles with one
+// surface entity (and physical group) per surface id, sharing the volume elements' nodes.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,6 +17,10 @@ struct MshVolumeMesh {
   int nodes_per_element = 8;
   std::vector<int32_t> group;                 // per element: volume entity / physical tag (>0)
   std::string group_prefix = "volume";        // physical names: "<prefix>_<tag>"
+  // Boundary quadrangles (Gmsh type 3), 0-based node indices, and their surface ids (> 0).
+  const std::vector<std::array<int64_t, 4>> *quads = nullptr;
+  const std::vector<int32_t> *quad_surface = nullptr;
+  std::string surface_prefix = "surface";     // physical names: "<prefix>_<tag>"
 };
 
 // Throws std::runtime_error when the file cannot be written.

@@ -17,7 +17,7 @@ modes = sys.argv[2:]
 if "field" in modes:
     names = {s["name"]: s["status"] for s in report["stages"]}
     if report["stop_reason"] == "not_implemented":
-        assert "not implemented yet" in report["stop_message"], report["stop_message"]
+        assert "cannot handle this model yet" in report["stop_message"], report["stop_message"]
     else:
         assert names.get("field") == "ok", names
 if "remeshed" in modes:

@@ -37,7 +37,7 @@ hb_cli_test(cli_empty_off ARGS "${_cli_data}/empty.off" RC 1 DEFS "-DSTDERR_LINE
 hb_cli_test(cli_open_surface_off ARGS "${_cli_data}/open_box.off" RC 1
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=not a closed manifold")
 hb_cli_test(cli_stl_cube_field ARGS "${_cli_data}/cube.stl@@--stage@@field@@--json@@--vtk@@--quiet@@-o@@cube" RC "0@@3"
-  DEFS "-DRC_3_STDERR=stage (mesh|field) is not implemented yet; stopping after" "-DEXPECT_FILES=cube.json"
+  DEFS "-DRC_3_STDERR=no hex mesh: the (mesh|field) stage cannot handle this model yet" "-DEXPECT_FILES=cube.json"
        "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py" "-DPY_ARGS=cube.json@@field")
 # TetGen's own formats, features from the dihedral angle, through to hexes.
 foreach(_fmt poly smesh)
@@ -100,4 +100,17 @@ find_program(HB_XVFB_RUN xvfb-run)
 if(HB_XVFB_RUN AND HB_GMSH_EXE)
   hb_cli_test(cli_png ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--stage@@field@@--vtk@@--png@@--quiet" RC "0@@3"
     DEFS "-DEXPECT_FILES=box.png@@box_field.vtk")
+  # A tall model, framed whole in the oblique view.
+  hb_cli_test(cli_png_tall_framed ARGS "${_cli_data}/tall_column.geo@@--png@@--quiet@@-o@@tall" RC 0
+    DEFS "-DEXPECT_FILES=tall.png@@tall.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_png_framed.py"
+         "-DPY_ARGS=tall.png")
 endif()
+# The .msh a solver can use: -o NAME.msh names the file, the hexes in the input's volume and the
+# boundary quads on each of its 6 surfaces, each with a physical group.
+hb_cli_test(cli_msh_surfaces ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--quiet@@-o@@box_out.msh" RC 0
+  DEFS "-DEXPECT_FILES=box_out.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_msh_surfaces.py"
+       "-DPY_ARGS=box_out.msh@@6@@1")
+# No hex mesh, non-zero exit, and no .msh: a model of two volumes is refused with the reason.
+hb_cli_test(cli_two_volumes_refused ARGS "${_cli_data}/two_boxes.geo@@--quiet@@-o@@two.msh" RC 1
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=the input has 2 volumes; HexBlocks cannot yet keep its blocks"
+       "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_no_files.py" "-DPY_ARGS=two.msh@@two.msh.msh")
