@@ -15,7 +15,6 @@ namespace hbgmsh {
 
 struct Results {
   int stagesDone = 0;                  // plugin numbering: 1 field ... 4 blocks
-  std::string notImplemented;          // name of the stage that stopped the pipeline, if any
   std::string framesStage;             // "field" or "smooth"
   std::vector<double> frames;          // 4 per node
   bool haveGraph = false;

@@ -17,9 +17,10 @@ struct ContextDeleter {
 };
 using ContextPtr = std::unique_ptr<hb_context, ContextDeleter>;
 
-// Runs one stage; false when it is not implemented (the pipeline stops there).
-bool runStage(hb_context *ctx, hb_status (*stage)(hb_context *), hb_stage id, const char *call,
-              ProgressState &ps)
+// Runs one stage; a stage the engine cannot do for this model is a failure with advice, since
+// the result asked for (the hex mesh, by default) cannot be made.
+void runStage(hb_context *ctx, hb_status (*stage)(hb_context *), hb_stage id, const char *call,
+              ProgressState &ps, bool lastWanted)
 {
   Msg::Info("HexBlocks: %s stage...", hb_stage_name(id));
   ps.lastPercent = -1;
@@ -30,14 +31,14 @@ bool runStage(hb_context *ctx, hb_status (*stage)(hb_context *), hb_stage id, co
     throw PluginError(format("cancelled by Ctrl-C (SIGINT) during the %s stage", hb_stage_name(id)));
   if(status == HB_ERR_NOT_IMPLEMENTED) {
     const char *detail = hb_last_error(ctx);
-    Msg::Warning("Plugin(HexBlocks): the %s stage is not implemented in this version of "
-                 "HexBlocks (%s): the pipeline stops there; the results of the stages that ran "
-                 "are shown, no hexahedra are created",
-                 hb_stage_name(id), (detail && *detail) ? detail : "no details");
-    return false;
+    throw PluginError(format(
+      "no %s: the %s stage is not implemented for this model in this version of HexBlocks; "
+      "try a finer tet mesh (Mesh.MeshSizeMax), another FeatureAngle, or a lower Stage to look "
+      "at the frame field and its singular lines (the engine says: %s)",
+      lastWanted && id == HB_STAGE_BLOCKS ? "hexahedral mesh" : "result", hb_stage_name(id),
+      (detail && *detail) ? detail : "no details"));
   }
   check(ctx, status, call);
-  return true;
 }
 
 }  // namespace
@@ -80,10 +81,7 @@ Results runEngine(const MeshData &d, int stageWanted, int numThreads)
                                {hb_extract_graph, HB_STAGE_GRAPH, "hb_extract_graph"},
                                {hb_mesh_blocks, HB_STAGE_BLOCKS, "hb_mesh_blocks"}};
   for(int s = 0; s < stageWanted; s++) {
-    if(!runStage(ctx.get(), stages[s].fn, stages[s].id, stages[s].call, ps)) {
-      r.notImplemented = hb_stage_name(stages[s].id);
-      break;
-    }
+    runStage(ctx.get(), stages[s].fn, stages[s].id, stages[s].call, ps, s + 1 == stageWanted);
     r.stagesDone = s + 1;
   }
 

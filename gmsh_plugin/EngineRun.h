@@ -10,9 +10,8 @@
 
 namespace hbgmsh {
 
-// stageWanted: 1 field ... 4 blocks. A stage returning HB_ERR_NOT_IMPLEMENTED stops the pipeline
-// with a warning (r.notImplemented); any other failure, or Ctrl-C while a SigintCancel is alive,
-// is a PluginError.
+// stageWanted: 1 field ... 4 blocks. A stage that fails (HB_ERR_NOT_IMPLEMENTED too: what was
+// asked for cannot be made), or Ctrl-C while a SigintCancel is alive, is a PluginError.
 Results runEngine(const MeshData &d, int stageWanted, int numThreads);
 
 }  // namespace hbgmsh

@@ -31,6 +31,7 @@
 #include "PluginOptions.h"
 #include "PreviousRun.h"
 #include "ProgressAndCancel.h"
+#include "StringUtils.h"
 #include "VolumeReplace.h"
 #include "VtkOutput.h"
 
@@ -121,8 +122,8 @@ std::string GMSH_HexBlocksPlugin::getHelp() const
          "boundary of the tetrahedra.\n\n"
          "The stages are: 1 frame field initialisation (`InitMethod'), 2 smoothing "
          "(`SmoothIterations' L-BFGS iterations at most), 3 singularity graph, 4 blocks and "
-         "hexahedra (`HexSize', and `IntervalsPerTurn' for curved boundaries); `Stage' is the last one to run. A stage not implemented by "
-         "this version of HexBlocks stops the pipeline with a warning.\n\n"
+         "hexahedra (`HexSize', and `IntervalsPerTurn' for curved boundaries); `Stage' is the last one to run. A stage "
+         "this version of HexBlocks cannot do for the model is a failure, with advice.\n\n"
          "Results: with `CreateViews', three vector views of the frame axes (node data), a "
          "view of the singular lines (value: valence) and, when hexahedra are made, a view of "
          "the block id of each hexahedron, all hidden (the mesh shows first). With `KeepTets' = 0 "
@@ -183,10 +184,12 @@ void runPlugin(bool &committing)
   integerOption(OPT_EXIT_ON_ERROR, 0, 1);
   int threads = (int)integerOption(OPT_NUM_THREADS, 0, 1024);
   if(threads == 0) threads = std::max(1, Msg::GetMaxThreads());
-  const std::string vtkFile = HexBlocksOptions_String[OPT_VTK_FILE].def;
-
   GModel *m = GModel::current();
   if(!m) throw PluginError("no current model");
+  // Relative to the model's file (the .geo being run), as Gmsh resolves the script's Save.
+  std::string vtkFile = HexBlocksOptions_String[OPT_VTK_FILE].def;
+  if(!vtkFile.empty() && !m->getFileName().empty())
+    vtkFile = FixRelativePath(m->getFileName(), vtkFile);
   const MeshData *previous = co.keepTets ? nullptr : previousInput(m, volume);
   const MeshData d = previous ? *previous : readModel(m, volume);
   if(previous)
@@ -210,11 +213,7 @@ void runPlugin(bool &committing)
   }
   committing = true;
   commit(m, d, r, boundary, co);
-  if(r.notImplemented.empty())
-    Msg::Info("HexBlocks: done (%d of %d stages)", r.stagesDone, stage);
-  else
-    Msg::Info("HexBlocks: done (%d of %d stages, the %s stage is not implemented)", r.stagesDone,
-              stage, r.notImplemented.c_str());
+  Msg::Info("HexBlocks: done (%d of %d stages)", r.stagesDone, stage);
 }
 
 }  // namespace

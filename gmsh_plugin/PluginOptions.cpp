@@ -48,7 +48,8 @@ StringXNumber HexBlocksOptions_Number[OPT_NUMBER_COUNT] = {
 
 StringXString HexBlocksOptions_String[OPT_STRING_COUNT] = {
   {GMSH_FULLRC, "VTKFile", nullptr, "",
-   "If not empty, also write the results (frames or hexahedra) to this legacy VTK file"},
+   "If not empty, also write the results (frames or hexahedra) to this legacy VTK file; a "
+   "relative name is resolved against the directory of the model's file (the .geo), as Save"},
 };
 
 int64_t integerOption(NumberOption opt, int64_t lo, int64_t hi)

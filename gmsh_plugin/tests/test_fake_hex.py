@@ -1,6 +1,6 @@
 """Test (5): the hex path of the plugin, with the stand-in engine (fake_hexblocks.cpp) that makes
 a 3x3x3 grid of hexahedra: new volume, own nodes, orientation, physical group, views, KeepTets,
-a failure after a successful stage, a not implemented blocks stage, and a later re-mesh."""
+a failure after a successful stage, a not implemented blocks stage (a failure), and a later re-mesh."""
 import json
 import os
 
@@ -92,18 +92,15 @@ kind = gmsh.view.getListData(new[0])[0]
 check(list(kind) == ["VP"], "frame views are list-based once the tetrahedra are gone")
 check(not gmsh.model.getPhysicalGroups(), "no physical group added to a model without any")
 
-# 3. blocks stage not implemented: views of the earlier stages, no hexahedra
+# 3. blocks stage not implemented: a failure, nothing added
 gmsh.model.add("ni")
 box(0.5)
 os.environ["HB_FAKE_MODE"] = "blocks_ni"
 before = snapshot()
 ok, log = run_plugin(Stage=4, KeepTets=1)
-check(ok and "the blocks stage is not implemented" in log and "pipeline stops there" in log,
-      "warning: the pipeline stops at the blocks stage")
-after = snapshot()
-check(after["entities"] == before["entities"] and after["elements"] == before["elements"],
-      "no entity or element added")
-check(len(after["views"]) == len(before["views"]) + 4, "3 frame views and the singular line view")
+check(not ok and "no hexahedral mesh: the blocks stage is not implemented for this model" in log
+      and "try a finer tet mesh" in log, "a blocks stage the engine cannot do is a failure, with advice")
+check(snapshot() == before, "no view, entity or element added: the tets must not pass for the result")
 
 # 4. a stage failing after a successful one: nothing added at all
 gmsh.model.add("fail")

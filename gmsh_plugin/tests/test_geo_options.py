@@ -1,6 +1,7 @@
 """Test (12): every option of the plugin can be set from a .geo script. The option names and
 defaults are read from PluginOptions.cpp, so that a new option is tested as soon as it exists; a
-name the .geo parser takes for a keyword (as `Volume' was) makes the script fail."""
+name the .geo parser takes for a keyword (as `Volume' was) makes the script fail. A relative
+VTKFile is resolved as the script's Save is."""
 import os
 import re
 
@@ -19,11 +20,21 @@ for n, v in options:
     v = {"Stage": "1", "VTKFile": '""'}.get(n, v)
     lines.append("Plugin(HexBlocks).%s = %s;" % (n, v))
 lines += ["Plugin(HexBlocks).Run;", 'Printf("HB_OPTIONS_DONE");']
-with open("options.geo", "w") as f:
+# The script in a directory of its own, run from here: a relative VTKFile goes next to the
+# script, as its Save does.
+os.makedirs("sub", exist_ok=True)
+for f in ("sub/options.vtk", "sub/options.msh", "options.vtk"):
+    if os.path.exists(f):
+        os.remove(f)
+lines[lines.index('Plugin(HexBlocks).VTKFile = "";')] = 'Plugin(HexBlocks).VTKFile = "options.vtk";'
+lines.append('Save "options.msh";')
+with open("sub/options.geo", "w") as f:
     f.write("\n".join(lines) + "\n")
-rc, log = run([os.environ["HB_GMSH_WRAPPER"], "options.geo", "-"], "options.geo.log")
+rc, log = run([os.environ["HB_GMSH_WRAPPER"], "sub/options.geo", "-"], "options.geo.log")
 errors = [l for l in log.splitlines() if l.startswith("Error") or "Unknown" in l or "rror" in l]
 check(rc == 0 and not errors, "every option set from the .geo without an error (%d, %s)" % (rc, errors))
 check("HexBlocks: done (1 of 1 stages)" in log and "HB_OPTIONS_DONE" in log,
       "the plugin ran with Stage = 1 as set, and the script went on")
+check(os.path.exists("sub/options.msh") and os.path.exists("sub/options.vtk")
+      and not os.path.exists("options.vtk"), "VTKFile and Save both resolved against the script's directory")
 print("geo options test passed")

@@ -1,6 +1,6 @@
 """Test (11): the solver mesh through the Python API. The plugin's result in the model itself
 (hexahedra in the part's volume and groups, quadrangles on every surface), a second run replacing
-the first, a box with a hole, Mesh.ElementOrder = 2 giving 27-node hexahedra, and a refused two-volume model: the
+the first, a box with a hole, KeepTets = 1 run twice, Mesh.ElementOrder = 2 giving 27-node hexahedra, and a refused two-volume model: the
 exception, the reason read back with the gmsh.logger recipe of README.md, the model unchanged."""
 from gmshapi import gmsh, run_plugin, snapshot
 from hbtest import check
@@ -64,6 +64,21 @@ part(order=2)
 ok, log = run_plugin()
 check(ok and "raising the hexahedral mesh to order 2" in log, "Mesh.ElementOrder = 2: the run raised the order")
 check_solver_mesh("API, order 2", [1], order=2)
+
+# KeepTets = 1 twice: one hex volume beside the tets, one named group "HexBlocks".
+part()
+for k in range(2):
+    ok, log = run_plugin(KeepTets=1, HexSize=0.2 if k else 0)
+    check(ok, "KeepTets = 1, run %d" % (k + 1))
+vols = [t for _, t in gmsh.model.getEntities(3)]
+groups = [(t, gmsh.model.getPhysicalName(3, t)) for _, t in gmsh.model.getPhysicalGroups(3)]
+print("info: volumes %s, groups %s" % (vols, groups))
+check(vols == [1, 2] and list(gmsh.model.mesh.getElements(3, 2)[0]) == [5]
+      and list(gmsh.model.mesh.getElements(3, 1)[0]) == [4],
+      "KeepTets = 1 twice: the tets kept in volume 1, one hex volume 2 beside them")
+check(sorted(n for _, n in groups) == ["HexBlocks", "solid"], "one named group 'HexBlocks' (%s)" % groups)
+gmsh.plugin.setNumber("HexBlocks", "KeepTets", 0)
+gmsh.plugin.setNumber("HexBlocks", "HexSize", 0)
 
 # Two volumes sharing a surface: refused, the reason in the log, the model unchanged.
 gmsh.model.add("two")
