@@ -105,5 +105,20 @@ check(raised is not None, "two volumes: gmsh.plugin.run raised")
 check(len(reason) == 1 and "2 volumes with tetrahedra" in reason[0] and "VolumeTag" in reason[0],
       "two volumes: the logger holds the reason and what to try")
 check(snapshot() == before, "two volumes: the model is unchanged")
+ok, log = run_plugin(VolumeTag=1)
+check(not ok and "volume 1 shares surface" in log and snapshot() == before,
+      "VolumeTag = 1 of two volumes sharing a surface: refused, the model unchanged")
+
+# Two volumes apart: VolumeTag converts one, the other keeps its tets.
+gmsh.model.add("apart")
+gmsh.model.occ.addBox(0, 0, 0, 1, 1, 1)
+gmsh.model.occ.addBox(2, 0, 0, 1, 1, 1)
+gmsh.model.occ.synchronize()
+gmsh.model.mesh.generate(3)
+ok, log = run_plugin(VolumeTag=2)
+check(ok and list(gmsh.model.mesh.getElements(3, 2)[0]) == [5]
+      and list(gmsh.model.mesh.getElements(3, 1)[0]) == [4],
+      "VolumeTag = 2 of two volumes apart: volume 2 holds hexahedra, volume 1 its tets")
+gmsh.plugin.setNumber("HexBlocks", "VolumeTag", -1)
 gmsh.finalize()
 print("solver mesh API test passed")
