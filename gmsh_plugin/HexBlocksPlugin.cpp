@@ -197,7 +197,7 @@ void runPlugin(bool &committing)
               "tetrahedra they replaced; the new result replaces them",
               d.regions.front()->tag());
   refuseSeveralVolumes(d);
-  if(stage == 4 && !co.keepTets && !previous) checkReplaceable(d.regions.front());
+  if(stage == 4 && !co.keepTets && !previous) checkReplaceable(d.regions.front(), d.classified);
   co.order = std::max(CTX::instance()->mesh.order, d.order);
   Results r;
   {

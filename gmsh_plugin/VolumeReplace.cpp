@@ -91,7 +91,7 @@ MVertex *makeNode(GEntity *e, const Results &r, std::size_t i)
 
 }  // namespace
 
-void checkReplaceable(GRegion *gr)
+void checkReplaceable(GRegion *gr, bool classified)
 {
   if(!gr->embeddedFaces().empty() || !gr->embeddedEdges().empty() ||
      !gr->embeddedVertices().empty())
@@ -99,6 +99,13 @@ void checkReplaceable(GRegion *gr)
                              "cannot keep in a hexahedral mesh; remove them, or set KeepTets = 1",
                              gr->tag()));
   const Closure c = closureOf(gr);
+  for(GFace *gf : c.faces)
+    if(!classified && meshed(gf))
+      throw PluginError(format("the triangles of surface %d do not match the boundary of the "
+                               "tetrahedra of volume %d, so its boundary quadrangles could not "
+                               "be put on the surfaces; mesh the model again (Mesh 3), or set "
+                               "KeepTets = 1",
+                               gf->tag(), gr->tag()));
   for(GFace *gf : c.faces)
     for(GRegion *other : gf->regions())
       if(other != gr && meshed(other))

@@ -20,8 +20,10 @@ namespace hbgmsh {
 
 // Before the engine runs: throws a PluginError when the mesh of the volume's surfaces, curves or
 // points is also used by a meshed entity outside it (a neighbour volume, a free surface), which
-// replacing it would leave with deleted nodes.
-void checkReplaceable(GRegion *gr);
+// replacing it would leave with deleted nodes, or when its surfaces are meshed but their
+// triangles do not match the tets' boundary (classified false), so that no quadrangle could be
+// put on them.
+void checkReplaceable(GRegion *gr, bool classified);
 
 struct ReplaceCounts {
   std::size_t hexes = 0, quads = 0, lines = 0, points = 0, nodes = 0, onCad = 0, reversed = 0;

@@ -26,6 +26,15 @@ expect_failure("VTKFile in a missing directory", "cannot open the VTK file",
                Stage=1, VTKFile="/nonexistent-dir/x.vtk")
 gmsh.plugin.setString("HexBlocks", "VTKFile", "")
 
+# A surface mesh that does not match the tets' boundary (a triangle listed twice): the boundary
+# quadrangles could not be put on the surfaces, so replacing the tets is refused.
+gmsh.model.add("unmatched")
+box(0.5)
+types, tags, nodes = gmsh.model.mesh.getElements(2, 1)
+last = max(int(t) for ts in gmsh.model.mesh.getElements()[1] for t in ts)
+gmsh.model.mesh.addElementsByType(1, 2, [last + 1], list(nodes[0][:3]))
+expect_failure("unmatched surface mesh", "do not match the boundary of the tetrahedra", Stage=4, KeepTets=0)
+
 # A surface mesh only: nothing to convert.
 gmsh.model.add("surface only")
 gmsh.model.occ.addBox(0, 0, 0, 1, 1, 1)
