@@ -59,6 +59,13 @@ ok, log = run_plugin()
 check(ok, "box with a hole: the plugin ran")
 check_solver_mesh("box with a hole", [1])
 check_groups("box with a hole", {(3, "solid"): [1], (2, "hole"): hole})
+# Re-meshing from 1D after the plugin starts again from the CAD (the hex mesh's nodes are owned
+# as Gmsh's own meshers own theirs): tetrahedra again, and the plugin runs on them.
+gmsh.model.mesh.generate(1)
+gmsh.model.mesh.generate(3)
+check(list(gmsh.model.mesh.getElements(3, 1)[0]) == [4], "box with a hole: Mesh 1 + Mesh 3 after the plugin: tets")
+ok, log = run_plugin()
+check(ok and list(gmsh.model.mesh.getElements(3, 1)[0]) == [5], "box with a hole: the plugin again on the new tets")
 
 part(order=2)
 ok, log = run_plugin()
