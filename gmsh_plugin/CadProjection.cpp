@@ -36,8 +36,6 @@ bool exactGeometry(GEntity *e)
          !dynamic_cast<discreteFace *>(e);
 }
 
-namespace {
-
 const int kHexEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
                               {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
 
@@ -46,6 +44,8 @@ double distance(const double *a, const double *b)
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
                    (a[2] - b[2]) * (a[2] - b[2]));
 }
+
+namespace {
 
 // The projection of p onto the entity of a node of class cls; false when Gmsh's own
 // projection failed or gave a non-finite point.

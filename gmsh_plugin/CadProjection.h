@@ -45,6 +45,10 @@ CadProjectionStats projectOnCad(GModel *m, std::vector<double> &xyz, const std::
 // approximation, and they have no parametrisation to classify a node with.
 bool exactGeometry(GEntity *e);
 
+// The 12 edges of a hex in Gmsh node order, and the distance between two points (3 doubles).
+extern const int kHexEdges[12][2];
+double distance(const double *a, const double *b);
+
 // Verdict's hex scaled Jacobian (minimum over the corners of the determinant of the three
 // normalised edge vectors), Gmsh node order; -1 for a hex with a zero-length edge.
 double hexScaledJacobian(const double *xyz, const int64_t *hex);

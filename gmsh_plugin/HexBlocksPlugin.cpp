@@ -29,6 +29,7 @@
 #include "ModelInput.h"
 #include "PluginError.h"
 #include "PluginOptions.h"
+#include "PointSnap.h"
 #include "PreviousRun.h"
 #include "ProgressAndCancel.h"
 #include "StringUtils.h"
@@ -206,7 +207,14 @@ void runPlugin(bool &committing)
   }
   if(r.haveHexes && projectCad) projectHexNodes(m, r);
   HexBoundary boundary;
-  if(r.haveHexes && !co.keepTets) boundary = findHexBoundary(m, d, r);
+  if(r.haveHexes && !co.keepTets) {
+    const PointSnapStats s = snapNodesToPoints(d.regions.front(), r);
+    if(s.points)
+      Msg::Info("HexBlocks: %zu of %zu points without a hex node got the nearest node of their "
+                "curves (%zu refused: too far, or worse hexahedra)",
+                s.snapped, s.points, s.refused);
+    boundary = findHexBoundary(m, d, r);
+  }
   if(!vtkFile.empty()) {
     writeVtk(vtkFile, d, r);
     Msg::Info("HexBlocks: wrote '%s'", vtkFile.c_str());

@@ -67,6 +67,32 @@ check(list(gmsh.model.mesh.getElements(3, 1)[0]) == [4], "box with a hole: Mesh 
 ok, log = run_plugin()
 check(ok and list(gmsh.model.mesh.getElements(3, 1)[0]) == [5], "box with a hole: the plugin again on the new tets")
 
+# A cylinder: the hex mesh has no node at the points where its circles start and end (on the
+# seam) until the plugin moves the circles' nearest nodes there; then Mesh 2 on the hexahedra's 1D
+# mesh is one Gmsh error about the seam's surface (no crash), and Mesh 1 + Mesh 3 re-mesh it.
+gmsh.model.add("cylinder")
+gmsh.model.occ.addCylinder(0, 0, 0, 0, 0, 1, 0.5)
+gmsh.model.occ.synchronize()
+gmsh.option.setNumber("Mesh.MeshSizeMax", 0.15)
+gmsh.model.mesh.generate(3)
+ok, log = run_plugin()
+check(ok and "2 of 2 points without a hex node got the nearest node of their curves" in log,
+      "cylinder: the circles' points got a hex node")
+check_solver_mesh("cylinder", [1])
+# (Gmsh 4.8.4 throws that error from where the API cannot catch it: not as an exception.)
+gmsh.option.setNumber("General.AbortOnError", 0)
+gmsh.logger.start()
+gmsh.model.mesh.generate(2)
+errors = [l for l in gmsh.logger.get() if l.startswith("Error")]
+gmsh.logger.stop()
+gmsh.option.setNumber("General.AbortOnError", 2)
+print("info: Mesh 2 after the plugin:", errors)
+check(errors and all("periodic surface 1" in e for e in errors),
+      "cylinder: Mesh 2 after the plugin ends with Gmsh's error on the seam's surface, no crash")
+gmsh.model.mesh.generate(1)
+gmsh.model.mesh.generate(3)
+check(list(gmsh.model.mesh.getElements(3, 1)[0]) == [4], "cylinder: Mesh 2, then Mesh 1 + Mesh 3: tets again")
+
 part(order=2)
 ok, log = run_plugin()
 check(ok and "raising the hexahedral mesh to order 2" in log, "Mesh.ElementOrder = 2: the run raised the order")
