@@ -16,10 +16,6 @@
 #include "discreteFace.h"
 #include "discreteVertex.h"
 
-namespace {
-
-// Entities without an exact geometry of their own: projecting onto them would only move the
-// node onto another faceted approximation.
 bool exactGeometry(GEntity *e)
 {
   switch(e->geomType()) {
@@ -48,6 +44,8 @@ double distance(const double *a, const double *b)
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
                    (a[2] - b[2]) * (a[2] - b[2]));
 }
+
+namespace {
 
 // The projection of p onto the entity of a node of class cls; false when Gmsh's own
 // projection failed or gave a non-finite point.

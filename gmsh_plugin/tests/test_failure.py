@@ -17,14 +17,23 @@ box(0.5)
 expect_failure("Stage = 7", "option Stage = 7", Stage=7)
 expect_failure("Stage = 1.5", "option Stage = 1.5", Stage=1.5)
 expect_failure("KeepTets = 2", "option KeepTets = 2", Stage=2, KeepTets=2)
-expect_failure("Volume = 99", "no volume 99", KeepTets=1, Volume=99)
+expect_failure("VolumeTag = 99", "no volume 99", KeepTets=1, VolumeTag=99)
 # A value the engine refuses (its own range check, reported with hb_last_error's message).
-expect_failure("SmoothIterations = -5", "SmoothIterations failed", Volume=-1, SmoothIterations=-5)
+expect_failure("SmoothIterations = -5", "SmoothIterations failed", VolumeTag=-1, SmoothIterations=-5)
 gmsh.plugin.setNumber("HexBlocks", "SmoothIterations", 200)
 # An unwritable VTK file: the engine ran, but nothing is added.
 expect_failure("VTKFile in a missing directory", "cannot open the VTK file",
                Stage=1, VTKFile="/nonexistent-dir/x.vtk")
 gmsh.plugin.setString("HexBlocks", "VTKFile", "")
+
+# A surface mesh that does not match the tets' boundary (a triangle listed twice): the boundary
+# quadrangles could not be put on the surfaces, so replacing the tets is refused.
+gmsh.model.add("unmatched")
+box(0.5)
+types, tags, nodes = gmsh.model.mesh.getElements(2, 1)
+last = max(int(t) for ts in gmsh.model.mesh.getElements()[1] for t in ts)
+gmsh.model.mesh.addElementsByType(1, 2, [last + 1], list(nodes[0][:3]))
+expect_failure("unmatched surface mesh", "do not match the boundary of the tetrahedra", Stage=4, KeepTets=0)
 
 # A surface mesh only: nothing to convert.
 gmsh.model.add("surface only")

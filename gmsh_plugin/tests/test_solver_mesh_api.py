@@ -1,0 +1,157 @@
+"""Test (11): the solver mesh through the Python API. The plugin's result in the model itself
+(hexahedra in the part's volume and groups, quadrangles on every surface), a second run replacing
+the first, a box with a hole, KeepTets = 1 run twice, Mesh.ElementOrder = 2 giving 27-node hexahedra, and a refused two-volume model: the
+exception, the reason read back with the gmsh.logger recipe of README.md, the model unchanged."""
+from gmshapi import gmsh, run_plugin, snapshot
+from hbtest import check
+from solver_mesh import check_groups, check_solver_mesh
+
+
+def part(order=1):
+    gmsh.model.add("part%d" % order)
+    occ = gmsh.model.occ
+    occ.addBox(0, 0, 0, 1, 1, 0.5, 1)
+    occ.addBox(0.5, 0.5, -1, 1, 1, 3, 2)
+    occ.cut([(3, 1)], [(3, 2)])
+    occ.synchronize()
+    gmsh.model.addPhysicalGroup(3, [1], 1)
+    gmsh.model.setPhysicalName(3, 1, "solid")
+    bottom = [t for d, t in gmsh.model.getEntitiesInBoundingBox(-0.1, -0.1, -0.1, 1.1, 1.1, 0.01, 2)]
+    walls = [t for d, t in gmsh.model.getEntities(2) if t not in bottom]
+    gmsh.model.setPhysicalName(2, gmsh.model.addPhysicalGroup(2, bottom), "bottom")
+    gmsh.model.setPhysicalName(2, gmsh.model.addPhysicalGroup(2, walls), "walls")
+    gmsh.option.setNumber("Mesh.MeshSizeMax", 0.12 if order == 1 else 0.2)
+    gmsh.option.setNumber("Mesh.ElementOrder", order)
+    gmsh.model.mesh.generate(3)
+
+
+GROUPS = {(3, "solid"): [1], (2, "bottom"): None, (2, "walls"): None}
+gmsh.initialize()
+part()
+ok, log = run_plugin(NumThreads=2)
+check(ok, "the plugin ran with its defaults")
+n1 = check_solver_mesh("API", [1])
+check_groups("API", GROUPS)
+nviews = len(gmsh.view.getTags())
+check(nviews >= 4, "frame and block views (%d)" % nviews)
+ok, log = run_plugin(HexSize=0.2)
+n2 = check_solver_mesh("API, second run", [1])
+check(ok and n2 != n1, "the second run replaced the first (%d -> %d hexahedra)" % (n1, n2))
+check_groups("API, second run", GROUPS)
+check(len(gmsh.view.getTags()) == nviews, "the second run's views replaced the first's (%d)"
+      % len(gmsh.view.getTags()))
+check(all(gmsh.option.getNumber("View[%d].Visible" % i) == 0 for i in range(nviews)),
+      "the views are hidden: the mesh shows first")
+
+gmsh.plugin.setNumber("HexBlocks", "HexSize", 0)
+# A box with a hole (a curved surface, curves closed on themselves): the hole's group too.
+gmsh.model.add("hole")
+gmsh.model.occ.addBox(0, 0, 0, 2, 2, 0.5, 1)
+gmsh.model.occ.addCylinder(1, 1, -1, 0, 0, 3, 0.4, 2)
+gmsh.model.occ.cut([(3, 1)], [(3, 2)])
+gmsh.model.occ.synchronize()
+hole = [t for _, t in gmsh.model.getEntitiesInBoundingBox(0.5, 0.5, -0.1, 1.5, 1.5, 0.6, 2)]
+gmsh.model.setPhysicalName(3, gmsh.model.addPhysicalGroup(3, [1]), "solid")
+gmsh.model.setPhysicalName(2, gmsh.model.addPhysicalGroup(2, hole), "hole")
+gmsh.option.setNumber("Mesh.MeshSizeMax", 0.1)
+gmsh.model.mesh.generate(3)
+ok, log = run_plugin()
+check(ok, "box with a hole: the plugin ran")
+check_solver_mesh("box with a hole", [1])
+check_groups("box with a hole", {(3, "solid"): [1], (2, "hole"): hole})
+# Re-meshing from 1D after the plugin starts again from the CAD (the hex mesh's nodes are owned
+# as Gmsh's own meshers own theirs): tetrahedra again, and the plugin runs on them.
+gmsh.model.mesh.generate(1)
+gmsh.model.mesh.generate(3)
+check(list(gmsh.model.mesh.getElements(3, 1)[0]) == [4], "box with a hole: Mesh 1 + Mesh 3 after the plugin: tets")
+ok, log = run_plugin()
+check(ok and list(gmsh.model.mesh.getElements(3, 1)[0]) == [5], "box with a hole: the plugin again on the new tets")
+
+# A cylinder: the hex mesh has no node at the points where its circles start and end (on the
+# seam) until the plugin moves the circles' nearest nodes there; then Mesh 2 on the hexahedra's 1D
+# mesh is one Gmsh error about the seam's surface (no crash), and Mesh 1 + Mesh 3 re-mesh it.
+gmsh.model.add("cylinder")
+gmsh.model.occ.addCylinder(0, 0, 0, 0, 0, 1, 0.5)
+gmsh.model.occ.synchronize()
+gmsh.option.setNumber("Mesh.MeshSizeMax", 0.15)
+gmsh.model.mesh.generate(3)
+ok, log = run_plugin()
+check(ok and "2 of 2 points without a hex node got the nearest node of their curves" in log,
+      "cylinder: the circles' points got a hex node")
+check_solver_mesh("cylinder", [1])
+# (Gmsh 4.8.4 throws that error from where the API cannot catch it: not as an exception.)
+gmsh.option.setNumber("General.AbortOnError", 0)
+gmsh.logger.start()
+gmsh.model.mesh.generate(2)
+errors = [l for l in gmsh.logger.get() if l.startswith("Error")]
+gmsh.logger.stop()
+gmsh.option.setNumber("General.AbortOnError", 2)
+print("info: Mesh 2 after the plugin:", errors)
+check(errors and all("periodic surface 1" in e for e in errors),
+      "cylinder: Mesh 2 after the plugin ends with Gmsh's error on the seam's surface, no crash")
+gmsh.model.mesh.generate(1)
+gmsh.model.mesh.generate(3)
+check(list(gmsh.model.mesh.getElements(3, 1)[0]) == [4], "cylinder: Mesh 2, then Mesh 1 + Mesh 3: tets again")
+
+part(order=2)
+ok, log = run_plugin()
+check(ok and "raising the hexahedral mesh to order 2" in log, "Mesh.ElementOrder = 2: the run raised the order")
+check_solver_mesh("API, order 2", [1], order=2)
+
+# KeepTets = 1 twice: one hex volume beside the tets, one named group "HexBlocks".
+part()
+for k in range(2):
+    ok, log = run_plugin(KeepTets=1, HexSize=0.2 if k else 0)
+    check(ok, "KeepTets = 1, run %d" % (k + 1))
+vols = [t for _, t in gmsh.model.getEntities(3)]
+groups = [(t, gmsh.model.getPhysicalName(3, t)) for _, t in gmsh.model.getPhysicalGroups(3)]
+print("info: volumes %s, groups %s" % (vols, groups))
+check(vols == [1, 2] and list(gmsh.model.mesh.getElements(3, 2)[0]) == [5]
+      and list(gmsh.model.mesh.getElements(3, 1)[0]) == [4],
+      "KeepTets = 1 twice: the tets kept in volume 1, one hex volume 2 beside them")
+check(sorted(n for _, n in groups) == ["HexBlocks", "solid"], "one named group 'HexBlocks' (%s)" % groups)
+gmsh.plugin.setNumber("HexBlocks", "KeepTets", 0)
+gmsh.plugin.setNumber("HexBlocks", "HexSize", 0)
+
+# Two volumes sharing a surface: refused, the reason in the log, the model unchanged.
+gmsh.model.add("two")
+gmsh.option.setNumber("Mesh.ElementOrder", 1)
+gmsh.model.occ.addBox(0, 0, 0, 1, 1, 1)
+gmsh.model.occ.addBox(1, 0, 0, 1, 1, 1)
+gmsh.model.occ.fragment([(3, 1)], [(3, 2)])
+gmsh.model.occ.synchronize()
+gmsh.option.setNumber("Mesh.MeshSizeMax", 0.3)
+gmsh.model.mesh.generate(3)
+before = snapshot()
+# The README's recipe: gmsh.plugin.run raises "Unknown plugin or plugin action"; the reason is
+# the plugin's error, read from the logger.
+gmsh.logger.start()
+try:
+    gmsh.plugin.run("HexBlocks")
+    raised = None
+except Exception as e:
+    raised = str(e)
+reason = [l for l in gmsh.logger.get() if l.startswith("Error: Plugin(HexBlocks)")]
+gmsh.logger.stop()
+print("info: exception %r, reason %s" % (raised, reason))
+check(raised is not None, "two volumes: gmsh.plugin.run raised")
+check(len(reason) == 1 and "2 volumes with tetrahedra" in reason[0] and "VolumeTag" in reason[0],
+      "two volumes: the logger holds the reason and what to try")
+check(snapshot() == before, "two volumes: the model is unchanged")
+ok, log = run_plugin(VolumeTag=1)
+check(not ok and "volume 1 shares surface" in log and snapshot() == before,
+      "VolumeTag = 1 of two volumes sharing a surface: refused, the model unchanged")
+
+# Two volumes apart: VolumeTag converts one, the other keeps its tets.
+gmsh.model.add("apart")
+gmsh.model.occ.addBox(0, 0, 0, 1, 1, 1)
+gmsh.model.occ.addBox(2, 0, 0, 1, 1, 1)
+gmsh.model.occ.synchronize()
+gmsh.model.mesh.generate(3)
+ok, log = run_plugin(VolumeTag=2)
+check(ok and list(gmsh.model.mesh.getElements(3, 2)[0]) == [5]
+      and list(gmsh.model.mesh.getElements(3, 1)[0]) == [4],
+      "VolumeTag = 2 of two volumes apart: volume 2 holds hexahedra, volume 1 its tets")
+gmsh.plugin.setNumber("HexBlocks", "VolumeTag", -1)
+gmsh.finalize()
+print("solver mesh API test passed")
