@@ -14,6 +14,7 @@
 
 #include "blocks/block_mesh.h"
 #include "blocks/hexing/optimize_hex_shapes.h"
+#include "blocks/structure/feature_fidelity.h"
 #include "blocks/methods/tet_split/tet_split_blocks.h"
 #include "blocks/methods/tet_split/tet_split_structure.h"
 #include "core/error.h"
@@ -222,12 +223,35 @@ static void shape_energy_gradient_matches_differences(void **) {
   assert_true(std::abs(hex_shape_energy(cube, cube.nodes, 1e-9, nullptr) - 24.0) < 1e-9);
 }
 
+// The feature count the dispatcher compares results by: the split of a box keeps its 8 corners
+// and 36 feature edges; with the hex node on one corner moved a tenth of the box inwards, that
+// corner and the feature edges beside it are lost.
+static void feature_fidelity_counts_corners_and_curves(void **) {
+  const TetMesh mesh = box_mesh(3, 1.0);
+  BlockMeshResult b = mesh_tet_split_blocks(mesh, Params(), Progress());
+  const FeatureFidelity kept = feature_fidelity(mesh, b);
+  std::printf("  box split: corners %d/%d, feature edges %d/%d\n", kept.corners_kept, kept.corners,
+              kept.feature_edges_kept, kept.feature_edges);
+  assert_int_equal(kept.corners, 8);
+  assert_int_equal(kept.feature_edges, 36);
+  assert_true(kept.all_kept());
+  for (Vec3 &x : b.nodes)
+    if (x.norm() < 1e-12) x = Vec3(0.1, 0.1, 0.1);
+  const FeatureFidelity moved = feature_fidelity(mesh, b);
+  std::printf("  one corner moved: corners %d/%d, feature edges %d/%d\n", moved.corners_kept, moved.corners,
+              moved.feature_edges_kept, moved.feature_edges);
+  assert_int_equal(moved.corners_kept, 7);
+  assert_true(moved.feature_edges_kept < 36);
+  assert_false(moved.all_kept());
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(box_splits_into_four_hexes_per_tet),
       cmocka_unit_test(finer_hex_size_keeps_the_grid_conforming),
       cmocka_unit_test(huge_request_is_refused),
       cmocka_unit_test(shape_energy_gradient_matches_differences),
+      cmocka_unit_test(feature_fidelity_counts_corners_and_curves),
       cmocka_unit_test(box_with_hole_keeps_every_surface),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
