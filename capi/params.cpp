@@ -29,6 +29,7 @@ const ParamSpec kParams[] = {
     {HB_PARAM_SURFACES_FIRST, "surfaces_first", true, 0, 1, false, false},
     {HB_PARAM_SMOOTH_SURFACE_NODES, "smooth_surface_nodes", true, 0, 1, false, false},
     {HB_PARAM_INTERVALS_PER_TURN, "intervals_per_turn", true, 0, 1000, false, false},
+    {HB_PARAM_BLOCK_METHOD, "block_method", true, 0, HB_BLOCKS_BOUNDARY_POLYCUBE, false, false},
 };
 
 const ParamSpec *find(hb_param key) {
@@ -55,6 +56,7 @@ double read(const hb::Params &p, hb_param key) {
     case HB_PARAM_SURFACES_FIRST: return p.surfaces_first ? 1 : 0;
     case HB_PARAM_SMOOTH_SURFACE_NODES: return p.smooth_surface_nodes ? 1 : 0;
     case HB_PARAM_INTERVALS_PER_TURN: return p.intervals_per_turn;
+    case HB_PARAM_BLOCK_METHOD: return p.block_method;
   }
   return 0;
 }
@@ -76,6 +78,7 @@ void write(hb::Params &p, hb_param key, double v) {
     case HB_PARAM_SURFACES_FIRST: p.surfaces_first = v != 0; break;
     case HB_PARAM_SMOOTH_SURFACE_NODES: p.smooth_surface_nodes = v != 0; break;
     case HB_PARAM_INTERVALS_PER_TURN: p.intervals_per_turn = int(v); break;
+    case HB_PARAM_BLOCK_METHOD: p.block_method = int(v); break;
   }
 }
 

@@ -26,6 +26,31 @@ bool parse_int(const std::string &s, long long &out) {
   return errno == 0 && end && *end == '\0';
 }
 
+// --block-method names, the hb_block_method values they stand for (0: auto).
+struct BlockMethodName {
+  const char *name;
+  int value;
+};
+const BlockMethodName kBlockMethods[] = {
+    {"auto", 0},  {"sweep", 1},    {"ring", 2},     {"graph-cells", 3},
+    {"stepped", 4}, {"polycube", 5}, {"boundary-polycube", 6},
+};
+
+bool parse_block_method(const std::string &s, long long &out) {
+  for (const BlockMethodName &m : kBlockMethods)
+    if (s == m.name) {
+      out = m.value;
+      return true;
+    }
+  return false;
+}
+
+std::string block_method_names() {
+  std::string all;
+  for (const BlockMethodName &m : kBlockMethods) all += (all.empty() ? "" : ", ") + std::string(m.name);
+  return all;
+}
+
 bool parse_bool01(const std::string &s, int &out) {
   if (s == "1" || s == "on" || s == "yes" || s == "true") { out = 1; return true; }
   if (s == "0" || s == "off" || s == "no" || s == "false") { out = 0; return true; }
@@ -68,6 +93,10 @@ std::string help_text(const char *program) {
       "  --hex-size H         target hex edge length; 0 = the mean tet edge length (default 0)\n"
       "  --intervals-per-turn N  a curved boundary block edge gets at least N intervals per\n"
       "                       full turn; 0 = the hex size alone decides, 0..1000 (default 48)\n"
+      "  --block-method M     block method: auto (the first that fits, in the engine's order) or\n"
+      "                       one of sweep, ring, graph-cells, stepped, polycube,\n"
+      "                       boundary-polycube, which must fit or the blocks stage fails\n"
+      "                       saying why (default auto)\n"
       "  --threads N          threads of the engine, 0 = all cores (default 0)\n"
       "\n"
       "Tetrahedral mesh of the input (CAD and surface inputs):\n"
@@ -199,6 +228,10 @@ ParseResult parse_options(int argc, char **argv, Options &opt, std::string &erro
         if (!take()) return ParseResult::Error;
         if (!parse_int(value, n)) return bad("an integer");
         opt.intervals_per_turn = n;
+      } else if (name == "--block-method") {
+        if (!take()) return ParseResult::Error;
+        if (!parse_block_method(value, n)) return bad(("one of " + block_method_names()).c_str());
+        opt.block_method = n;
       } else if (name == "--threads") {
         if (!take()) return ParseResult::Error;
         if (!parse_int(value, n)) return bad("an integer");

@@ -28,6 +28,7 @@ struct Options {
   std::optional<int> surfaces_first;
   std::optional<int> smooth_surface_nodes;
   std::optional<long long> intervals_per_turn;
+  std::optional<long long> block_method;  // 0: auto; else an hb_block_method
 
   // Tetrahedral meshing of the input.
   std::optional<double> size;        // target tet edge length

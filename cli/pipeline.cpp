@@ -54,6 +54,7 @@ void apply_parameters(Engine &e, const Options &o, std::vector<std::string> &war
   set_i(HB_PARAM_SURFACES_FIRST, widen(o.surfaces_first), "--surfaces-first");
   set_i(HB_PARAM_SMOOTH_SURFACE_NODES, widen(o.smooth_surface_nodes), "--smooth-surface-nodes");
   set_i(HB_PARAM_INTERVALS_PER_TURN, o.intervals_per_turn, "--intervals-per-turn");
+  set_i(HB_PARAM_BLOCK_METHOD, o.block_method, "--block-method");
 }
 
 namespace {

@@ -81,6 +81,7 @@ module hexblocks
   integer(c_int), parameter :: HB_PARAM_SURFACES_FIRST = 10
   integer(c_int), parameter :: HB_PARAM_SMOOTH_SURFACE_NODES = 11
   integer(c_int), parameter :: HB_PARAM_INTERVALS_PER_TURN = 12
+  integer(c_int), parameter :: HB_PARAM_BLOCK_METHOD = 13
 
   ! ------------------------------------------------------------------ hb_init_method
   integer(c_int), parameter :: HB_INIT_ADVANCING_FRONT = 0

@@ -92,6 +92,14 @@ program test_fortran
   call expect(hb_set_param_int(ctx, HB_PARAM_INTERVALS_PER_TURN, 0_c_int64_t), HB_OK, 'set intervals_per_turn 0')
   call expect(hb_get_param_int(ctx, HB_PARAM_INTERVALS_PER_TURN, iv), HB_OK, 'get intervals_per_turn')
   call check(iv == 0, 'intervals_per_turn read back')
+  call check(hb_param_name(HB_PARAM_BLOCK_METHOD) == 'block_method', 'hb_param_name(block_method)')
+  call expect(hb_get_param_int(ctx, HB_PARAM_BLOCK_METHOD, iv), HB_OK, 'get block_method')
+  call check(iv == 0, 'block_method default 0 (auto)')
+  call expect(hb_set_param_int(ctx, HB_PARAM_BLOCK_METHOD, int(HB_BLOCKS_STEPPED, c_int64_t)), HB_OK, &
+       'set block_method stepped')
+  call expect(hb_get_param_int(ctx, HB_PARAM_BLOCK_METHOD, iv), HB_OK, 'get block_method')
+  call check(iv == HB_BLOCKS_STEPPED, 'block_method read back')
+  call expect(hb_set_param_int(ctx, HB_PARAM_BLOCK_METHOD, 0_c_int64_t), HB_OK, 'set block_method auto')
   call expect(hb_set_param_int(ctx, HB_PARAM_SMOOTH_MAX_ITERATIONS, 50_c_int64_t), HB_OK, 'set iterations')
 
   ! ---------------------------------------------------------------- mesh

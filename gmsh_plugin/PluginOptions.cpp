@@ -36,6 +36,10 @@ StringXNumber HexBlocksOptions_Number[OPT_NUMBER_COUNT] = {
    "1: move the boundary nodes of the hexahedra onto the exact CAD surfaces, curves and points "
    "(where the entity is not discrete, the move is small and no hexahedron gets worse than the "
    "worst one before); 0: keep them on the faceted boundary of the tetrahedra"},
+  {GMSH_FULLRC, "BlockMethod", nullptr, 0.,
+   "Block method: 0 auto (the first that fits, in the engine's order); else the one to use, "
+   "which must fit or the blocks stage fails saying why: 1 sweep, 2 ring, 3 graph cells, "
+   "4 stepped extrusion, 5 polycube, 6 boundary polycube"},
 };
 
 StringXString HexBlocksOptions_String[OPT_STRING_COUNT] = {
@@ -80,6 +84,8 @@ void setEngineParameters(hb_context *ctx, int numThreads)
         hb_set_param_int(ctx, HB_PARAM_INTERVALS_PER_TURN,
                          engineIntegerOption(OPT_INTERVALS_PER_TURN)),
         "IntervalsPerTurn");
+  check(ctx, hb_set_param_int(ctx, HB_PARAM_BLOCK_METHOD, engineIntegerOption(OPT_BLOCK_METHOD)),
+        "BlockMethod");
 }
 
 }  // namespace hbgmsh

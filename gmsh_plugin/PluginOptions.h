@@ -23,6 +23,7 @@ enum NumberOption {
   OPT_KEEP_TETS,
   OPT_VOLUME,
   OPT_PROJECT_ON_CAD,
+  OPT_BLOCK_METHOD,
   OPT_NUMBER_COUNT
 };
 enum StringOption { OPT_VTK_FILE, OPT_STRING_COUNT };

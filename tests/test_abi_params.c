@@ -40,6 +40,7 @@ static const param_spec kSpecs[] = {
     {HB_PARAM_SURFACES_FIRST, "surfaces_first", 1, 1, 0, 1, 0, 0, 0},
     {HB_PARAM_SMOOTH_SURFACE_NODES, "smooth_surface_nodes", 1, 1, 0, 1, 0, 0, 0},
     {HB_PARAM_INTERVALS_PER_TURN, "intervals_per_turn", 1, 48, 0, 1000, 0, 0, 0},
+    {HB_PARAM_BLOCK_METHOD, "block_method", 1, 0, 0, HB_BLOCKS_BOUNDARY_POLYCUBE, 0, 0, 0},
 };
 #define NUM_SPECS ((int)(sizeof kSpecs / sizeof kSpecs[0]))
 
@@ -106,7 +107,7 @@ static void test_names(void **state) {
     assert_string_equal(n, kSpecs[i].name);
   }
   assert_null(hb_param_name((hb_param)0));
-  assert_null(hb_param_name((hb_param)13)); /* the first key after the last one */
+  assert_null(hb_param_name((hb_param)14)); /* the first key after the last one */
   assert_null(hb_param_name((hb_param)-1));
   assert_null(hb_param_name((hb_param)100000));
 }
@@ -141,7 +142,7 @@ static void test_wrong_type(void **state) {
 
 static void test_unknown_keys(void **state) {
   hb_context *ctx = (hb_context *)*state;
-  const int keys[4] = {0, 13, -1, 100000};
+  const int keys[4] = {0, 14, -1, 100000};
   int i;
   for (i = 0; i < 4; ++i) {
     const hb_param k = (hb_param)keys[i];
@@ -231,6 +232,11 @@ static void test_enum_values(void **state) {
   assert_int_equal(hb_set_param_int(ctx, HB_PARAM_SMOOTH_VARIABLES, 2), HB_ERR_OUT_OF_RANGE);
   assert_int_equal(hb_set_param_int(ctx, HB_PARAM_SURFACES_FIRST, 2), HB_ERR_OUT_OF_RANGE);
   assert_int_equal(hb_set_param_int(ctx, HB_PARAM_SMOOTH_SURFACE_NODES, -1), HB_ERR_OUT_OF_RANGE);
+  assert_int_equal(hb_set_param_int(ctx, HB_PARAM_BLOCK_METHOD, HB_BLOCKS_STEPPED), HB_OK);
+  assert_int_equal(hb_get_param_int(ctx, HB_PARAM_BLOCK_METHOD, &v), HB_OK);
+  assert_int_equal(v, HB_BLOCKS_STEPPED);
+  assert_int_equal(hb_set_param_int(ctx, HB_PARAM_BLOCK_METHOD, -1), HB_ERR_OUT_OF_RANGE);
+  assert_int_equal(hb_set_param_int(ctx, HB_PARAM_BLOCK_METHOD, 0), HB_OK);
   assert_int_equal(hb_set_param_int(ctx, HB_PARAM_INIT_METHOD, HB_INIT_ADVANCING_FRONT), HB_OK);
   assert_int_equal(hb_set_param_int(ctx, HB_PARAM_SMOOTH_VARIABLES, HB_SMOOTH_RELATIVE_EULER), HB_OK);
 }

@@ -268,7 +268,7 @@ static void hexme_cube_sphere_is_ten_blocks(void **) {
 
 // HexMe s06, a dodecahedron (6 valence-5 lines bounding no cell): one block at h 0.25 and
 // 0.12, the cube flattened onto it (at 0.12 its plain polycube map folds at the vertices, and
-// three rounds as rigid as possible spread the bending: HB_DEBUG says so). Its volume error is larger than a sweep's: its edges lie inside
+// three rounds as rigid as possible spread the bending). Its volume error is larger than a sweep's: its edges lie inside
 // block faces (two faces per chart), which the hexes cut.
 static void hexme_dodecahedron_is_one_block(void **) {
   for (double h : {0.25, 0.12}) {

@@ -159,7 +159,7 @@ static void minimum_never_falls(void **) {
   m.nodes[size_t(3 + 6 * (3 + 6 * 3))] += Vec3(-1.2, 0.0, 0.3);    // inverted
   const Quality q0 = quality(m);
   assert_true(q0.inverted > 0);
-  const double reported = measure_and_untangle(m, "test grid");
+  const double reported = measure_and_untangle(m);
   const Quality q1 = quality(m);
   print_message("minimum: %.4f -> %.4f (reported before %.4f, result %.4f)\n", q0.min, q1.min, reported,
                 m.min_scaled_jacobian);

@@ -15,6 +15,7 @@
 #include "blocks/methods/stepped/stepped_blocks.h"
 #include "core/error.h"
 #include "field/frame_field.h"
+#include "graph/boundary_lines.h"
 #include "graph/singularity_graph.h"
 #include "mesh/tet_mesh.h"
 #include "smooth/smooth_field.h"
@@ -26,17 +27,18 @@
 using namespace hb;
 using namespace hbtest;
 
-// Returns the block count. direct: the stepped method itself, not the dispatcher (a domain
-// that another method meshes first).
-static int check_stepped(const char *shape, double h, bool direct = false) {
-  const Params params;
+// Returns the block count. forced: the stepped method forced through the dispatcher
+// (HB_PARAM_BLOCK_METHOD) on a domain that another method meshes first.
+static int check_stepped(const char *shape, double h, bool forced = false) {
+  Params params;
+  if (forced) params.block_method = int(BlockMethod::Stepped);
   const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape(shape, h), params, Progress());
   const FrameField init = init_field(mesh, params, Progress());
   const SmoothResult sm = smooth_field(mesh, init, params, Progress());
   const SingularityGraph graph = extract_graph(mesh, sm.frames, params, Progress());
   BlockMeshResult b;
   try {
-    b = direct ? mesh_stepped_blocks(mesh, params, Progress()) : mesh_blocks(mesh, sm.frames, graph, params, Progress());
+    b = mesh_blocks(mesh, sm.frames, graph, params, Progress());
   } catch (const Error &e) {
     std::printf("  %s h %.3f: status %d: %s\n", shape, h, int(e.status()), e.what());
     assert_true(false);
@@ -107,7 +109,7 @@ static void stepped_shaft_is_a_stack_of_ogrids(void **) {
 // each lies in the annulus (a quad inside the small circle would be an inner face left open).
 static void stepped_shaft_shoulder_is_covered(void **) {
   const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape("stepped_shaft", 0.1), Params(), Progress());
-  const BlockMeshResult b = mesh_stepped_blocks(mesh, Params(), Progress());
+  const BlockMeshResult b = mesh_stepped_blocks(mesh, Params(), effective_hex_size(mesh, Params()), Progress());
   auto on_shoulder = [](const Vec3 &p) { return std::abs(p.z() - 0.5) < 1e-9; };
   double tet_area = 0;
   for (const auto &t : mesh.boundary_tris) {
@@ -197,7 +199,7 @@ static void stepped_method_meshes_or_refuses_every_shape(void **) {
   for (const std::string &shape : hbtest::shape_names()) {
     const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape(shape, 0.12), Params(), Progress());
     try {
-      const BlockMeshResult b = mesh_stepped_blocks(mesh, Params(), Progress());
+      const BlockMeshResult b = mesh_stepped_blocks(mesh, Params(), effective_hex_size(mesh, Params()), Progress());
       std::vector<char> on_boundary;
       const std::string conform = check_conformity(b.hexes, b.nodes.size(), on_boundary);
       double min_sj = 1e300;
@@ -221,7 +223,7 @@ static void stepped_method_meshes_or_refuses_every_shape(void **) {
 // whose side nodes were projected: the projection moved one node of the first across its
 // opposite face (folded), one of the second a little outward (valid). Only the folded hex gets
 // its node back; the valid one keeps its projection. (On the notch and the slot no hex
-// folds: HB_DEBUG prints "0 projected nodes restored" for both.)
+// folds.)
 static void folded_projection_is_restored(void **) {
   BlockMeshResult b;
   for (int x = 0; x <= 2; ++x)

@@ -17,6 +17,7 @@
 #include "blocks/methods/sweep/sweep_blocks.h"
 #include "blocks/planar/sweep_extrusion.h"
 #include "blocks/methods/ring/ring_cut.h"
+#include "graph/boundary_lines.h"
 #include "core/error.h"
 #include "field/frame_field.h"
 #include "graph/singularity_graph.h"
@@ -362,7 +363,7 @@ static void cylinder_with_no_line_is_the_o_grid(void **) {
   const Params params;
   const TetMesh mesh = build_tet_mesh(hbtest::mesh_shape("cylinder", 0.1), params, Progress());
   SingularityGraph none;
-  const BlockMeshResult b = mesh_swept_blocks(mesh, none, params, Progress(), SweepLines::None);
+  const BlockMeshResult b = mesh_swept_blocks(mesh, none, params, effective_hex_size(mesh, params), Progress(), SweepLines::None);
   Run r;
   r.mesh = mesh;
   r.blocks = b;
@@ -377,7 +378,7 @@ static void cylinder_with_no_line_is_the_o_grid(void **) {
   // With the lines followed and none there, no structure: a disc has no corner to start from.
   Status status = Status::Ok;
   try {
-    mesh_swept_blocks(mesh, none, params, Progress(), SweepLines::Follow);
+    mesh_swept_blocks(mesh, none, params, effective_hex_size(mesh, params), Progress(), SweepLines::Follow);
   } catch (const Error &e) {
     status = e.status();
   }

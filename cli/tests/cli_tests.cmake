@@ -14,13 +14,18 @@ function(hb_cli_test name)
 endfunction()
 
 hb_cli_test(cli_help ARGS "--help" RC 0
-  DEFS "-DSTDOUT_MATCH=--stage.*default.*--init.*--feature-angle.*--iterations.*--tolerance.*--hex-size.*--intervals-per-turn.*default 48.*--threads.*--size.*--tets.*--output.*--vtk.*--json.*--png.*--quiet.*--verbose")
+  DEFS "-DSTDOUT_MATCH=--stage.*default.*--init.*--feature-angle.*--iterations.*--tolerance.*--hex-size.*--intervals-per-turn.*default 48.*--block-method.*default auto.*--threads.*--size.*--tets.*--output.*--vtk.*--json.*--png.*--quiet.*--verbose")
 hb_cli_test(cli_bad_option ARGS "--no-such-option" RC 2
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=unknown option --no-such-option")
 hb_cli_test(cli_bad_value ARGS "--stage@@nowhere" RC 2 DEFS "-DSTDERR_LINES=1")
 # The curvature bound reaches the engine, which checks its range before any meshing.
 hb_cli_test(cli_intervals_per_turn_range ARGS "${_cli_data}/cube.stl@@--intervals-per-turn@@1001@@--quiet" RC 2
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--intervals-per-turn 1001: .*'intervals_per_turn' = 1001 is outside \\[0, 1000\\]")
+hb_cli_test(cli_block_method_name ARGS "${_cli_data}/cube.stl@@--block-method@@nowhere@@--quiet" RC 2
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--block-method: 'nowhere' is not one of auto, sweep, ring")
+# A forced method that does not fit stops the blocks stage with its reason (NotImplemented).
+hb_cli_test(cli_block_method_refused ARGS "${_cli_data}/cube.stl@@--block-method@@ring@@--stage@@blocks@@--quiet@@-o@@cube" RC 3
+  DEFS "-DSTDERR_MATCH=block method 'ring' \\(forced by block_method\\) does not fit: not a closed ring")
 hb_cli_test(cli_no_argument ARGS "--quiet" RC 0
   DEFS "-DEXPECT_FILES=cylinder.json@@cylinder_field.vtk"
        "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py" "-DPY_ARGS=cylinder.json")

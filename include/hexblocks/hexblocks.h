@@ -156,6 +156,10 @@ typedef enum hb_param {
   HB_PARAM_INTERVALS_PER_TURN = 12,  /* int, a boundary block edge gets at least turning/(2 pi/N)
                                         intervals; 0 = no curvature bound (the hex size alone
                                         decides); default 48, 0..1000 */
+  HB_PARAM_BLOCK_METHOD = 13,        /* int, 0 = auto (the first hb_block_method, in the engine's order,
+                                        that fits; default), else the one hb_block_method to use:
+                                        when it does not fit, hb_mesh_blocks gives
+                                        HB_ERR_NOT_IMPLEMENTED with its reason */
   HB_PARAM_ENUM_MIN_ = INT32_MIN,    /* not keys: see HB_STATUS_ENUM_MIN_ */
   HB_PARAM_ENUM_MAX_ = INT32_MAX
 } hb_param;

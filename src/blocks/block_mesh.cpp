@@ -1,20 +1,14 @@
-// hb_mesh_blocks, singularity-free slice: consistent frames -> polycube map -> block grid ->
-// structured hexes mapped back -> smoothing.
+// hb_mesh_blocks: the hex size resolved once, the method table (block_methods.h) walked in
+// priority order (or the one method the parameters force), the result's structure checked.
 #include "blocks/block_mesh.h"
 
-#include <functional>
+#include <algorithm>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "blocks/block_methods.h"
 #include "blocks/structure/blocks_error.h"
-#include "blocks/methods/polycube/consistent_frames.h"
-#include "blocks/methods/graph_cells/graph_cell_mesh.h"
-#include "blocks/methods/boundary_polycube/polycube_blocks.h"
-#include "blocks/methods/polycube/polycube_map.h"
-#include "blocks/methods/ring/ring_cut.h"
-#include "blocks/methods/stepped/stepped_blocks.h"
-#include "blocks/methods/sweep/sweep_blocks.h"
-#include "blocks/methods/ring/sweep_ring.h"
 #include "blocks/structure/tet_blocks.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
@@ -23,104 +17,54 @@ namespace hb {
 
 namespace {
 
-using Method = std::function<BlockMeshResult()>;
-
-// A method whose result says which method it was.
-Method named(BlockMethod which, std::function<BlockMeshResult()> run) {
-  return [which, run = std::move(run)] {
-    BlockMeshResult r = run();
-    r.method = which;
-    return r;
-  };
+// One row: its fit, then its layout; the result says which method made it.
+BlockLayout run_row(const BlockMethodRow &row, const MethodContext &context) {
+  if (std::optional<Refusal> no = row.fits(context)) return std::move(*no);
+  BlockLayout laid = row.lay_out(context);
+  if (auto *blocks = std::get_if<BlockMeshResult>(&laid)) blocks->method = row.id;
+  return laid;
 }
 
-// Tries the methods in turn: the first one that does not say NotImplemented decides; when
-// they all say it, NotImplemented with their reasons (the empty ones left out) joined.
-BlockMeshResult first_implemented(const std::vector<Method> &methods) {
+// The reasons of every refusal, the empty and repeated ones left out, joined by "; ".
+std::string joined_reasons(const std::vector<Refusal> &refusals) {
+  std::vector<std::string> seen;
   std::string why;
-  for (const Method &m : methods) {
-    try {
-      return m();
-    } catch (const Error &e) {
-      if (e.status() != Status::NotImplemented) throw;
-      if (*e.what()) why += (why.empty() ? "" : "; ") + std::string(e.what());
-    }
+  for (const Refusal &r : refusals) {
+    if (r.reason.empty() || std::find(seen.begin(), seen.end(), r.reason) != seen.end()) continue;
+    seen.push_back(r.reason);
+    why += (why.empty() ? "" : "; ") + r.reason;
   }
-  fail(Status::NotImplemented, why);
+  return why;
 }
 
-// A sweep between two caps, else, for a solid torus, a closed ring sweep.
-std::vector<Method> sweep_methods(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
-                                  const Params &params, const Progress &progress) {
-  return {named(BlockMethod::Sweep, [&] { return mesh_swept_blocks(mesh, graph, params, progress); }),
-          named(BlockMethod::Ring, [&] {
-            if (!is_ring(mesh)) fail(Status::NotImplemented, "");
-            return mesh_ring_blocks(mesh, field, graph, params, progress);
-          })};
+// The forced method alone: its refusal is the stage's NotImplemented, with its reason.
+BlockMeshResult run_forced(BlockMethod id, const MethodContext &context) {
+  const BlockMethodRow *row = find_block_method(id);
+  if (!row) fail(Status::InvalidArgument, "block_method " + std::to_string(int(id)) + " is no block method");
+  BlockLayout laid = run_row(*row, context);
+  if (auto *no = std::get_if<Refusal>(&laid))
+    fail(Status::NotImplemented, std::string("block method '") + row->name + "' (forced by block_method) does not fit" +
+                                     (no->reason.empty() ? std::string() : ": " + no->reason));
+  return std::get<BlockMeshResult>(std::move(laid));
 }
 
-BlockMeshResult build_field_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
-                             const Params &params, const Progress &progress) {
-  // Singular lines: sweeps first (between two caps, around a closed ring), whose results the
-  // cells must not change; then the blocks the graph's cell complex bounds (the cubed sphere);
-  // last, stepped extrusions, whose layout does not follow the field (tried after every
-  // method that does, so that it changes none of their results).
-  if (graph.num_singular_faces > 0) {
-    std::vector<Method> methods = sweep_methods(mesh, field, graph, params, progress);
-    methods.push_back(named(BlockMethod::GraphCells, [&] { return mesh_graph_cells(mesh, graph, params, progress); }));
-    methods.push_back(named(BlockMethod::Stepped, [&] { return mesh_stepped_blocks(mesh, params, progress); }));
-    return first_implemented(methods);
-  }
-  if (mesh.num_components != 1)
-    fail(Status::NotImplemented, "block structures of meshes with " + std::to_string(mesh.num_components) +
-                                     " connected components are not implemented yet");
-  BlockMeshResult out;
-  out.hex_size = effective_hex_size(mesh, params);
-  if (!(out.hex_size > 0)) fail(Status::InvalidArgument, "mesh_blocks: the hex size must be positive");
-
-  progress.report(0.0, "consistent frames");
-  const std::vector<Mat3> frames = consistent_frames(mesh, field);
-  progress.report(0.1, "polycube parametrization");
-  // Planes closer than a third of a hex would give slabs of one squashed hex layer: one plane.
-  // A singularity-free field that is no polycube (its frames turn around a hole: a pipe, a
-  // bend) may still be a sweep of a ring; the polycube's reason is kept when that fails too.
-  PolycubeMap map;
-  try {
-    map = compute_polycube_map(mesh, frames, out.hex_size / 3.0);
-  } catch (const Error &e) {
-    if (e.status() != Status::NotImplemented) throw;
-    try {
-      std::vector<Method> methods = sweep_methods(mesh, field, graph, params, progress);
-      methods.push_back(named(BlockMethod::Stepped, [&] { return mesh_stepped_blocks(mesh, params, progress); }));
-      return first_implemented(methods);
-    } catch (const Error &sweep) {
-      if (sweep.status() != Status::NotImplemented) throw;
-      fail(Status::NotImplemented, std::string(e.what()) + "; as a sweep: " + sweep.what());
+// The rows in order: the first result wins, except against a later row that competes, whose
+// result is kept when it is better. All refused: NotImplemented with their reasons.
+BlockMeshResult run_table(const MethodContext &context) {
+  std::optional<BlockMeshResult> best;
+  std::vector<Refusal> refusals;
+  for (const BlockMethodRow &row : block_method_rows()) {
+    if (best && !row.competes) continue;
+    BlockLayout laid = run_row(row, context);
+    if (auto *no = std::get_if<Refusal>(&laid)) {
+      refusals.push_back(std::move(*no));
+      continue;
     }
+    BlockMeshResult &blocks = std::get<BlockMeshResult>(laid);
+    if (!best || better_blocks(blocks, *best)) best = std::move(blocks);
   }
-
-  mesh_polycube_map(mesh, map, 0.0, nullptr, progress, out);
-  out.method = BlockMethod::Polycube;
-  return out;
-}
-
-// The field's own methods first; when they all refuse, the polycube fallback, whose layout
-// follows the boundary only. Its refusal is added to theirs.
-BlockMeshResult build_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
-                             const Params &params, const Progress &progress) {
-  try {
-    return build_field_blocks(mesh, field, graph, params, progress);
-  } catch (const Error &e) {
-    if (e.status() != Status::NotImplemented) throw;
-    try {
-      BlockMeshResult out = mesh_polycube_fallback(mesh, field, params, progress);
-      out.method = BlockMethod::BoundaryPolycube;
-      return out;
-    } catch (const Error &fallback) {
-      if (fallback.status() != Status::NotImplemented) throw;
-      fail(Status::NotImplemented, std::string(e.what()) + "; " + fallback.what());
-    }
-  }
+  if (!best) fail(Status::NotImplemented, joined_reasons(refusals));
+  return std::move(*best);
 }
 
 }  // namespace
@@ -129,7 +73,12 @@ BlockMeshResult build_blocks(const TetMesh &mesh, const FrameField &field, const
 // valid structure by their hexes alone (block_topology.h), else it is refused with it.
 BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
                             const Params &params, const Progress &progress) {
-  BlockMeshResult out = build_blocks(mesh, field, graph, params, progress);
+  const double hex_size = effective_hex_size(mesh, params);
+  if (!(hex_size > 0)) fail(Status::InvalidArgument, "mesh_blocks: the hex size must be positive");
+  const BlockInputs inputs{mesh, field, graph, params, progress, hex_size};
+  const MethodContext context(inputs);
+  BlockMeshResult out = params.block_method != 0 ? run_forced(BlockMethod(params.block_method), context)
+                                                 : run_table(context);
   try {
     out.topology = block_topology(out);
   } catch (const Error &e) {

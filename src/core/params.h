@@ -20,6 +20,7 @@ struct Params {
   bool surfaces_first = true;
   bool smooth_surface_nodes = true;
   int intervals_per_turn = 48;      // curvature bound on boundary block edges (blocks/curvature_intervals.h); 0: none
+  int block_method = 0;             // 0: the first method of the table that fits; else the one hb_block_method
 };
 
 }  // namespace hb

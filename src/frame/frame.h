@@ -7,11 +7,11 @@
 #include <Eigen/Geometry>
 #include <array>
 
+#include "core/small_types.h"
+
 namespace hb {
 
 using Quat = Eigen::Quaterniond;
-using Mat3 = Eigen::Matrix3d;
-using Vec3 = Eigen::Vector3d;
 
 // The 24 rotations of G, element 0 is the identity. Each is one of the two opposite
 // quaternions of its rotation (w > 0, or the first non-zero component positive).

@@ -170,6 +170,49 @@ std::vector<Vec3> resample(const std::vector<Vec3> &p, int n) {
   return out;
 }
 
+// Lines traced from both of their ends are blended into one (Fig. 7): each line from a to b
+// with a line from b to a lying close to it (mean gap within 2 reconnection distances), the
+// closest pairs first; merged[j]: line j went into another.
+void blend_traced_pairs(std::vector<GraphLine> &traced, double reconnect, std::vector<char> &merged) {
+  // Two points can share several separatrices: a valence-5 point by a
+  // 120-degree prism edge sends one onto each side next to the edge, both up to the same point
+  // on the other cap, within 2 reconnection distances of each other at h 0.1 (the hex nut);
+  // taking the first partner within reach blended each with the other's twin, into a line
+  // through the edge's inside.
+  struct Pair {
+    double gap;
+    size_t i, j;
+  };
+  std::vector<Pair> pairs;
+  for (size_t i = 0; i < traced.size(); ++i)
+    for (size_t j = i + 1; j < traced.size(); ++j) {
+      const GraphLine &li = traced[i], &lj = traced[j];
+      if (!(lj.end[0] == li.end[1] && lj.end[1] == li.end[0])) continue;
+      const int n = int(std::max(li.polyline.size(), lj.polyline.size()));
+      if (n < 2) continue;
+      const std::vector<Vec3> a = resample(li.polyline, n);
+      std::vector<Vec3> b = resample(lj.polyline, n);
+      std::reverse(b.begin(), b.end());
+      double mean_gap = 0.0;
+      for (int k = 0; k < n; ++k) mean_gap += (a[k] - b[k]).norm() / n;
+      if (mean_gap <= 2.0 * reconnect) pairs.push_back({mean_gap, i, j});
+    }
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair &x, const Pair &y) { return x.gap < y.gap; });
+  std::vector<char> blended(traced.size(), 0);
+  for (const Pair &pr : pairs) {
+    if (blended[pr.i] || blended[pr.j]) continue;
+    GraphLine &li = traced[pr.i];
+    const GraphLine &lj = traced[pr.j];
+    const int n = int(std::max(li.polyline.size(), lj.polyline.size()));
+    std::vector<Vec3> a = resample(li.polyline, n), b = resample(lj.polyline, n);
+    std::reverse(b.begin(), b.end());
+    for (int k = 0; k < n; ++k) a[k] = 0.5 * (a[k] + b[k]);
+    li.polyline = std::move(a);
+    blended[pr.i] = blended[pr.j] = 1;
+    merged[pr.j] = 1;
+  }
+}
+
 }  // namespace
 
 void build_boundary_lines(const TetMesh &mesh, const FrameField &field, const FaceSingularities &,
@@ -207,7 +250,6 @@ void build_boundary_lines(const TetMesh &mesh, const FrameField &field, const Fa
     progress.tick(int64_t(p), int64_t(n_points), 8, "boundary lines");
     const Index t = tri_of_face.at(gp.face);
     const std::vector<Vec3> dirs = separatrix_directions(cf, t, gp.position);
-    if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "point %zu valence %d: %zu separatrices\n", p, gp.valence, dirs.size());
     for (const Vec3 &d : dirs) {
       TraceEnd end;
       GraphLine line;
@@ -222,56 +264,12 @@ void build_boundary_lines(const TetMesh &mesh, const FrameField &field, const Fa
       } else {
         line.end[1] = end.point;
       }
-      if (std::getenv("HB_DEBUG")) {
-        const Vec3 &e = line.polyline.back();
-        std::fprintf(stderr, "  trace %zu: %lld -> %lld, %zu points, dir (%.3f %.3f %.3f), ends at (%.3f %.3f %.3f)\n",
-                     traced.size(), (long long)line.end[0], (long long)line.end[1], line.polyline.size(), d.x(), d.y(),
-                     d.z(), e.x(), e.y(), e.z());
-      }
       traced.push_back(std::move(line));
     }
   }
 
-  // Lines traced from both of their ends are blended into one (Fig. 7): each line from a to b
-  // with a line from b to a lying close to it (mean gap within 2 reconnection distances), the
-  // closest pairs first. Two points can share several separatrices: a valence-5 point by a
-  // 120-degree prism edge sends one onto each side next to the edge, both up to the same point
-  // on the other cap, within 2 reconnection distances of each other at h 0.1 (the hex nut);
-  // taking the first partner within reach blended each with the other's twin, into a line
-  // through the edge's inside.
   std::vector<char> merged(traced.size(), 0);
-  struct Pair {
-    double gap;
-    size_t i, j;
-  };
-  std::vector<Pair> pairs;
-  for (size_t i = 0; i < traced.size(); ++i)
-    for (size_t j = i + 1; j < traced.size(); ++j) {
-      const GraphLine &li = traced[i], &lj = traced[j];
-      if (!(lj.end[0] == li.end[1] && lj.end[1] == li.end[0])) continue;
-      const int n = int(std::max(li.polyline.size(), lj.polyline.size()));
-      if (n < 2) continue;
-      const std::vector<Vec3> a = resample(li.polyline, n);
-      std::vector<Vec3> b = resample(lj.polyline, n);
-      std::reverse(b.begin(), b.end());
-      double mean_gap = 0.0;
-      for (int k = 0; k < n; ++k) mean_gap += (a[k] - b[k]).norm() / n;
-      if (mean_gap <= 2.0 * reconnect) pairs.push_back({mean_gap, i, j});
-    }
-  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair &x, const Pair &y) { return x.gap < y.gap; });
-  std::vector<char> blended(traced.size(), 0);
-  for (const Pair &pr : pairs) {
-    if (blended[pr.i] || blended[pr.j]) continue;
-    GraphLine &li = traced[pr.i];
-    const GraphLine &lj = traced[pr.j];
-    const int n = int(std::max(li.polyline.size(), lj.polyline.size()));
-    std::vector<Vec3> a = resample(li.polyline, n), b = resample(lj.polyline, n);
-    std::reverse(b.begin(), b.end());
-    for (int k = 0; k < n; ++k) a[k] = 0.5 * (a[k] + b[k]);
-    li.polyline = std::move(a);
-    blended[pr.i] = blended[pr.j] = 1;
-    merged[pr.j] = 1;
-  }
+  blend_traced_pairs(traced, reconnect, merged);
   // A line that stopped early (on a curve, or ran out) from point p, lying along another line
   // that reached p, is the same separatrix seen from one side only: drop it.
   // Whether most (80%) of polyline a lies within 2 reconnection distances of polyline b.

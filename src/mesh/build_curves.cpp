@@ -76,6 +76,83 @@ std::string edge_name(const TetMesh &m, Index e) {
   return node_list({m.edges[size_t(e)][0], m.edges[size_t(e)][1]});
 }
 
+bool node_on_boundary(const TetMesh &m, size_t v) { return m.node_btri_offsets[v + 1] > m.node_btri_offsets[v]; }
+
+// Whether edge e is on the boundary between two different surfaces.
+bool between_surfaces(const TetMesh &m, size_t e) {
+  const auto &two = m.edge_boundary_tris[e];
+  return two[0] >= 0 && m.boundary_tri_surface[size_t(two[0])] != m.boundary_tri_surface[size_t(two[1])];
+}
+
+// The curve of every boundary edge from the classified segments (curves numbered in the order
+// of their CAD tags); every edge between two surfaces must be on one.
+void label_cad_segments(TetMesh &m, const MeshInput &in) {
+  const size_t ne = m.edges.size();
+  std::vector<int32_t> tags(in.seg_tag);
+  std::sort(tags.begin(), tags.end());
+  tags.erase(std::unique(tags.begin(), tags.end()), tags.end());
+  m.curve_cad_tag = tags;
+  for (size_t i = 0; i < in.seg_tag.size(); ++i) {
+    const Index a = Index(in.seg[2 * i]), c = Index(in.seg[2 * i + 1]);
+    const Index e = m.find_edge(a, c);
+    if (e < 0)
+      fail(Status::Classification, "classified segment " + std::to_string(i) + " " +
+                                       node_list({a, c}) + " is not an edge of the mesh");
+    if (m.edge_boundary_tris[size_t(e)][0] < 0)
+      fail(Status::Classification, "classified segment " + std::to_string(i) + " " +
+                                       node_list({a, c}) + " is not on the boundary");
+    // A seam (the same surface on both sides: a cylinder's or a sphere's parametric cut) is
+    // no feature of the domain: the field must not be fixed along it.
+    if (!between_surfaces(m, size_t(e))) continue;
+    const Index id = Index(std::lower_bound(tags.begin(), tags.end(), in.seg_tag[i]) - tags.begin());
+    if (m.edge_curve[size_t(e)] >= 0 && m.edge_curve[size_t(e)] != id)
+      fail(Status::Classification, "edge " + node_list({a, c}) + " is on two curves (tags " +
+                                       std::to_string(tags[size_t(m.edge_curve[size_t(e)])]) +
+                                       " and " + std::to_string(in.seg_tag[i]) + ")");
+    m.edge_curve[size_t(e)] = id;
+  }
+  for (size_t e = 0; e < ne; ++e)
+    if (between_surfaces(m, e) && m.edge_curve[e] < 0) {
+      const auto &two = m.edge_boundary_tris[e];
+      fail(Status::Classification,
+           "boundary edge " + edge_name(m, Index(e)) + " separates surfaces " +
+               std::to_string(m.surface_cad_tag[size_t(m.boundary_tri_surface[size_t(two[0])])]) + " and " +
+               std::to_string(m.surface_cad_tag[size_t(m.boundary_tri_surface[size_t(two[1])])]) +
+               " but is in no classified segment");
+    }
+}
+
+// The classification has to agree with the mesh it claims to describe (valence: per node, its
+// feature edges).
+void check_classification(const TetMesh &m, const MeshInput &in, const std::vector<Index> &valence, bool cad_seg) {
+  const size_t nn = m.points.size();
+  std::vector<char> used(nn, 0);
+  for (const auto &t : m.tets)
+    for (Index v : t) used[size_t(v)] = 1;
+  for (size_t v = 0; v < nn; ++v) {
+    const int d = in.node_dim[v];
+    const std::string node = "node " + std::to_string(v) + " (classified on dimension " +
+                             std::to_string(d) + ", tag " + std::to_string(in.node_tag[v]) + ")";
+    if (!used[v]) continue;
+    if (node_on_boundary(m, v) && d == 3) fail(Status::Classification, node + " is on the boundary");
+    if (!node_on_boundary(m, v) && d < 3) fail(Status::Classification, node + " is not on the boundary");
+    if (!cad_seg) continue;
+    if (d <= 1 && valence[v] == 0) continue;  // only on seams: a surface node for the field
+    if (d == 2 && valence[v] > 0)
+      fail(Status::Classification, node + " is an end of a classified segment");
+    if (d == 1 && m.node_kind[v] != NodeKind::Curve)
+      fail(Status::Classification, node + " has " + std::to_string(valence[v]) +
+                                       " classified segments of one curve (expected 2)");
+    if (d == 1 && m.curve_cad_tag[size_t(m.node_curve[v])] != in.node_tag[v])
+      fail(Status::Classification, node + " is on the segments of curve " +
+                                       std::to_string(m.curve_cad_tag[size_t(m.node_curve[v])]));
+    if (d == 2 && !in.tri.empty() &&
+        m.surface_cad_tag[size_t(m.node_surface[v])] != in.node_tag[v])
+      fail(Status::Classification, node + " is on the triangles of surface " +
+                                       std::to_string(m.surface_cad_tag[size_t(m.node_surface[v])]));
+  }
+}
+
 }  // namespace
 
 std::vector<int8_t> build_curves_and_kinds(TetMesh &m, const MeshInput &in) {
@@ -85,48 +162,13 @@ std::vector<int8_t> build_curves_and_kinds(TetMesh &m, const MeshInput &in) {
   CurveBuilder b{m, std::vector<char>(nn, 0), std::vector<int8_t>(ne, 0), std::vector<Index>(nn, 0)};
   m.edge_curve.assign(ne, -1);
   auto surface = [&](Index bt) { return m.boundary_tri_surface[size_t(bt)]; };
-  auto between_surfaces = [&](size_t e) {
-    const auto &two = m.edge_boundary_tris[e];
-    return two[0] >= 0 && surface(two[0]) != surface(two[1]);
-  };
-  auto on_boundary = [&](size_t v) { return m.node_btri_offsets[v + 1] > m.node_btri_offsets[v]; };
+  auto on_boundary = [&](size_t v) { return node_on_boundary(m, v); };
 
   if (cad_seg) {
-    std::vector<int32_t> tags(in.seg_tag);
-    std::sort(tags.begin(), tags.end());
-    tags.erase(std::unique(tags.begin(), tags.end()), tags.end());
-    m.curve_cad_tag = tags;
-    for (size_t i = 0; i < in.seg_tag.size(); ++i) {
-      const Index a = Index(in.seg[2 * i]), c = Index(in.seg[2 * i + 1]);
-      const Index e = m.find_edge(a, c);
-      if (e < 0)
-        fail(Status::Classification, "classified segment " + std::to_string(i) + " " +
-                                         node_list({a, c}) + " is not an edge of the mesh");
-      if (m.edge_boundary_tris[size_t(e)][0] < 0)
-        fail(Status::Classification, "classified segment " + std::to_string(i) + " " +
-                                         node_list({a, c}) + " is not on the boundary");
-      // A seam (the same surface on both sides: a cylinder's or a sphere's parametric cut) is
-      // no feature of the domain: the field must not be fixed along it.
-      if (!between_surfaces(size_t(e))) continue;
-      const Index id = Index(std::lower_bound(tags.begin(), tags.end(), in.seg_tag[i]) - tags.begin());
-      if (m.edge_curve[size_t(e)] >= 0 && m.edge_curve[size_t(e)] != id)
-        fail(Status::Classification, "edge " + node_list({a, c}) + " is on two curves (tags " +
-                                         std::to_string(tags[size_t(m.edge_curve[size_t(e)])]) +
-                                         " and " + std::to_string(in.seg_tag[i]) + ")");
-      m.edge_curve[size_t(e)] = id;
-    }
-    for (size_t e = 0; e < ne; ++e)
-      if (between_surfaces(e) && m.edge_curve[e] < 0) {
-        const auto &two = m.edge_boundary_tris[e];
-        fail(Status::Classification,
-             "boundary edge " + edge_name(m, Index(e)) + " separates surfaces " +
-                 std::to_string(m.surface_cad_tag[size_t(surface(two[0]))]) + " and " +
-                 std::to_string(m.surface_cad_tag[size_t(surface(two[1]))]) +
-                 " but is in no classified segment");
-      }
+    label_cad_segments(m, in);
   } else {
     for (size_t e = 0; e < ne; ++e)
-      if (between_surfaces(e)) m.edge_curve[e] = kUnlabelled;
+      if (between_surfaces(m, e)) m.edge_curve[e] = kUnlabelled;
   }
 
   // Corners: CAD points, and wherever the feature edges do not continue as one chain.
@@ -203,34 +245,7 @@ std::vector<int8_t> build_curves_and_kinds(TetMesh &m, const MeshInput &in) {
       if (m.node_kind[v] == NodeKind::Curve && in.node_dim[v] == 1 && m.node_curve[v] >= 0)
         m.curve_cad_tag[size_t(m.node_curve[v])] = in.node_tag[v];
 
-  // The classification has to agree with the mesh it claims to describe.
-  if (cad) {
-    std::vector<char> used(nn, 0);
-    for (const auto &t : m.tets)
-      for (Index v : t) used[size_t(v)] = 1;
-    for (size_t v = 0; v < nn; ++v) {
-      const int d = in.node_dim[v];
-      const std::string node = "node " + std::to_string(v) + " (classified on dimension " +
-                               std::to_string(d) + ", tag " + std::to_string(in.node_tag[v]) + ")";
-      if (!used[v]) continue;
-      if (on_boundary(v) && d == 3) fail(Status::Classification, node + " is on the boundary");
-      if (!on_boundary(v) && d < 3) fail(Status::Classification, node + " is not on the boundary");
-      if (!cad_seg) continue;
-      if (d <= 1 && b.valence[v] == 0) continue;  // only on seams: a surface node for the field
-      if (d == 2 && b.valence[v] > 0)
-        fail(Status::Classification, node + " is an end of a classified segment");
-      if (d == 1 && m.node_kind[v] != NodeKind::Curve)
-        fail(Status::Classification, node + " has " + std::to_string(b.valence[v]) +
-                                         " classified segments of one curve (expected 2)");
-      if (d == 1 && m.curve_cad_tag[size_t(m.node_curve[v])] != in.node_tag[v])
-        fail(Status::Classification, node + " is on the segments of curve " +
-                                         std::to_string(m.curve_cad_tag[size_t(m.node_curve[v])]));
-      if (d == 2 && !in.tri.empty() &&
-          m.surface_cad_tag[size_t(m.node_surface[v])] != in.node_tag[v])
-        fail(Status::Classification, node + " is on the triangles of surface " +
-                                         std::to_string(m.surface_cad_tag[size_t(m.node_surface[v])]));
-    }
-  }
+  if (cad) check_classification(m, in, b.valence, cad_seg);
   return b.dir;
 }
 

@@ -17,10 +17,9 @@
 #include <cstdint>
 #include <vector>
 
-namespace hb {
+#include "core/small_types.h"
 
-using Index = int32_t;
-using Vec3 = Eigen::Vector3d;
+namespace hb {
 
 class SpatialGrid {
  public:

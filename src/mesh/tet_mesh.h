@@ -8,13 +8,11 @@
 #include <vector>
 
 #include "core/params.h"
+#include "core/small_types.h"
 #include "core/progress.h"
 #include "mesh/mesh_input.h"
 
 namespace hb {
-
-using Index = int32_t;  // node / edge / face / tet numbers (inputs above 2^31-1 are rejected)
-using Vec3 = Eigen::Vector3d;
 
 enum class NodeKind : int8_t { Inner = 0, Surface = 1, Curve = 2, Corner = 3 };
 

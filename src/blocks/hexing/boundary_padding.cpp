@@ -111,16 +111,10 @@ Vec3 inward_offset(const std::vector<std::pair<Vec3, double>> &normals, double t
   return d;
 }
 
-}  // namespace
-
-void pad_boundary(BlockMeshResult &out, double thickness) {
-  const std::vector<BoundaryQuad> quads = boundary_quads(out);
-  if (quads.empty()) return;
-  Index num_faces = 0;
-  const std::vector<std::array<Index, 4>> across = quad_neighbours(quads);
-  const std::vector<Index> face = block_faces(out, quads, across, num_faces);
-
-  // Inner copies, numbered after the existing nodes in ascending order of the boundary node.
+// Inner copies of the boundary nodes (copy[v], -1 for the others), numbered after the existing
+// nodes in ascending order of the boundary node (origin: per copy, its boundary node).
+void add_inner_copies(BlockMeshResult &out, const std::vector<BoundaryQuad> &quads, double thickness,
+                      std::vector<Index> &copy, std::vector<Index> &origin) {
   const size_t n = out.nodes.size();
   std::vector<std::vector<std::pair<Vec3, double>>> normals(n);
   for (const BoundaryQuad &q : quads) {
@@ -131,7 +125,7 @@ void pad_boundary(BlockMeshResult &out, double thickness) {
     if (!(area > 0)) continue;
     for (Index v : q.nodes) normals[size_t(v)].push_back({cross.normalized(), area});
   }
-  std::vector<Index> copy(n, -1), origin;  // origin: per copy (from n on), its boundary node
+  copy.assign(n, -1);
   for (const BoundaryQuad &q : quads)
     for (Index v : q.nodes) copy[size_t(v)] = 0;
   // The layer takes at most half of the hex layer it is cut from: per boundary node, half its
@@ -153,6 +147,20 @@ void pad_boundary(BlockMeshResult &out, double thickness) {
     out.node_param.push_back(out.node_param[v]);
     out.node_class.push_back(HexNodeClass::BlockFace);
   }
+}
+
+}  // namespace
+
+void pad_boundary(BlockMeshResult &out, double thickness) {
+  const std::vector<BoundaryQuad> quads = boundary_quads(out);
+  if (quads.empty()) return;
+  Index num_faces = 0;
+  const std::vector<std::array<Index, 4>> across = quad_neighbours(quads);
+  const std::vector<Index> face = block_faces(out, quads, across, num_faces);
+
+  const size_t n = out.nodes.size();
+  std::vector<Index> copy, origin;  // origin: per copy (from n on), its boundary node
+  add_inner_copies(out, quads, thickness, copy, origin);
   auto inner = [&](Index v) { return copy[size_t(v)] >= 0 ? copy[size_t(v)] : v; };
 
   for (auto &h : out.hexes)

@@ -100,7 +100,7 @@ void smooth_hex_mesh(BlockMeshResult &out, int iterations, const BoundaryPull &p
 }
 
 void smooth_and_measure(BlockMeshResult &out, int iterations, const std::string &what, const BoundaryPull &pull) {
-  out.min_scaled_jacobian_unsmoothed = measure_and_untangle(out, what.c_str());
+  out.min_scaled_jacobian_unsmoothed = measure_and_untangle(out);
   smooth_hex_mesh(out, iterations, pull);
   hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
   if (!(out.min_scaled_jacobian > 0))

@@ -26,7 +26,6 @@ UntangleReport untangle_hex_mesh(BlockMeshResult &out, int max_rounds = 8);
 
 // hex_quality into out.min_scaled_jacobian / mean_scaled_jacobian and, where a hex is
 // inverted, untangle_hex_mesh and hex_quality again. Returns the minimum before untangling.
-// HB_DEBUG prints what the untangling did.
-double measure_and_untangle(BlockMeshResult &out, const char *what);
+double measure_and_untangle(BlockMeshResult &out);
 
 }  // namespace hb

@@ -20,9 +20,9 @@
 #include <utility>
 #include <vector>
 
-namespace hb {
+#include "core/small_types.h"
 
-using Vec2 = Eigen::Vector2d;  // as in blocks/sweep_extrusion.h
+namespace hb {
 
 // A structured grid of a 2D block: (n + 1) x (m + 1) nodes, node (i, j) at x[j * (n + 1) + i],
 // cells (i, j)-(i+1, j)-(i+1, j+1)-(i, j+1) counter-clockwise when the grid is untangled.

@@ -62,7 +62,7 @@ std::vector<Vec2> lost_separatrix_path(const Outline &outline, const Vec2 &p, co
 }  // namespace
 
 void restore_lost_separatrices(const std::vector<CapVertex> &vertices, const Outline &outline, double reconnect,
-                               int cap, std::vector<Run> &runs) {
+                               std::vector<Run> &runs) {
   struct Gap {
     size_t vertex;
     double start = 0, width = 0;  // the gap runs counter-clockwise from start over width
@@ -110,10 +110,7 @@ void restore_lost_separatrices(const std::vector<CapVertex> &vertices, const Out
     const double off = std::fmod(a - g.start + 4 * kPi, 2 * kPi);
     return off > margin && off < g.width - margin;
   };
-  auto restored = [&](Run r) {
-    if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "cap %d: restored a separatrix at vertex %d\n", cap, r.vertex[0]);
-    runs.push_back(std::move(r));
-  };
+  auto restored = [&](Run r) { runs.push_back(std::move(r)); };
   // Two points already joined by a separatrix miss other ones: a second link between them would
   // close a 2-sided block (four valence-5 points around an L's hole each lost the one to the
   // hole, and neighbours were paired).

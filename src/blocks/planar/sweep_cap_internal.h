@@ -14,8 +14,6 @@
 namespace hb {
 namespace cap_detail {
 
-inline constexpr double kPi = 3.14159265358979323846;
-
 inline double cross2(const Vec2 &a, const Vec2 &b) { return a.x() * b.y() - a.y() * b.x(); }
 
 inline double poly_length(const std::vector<Vec2> &p) {
@@ -106,7 +104,7 @@ inline bool segments_cross(const Vec2 &a, const Vec2 &b, const Vec2 &c, const Ve
 // traced from neither; round the hole the two sit beside where the chord would cross it, never
 // through it), else along the gap's bisector to the outline.
 void restore_lost_separatrices(const std::vector<CapVertex> &vertices, const Outline &outline, double reconnect,
-                               int cap, std::vector<Run> &runs);
+                               std::vector<Run> &runs);
 
 // Concave corners of the outline (a re-entrant edge of the prism): three blocks meet there, so
 // the two outline edges continue into the cap (the boundary surfaces continue into the volume,

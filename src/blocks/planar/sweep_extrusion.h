@@ -12,8 +12,6 @@
 
 namespace hb {
 
-using Vec2 = Eigen::Vector2d;
-
 struct Extrusion {
   // Right-handed frame: e1 x e2 = d, d points from the bottom cap to the top.
   Vec3 d = Vec3::UnitZ(), e1 = Vec3::UnitX(), e2 = Vec3::UnitY();

@@ -70,14 +70,13 @@ void mesh_polycube_map(const TetMesh &mesh, const PolycubeMap &map, double paddi
   progress.report(1.0, "hex mesh");
 }
 
-BlockMeshResult mesh_polycube_fallback(const TetMesh &mesh, const FrameField &field, const Params &params,
+BlockMeshResult mesh_polycube_fallback(const TetMesh &mesh, const FrameField &field, const Params & /*params*/, double hex_size,
                                        const Progress &progress) {
   if (mesh.num_components != 1)
     fail(Status::NotImplemented, "polycube fallback: the mesh has " + std::to_string(mesh.num_components) +
                                      " connected components");
   BlockMeshResult out;
-  out.hex_size = effective_hex_size(mesh, params);
-  if (!(out.hex_size > 0)) fail(Status::InvalidArgument, "mesh_blocks: the hex size must be positive");
+  out.hex_size = hex_size;
   progress.report(0.0, "polycube labelling");
   const PolycubeCharts charts = label_polycube_charts(mesh, field, out.hex_size);
   progress.report(0.1, "polycube parametrization");
@@ -94,7 +93,6 @@ BlockMeshResult mesh_polycube_fallback(const TetMesh &mesh, const FrameField &fi
     map = compute_polycube_map(split.mesh, frames, split.tri_chart, charts.chart_axis, out.hex_size / 3.0, relax);
   } catch (const Error &plain) {
     if (plain.status() != Status::NotImplemented) throw;
-    if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "polycube fallback: %s; as rigid as possible\n", plain.what());
     relax.rigid_iterations = 3;
     try {
       map = compute_polycube_map(split.mesh, frames, split.tri_chart, charts.chart_axis, out.hex_size / 3.0, relax);

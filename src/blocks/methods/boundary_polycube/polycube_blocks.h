@@ -26,7 +26,8 @@ void mesh_polycube_map(const TetMesh &mesh, const PolycubeMap &map, double paddi
                        const Progress &progress, BlockMeshResult &out);
 
 // Throws Error(NotImplemented) when the labelling does not settle or the map folds.
-BlockMeshResult mesh_polycube_fallback(const TetMesh &mesh, const FrameField &field, const Params &params,
+// hex_size: the resolved hex edge length (> 0), the dispatcher's.
+BlockMeshResult mesh_polycube_fallback(const TetMesh &mesh, const FrameField &field, const Params &params, double hex_size,
                                        const Progress &progress);
 
 }  // namespace hb

@@ -12,7 +12,6 @@ namespace hb {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kNoLabel = -1;
 
 // Direction of label L (2k: +a_k, 2k+1: -a_k).

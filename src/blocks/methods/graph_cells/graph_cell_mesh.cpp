@@ -5,6 +5,7 @@
 #include <numeric>
 #include <string>
 
+#include "blocks/kernels/coons_patch.h"
 #include "blocks/planar/arc_length.h"
 #include "blocks/hexing/curvature_intervals.h"
 #include "blocks/hexing/faceting_gap.h"
@@ -38,8 +39,7 @@ Vec3 coons_sample(const GraphCellComplex &c, const std::vector<std::vector<Vec3>
   };
   const int n = kSamples;
   const double u = double(i) / n, v = double(j) / n;
-  return (1 - v) * on(0, i) + v * on(2, n - i) + (1 - u) * on(3, n - j) + u * on(1, j) -
-         ((1 - u) * (1 - v) * on(0, 0) + u * (1 - v) * on(1, 0) + u * v * on(2, 0) + (1 - u) * v * on(3, 0));
+  return coons_patch(u, v, on(0, i), on(2, n - i), on(3, n - j), on(1, j), on(0, 0), on(1, 0), on(2, 0), on(3, 0));
 }
 
 // One interval count per class of opposite edges: the longest line of the class over the hex
@@ -237,15 +237,306 @@ void relax_boundary_faces(const GraphCellComplex &c, const CellNodes &nodes, con
   }
 }
 
+// What the steps of mesh_graph_cells share: the complex, its node numbering, the boundary, the
+// result being filled (nodes, classes, hexes) and which nodes are face grid nodes.
+struct CellMesher {
+  const TetMesh &mesh;
+  const GraphCellComplex &c;
+  CellNodes &nodes;
+  const SideProjector &surface;
+  BlockMeshResult &out;
+  std::vector<char> on_face;  // face grid nodes (not on an edge)
+};
+
+// The complex's vertices, those on the boundary pulled onto it.
+void place_vertices(CellMesher &m) {
+  std::vector<Vec3> &x = m.out.nodes;
+  std::vector<HexNodeClass> &cls = m.out.node_class;
+  x.assign(size_t(m.nodes.num_nodes()), Vec3::Zero());
+  cls.assign(size_t(m.nodes.num_nodes()), HexNodeClass::BlockFace);
+  for (size_t v = 0; v < m.c.vertices.size(); ++v) {
+    x[v] = m.c.vertices[v];
+    if (m.c.vertex_is_corner[v]) {
+      cls[v] = HexNodeClass::Corner;
+    } else if (m.c.vertex_on_curve[v]) {
+      cls[v] = HexNodeClass::Curve;
+      x[v] = m.surface.onto_curve(x[v]);
+    } else if (m.c.vertex_on_boundary[v]) {
+      cls[v] = HexNodeClass::Surface;
+      x[v] = m.surface.onto_surface(x[v]);
+    }
+  }
+}
+
+// Edge e's inner nodes by arc length along polyline, on the curve or surface it lies on.
+void place_edge(CellMesher &m, size_t e, const std::vector<Vec3> &polyline) {
+  const CellEdge &ce = m.c.edges[e];
+  const int n = m.nodes.edge_n(int(e));
+  const std::vector<Vec3> p = by_arc_length(polyline, n);
+  for (int k = 1; k < n; ++k) {
+    const size_t id = size_t(m.nodes.edge_node(int(e), k, ce.v[0]));
+    m.out.nodes[id] = ce.on_curve      ? m.surface.onto_curve(p[size_t(k)])
+                      : ce.on_boundary ? m.surface.onto_surface(p[size_t(k)])
+                                       : p[size_t(k)];
+    m.out.node_class[id] =
+        ce.on_curve ? HexNodeClass::Curve : ce.on_boundary ? HexNodeClass::Surface : HexNodeClass::BlockFace;
+  }
+}
+
+// The room at corner k of face cf: its angle's distance to 0 or 180 degrees.
+double corner_room(const CellMesher &m, const CellFace &cf, int k) {
+  const std::vector<Vec3> &x = m.out.nodes;
+  const int v = cf.verts[size_t(k)];
+  const Vec3 a = x[size_t(m.nodes.edge_node(cf.edges[size_t(k)], 1, v))] - x[size_t(v)];
+  const Vec3 b = x[size_t(m.nodes.edge_node(cf.edges[size_t((k + 3) % 4)], 1, v))] - x[size_t(v)];
+  const double degrees = std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / M_PI;
+  return std::min(degrees, 180.0 - degrees);
+}
+
+// The chord of edge e between its end nodes (pulled onto the boundary for a boundary edge).
+std::vector<Vec3> edge_chord(const CellMesher &m, int e) {
+  const CellEdge &ce = m.c.edges[size_t(e)];
+  std::vector<Vec3> p;
+  for (int k = 0; k <= kSamples; ++k) {
+    const double t = double(k) / kSamples;
+    const Vec3 q = (1 - t) * m.out.nodes[size_t(ce.v[0])] + t * m.out.nodes[size_t(ce.v[1])];
+    p.push_back(ce.on_boundary && k > 0 && k < kSamples ? m.surface.onto_surface(q) : q);
+  }
+  return p;
+}
+
+// Two edges of a face leaving its corner nearly together, or nearly opposite, make a face
+// with no room at the corner (or at the grid node across it): the hex there inverts whatever
+// the grid does. Seen on the sphere: at h = 0.05 a separatrix traced from the far point
+// reaches the corner along another one (the corner's own trace went astray, the diagonal
+// line dropped above); at 0.045 two traces leave a point 169 degrees apart. The topology is
+// right, the traces are not: one or both of the corner's edges are replaced by their chords
+// (pulled onto the boundary for boundary edges), whichever leaves the most room at the
+// corners along them; a curve piece is never moved. Repaired below 30 degrees of room when a
+// chord gives more (a 154-degree corner on the sphere at h = 0.05 inverts its hex). What stays
+// narrow is judged by the hexes: inverted ones refuse the mesh (Status::Blocks). Returns the
+// number of edges replaced (traced lines the mesh does not follow).
+int repair_narrow_corners(CellMesher &m) {
+  const GraphCellComplex &c = m.c;
+  std::vector<std::vector<int>> faces_of_edge(c.edges.size());
+  for (size_t f = 0; f < c.faces.size(); ++f)
+    for (int e : c.faces[f].edges) faces_of_edge[size_t(e)].push_back(int(f));
+  auto narrowest_at = [&](int e) {  // the least room at the corners of the faces along edge e at its ends
+    double worst = 180;
+    for (int f : faces_of_edge[size_t(e)])
+      for (int k = 0; k < 4; ++k)
+        if (c.faces[size_t(f)].verts[size_t(k)] == c.edges[size_t(e)].v[0] ||
+            c.faces[size_t(f)].verts[size_t(k)] == c.edges[size_t(e)].v[1])
+          worst = std::min(worst, corner_room(m, c.faces[size_t(f)], k));
+    return worst;
+  };
+  const double kRepair = 30.0;
+  std::vector<char> replaced(c.edges.size(), 0);
+  for (const CellFace &cf : c.faces)
+    for (int k = 0; k < 4; ++k) {
+      const double room = corner_room(m, cf, k);
+      if (room >= kRepair) continue;
+      const int ea = cf.edges[size_t(k)], eb = cf.edges[size_t((k + 3) % 4)];
+      std::vector<std::vector<int>> options;
+      if (!c.edges[size_t(ea)].on_curve) options.push_back({ea});
+      if (!c.edges[size_t(eb)].on_curve) options.push_back({eb});
+      if (options.size() == 2) options.push_back({ea, eb});
+      size_t best = options.size();
+      double best_room = room;
+      for (size_t o = 0; o < options.size(); ++o) {
+        for (int e : options[o]) place_edge(m, size_t(e), edge_chord(m, e));
+        double r = 180;
+        for (int e : options[o]) r = std::min(r, narrowest_at(e));
+        if (r > best_room) best = o, best_room = r;
+        for (int e : options[o]) place_edge(m, size_t(e), c.edges[size_t(e)].polyline);
+      }
+      if (best < options.size())
+        for (int e : options[best]) {
+          place_edge(m, size_t(e), edge_chord(m, e));
+          replaced[size_t(e)] = 1;
+        }
+    }
+  return int(std::count(replaced.begin(), replaced.end(), 1));
+}
+
+// Face f's inner grid nodes: the Coons patch of its 4 edges (pulled onto the boundary for a
+// boundary face).
+void coons_face(CellMesher &m, size_t f) {
+  const CellFace &cf = m.c.faces[f];
+  std::vector<Vec3> &x = m.out.nodes;
+  const int n0 = m.nodes.face_n(cf, 0), n1 = m.nodes.face_n(cf, 1);
+  auto at = [&](int i, int j) { return x[size_t(m.nodes.face_node(int(f), i, j))]; };
+  for (int j = 1; j < n1; ++j)
+    for (int i = 1; i < n0; ++i) {
+      const double u = double(i) / n0, v = double(j) / n1;
+      const Vec3 p = coons_patch(u, v, at(i, 0), at(i, n1), at(0, j), at(n0, j), at(0, 0), at(n0, 0), at(n0, n1), at(0, n1));
+      const size_t id = size_t(m.nodes.face_node(int(f), i, j));
+      x[id] = cf.on_boundary ? m.surface.onto_surface(p) : p;
+      m.on_face[id] = 1;
+      m.out.node_class[id] = cf.on_boundary ? HexNodeClass::Surface : HexNodeClass::BlockFace;
+    }
+}
+
+// Each boundary 4-cycle must bound a disc of the boundary, and together they must cover it
+// once: a 4-cycle around no disc of its own (a belt of the surface) doubles or misses area.
+void check_boundary_cover(const CellMesher &m) {
+  const std::vector<Vec3> &x = m.out.nodes;
+  double quad_area = 0, boundary_area = 0;
+  for (size_t f = 0; f < m.c.faces.size(); ++f) {
+    const CellFace &cf = m.c.faces[f];
+    if (!cf.on_boundary) continue;
+    auto at = [&](int i, int j) { return x[size_t(m.nodes.face_node(int(f), i, j))]; };
+    for (int j = 0; j < m.nodes.face_n(cf, 1); ++j)
+      for (int i = 0; i < m.nodes.face_n(cf, 0); ++i)
+        quad_area += 0.5 * ((at(i + 1, j) - at(i, j)).cross(at(i + 1, j + 1) - at(i, j)).norm() +
+                            (at(i + 1, j + 1) - at(i, j)).cross(at(i, j + 1) - at(i, j)).norm());
+  }
+  for (const auto &t : m.mesh.boundary_tris)
+    boundary_area += 0.5 * (m.mesh.points[size_t(t[1])] - m.mesh.points[size_t(t[0])])
+                               .cross(m.mesh.points[size_t(t[2])] - m.mesh.points[size_t(t[0])])
+                               .norm();
+  if (!(std::abs(quad_area - boundary_area) < 0.05 * boundary_area))
+    not_implemented("the " +
+                    std::to_string(std::count_if(m.c.faces.begin(), m.c.faces.end(),
+                                                 [](const CellFace &f) { return f.on_boundary; })) +
+                    " boundary 4-cycles cover " + std::to_string(quad_area) + " of the boundary's area " +
+                    std::to_string(boundary_area));
+}
+
+// The block grid of cell: its interval counts along its corner's 3 edges, its corners in the
+// grid, the face on each side. False when the cell is no cube.
+bool cell_grid(const CellMesher &m, const Cell &cell, BlockGrid3 &g) {
+  const GraphCellComplex &c = m.c;
+  for (int a = 0; a < 3; ++a) {
+    const int e = cell_edge(c, cell, cell.corners[0], cell.corners[a == 0 ? 1 : a == 1 ? 3 : 4]);
+    if (e < 0) return false;
+    g.n[size_t(a)] = m.nodes.edge_n(e);
+  }
+  for (int q = 0; q < 8; ++q)
+    for (int a = 0; a < 3; ++a) g.corner_at[size_t(q)][size_t(a)] = kHexCorner[q][a] * g.n[size_t(a)];
+  for (int a = 0; a < 3; ++a)
+    for (int s = 0; s < 2; ++s) {
+      std::array<int, 4> want{}, have{};
+      int k = 0;
+      for (int q = 0; q < 8; ++q)
+        if (kHexCorner[q][a] == s) want[size_t(k++)] = cell.corners[size_t(q)];
+      std::sort(want.begin(), want.end());
+      g.face_of_side[size_t(2 * a + s)] = -1;
+      for (int f : cell.faces) {
+        have = c.faces[size_t(f)].verts;
+        std::sort(have.begin(), have.end());
+        if (have == want) g.face_of_side[size_t(2 * a + s)] = f;
+      }
+      if (g.face_of_side[size_t(2 * a + s)] < 0) return false;
+    }
+  return true;
+}
+
+// The inner nodes of a block: the Coons volume of its 6 faces (transfinite interpolation);
+// where it folds a hex, Winslow's grid with the same faces (winslow_block.h) replaces it if its
+// worst hex is better.
+template <class Id>
+void fill_block(std::vector<Vec3> &x, int ni, int nj, int nk, const Id &id) {
+  auto X = [&](int i, int j, int k) { return x[size_t(id(i, j, k))]; };
+  for (int k = 1; k < nk; ++k)
+    for (int j = 1; j < nj; ++j)
+      for (int i = 1; i < ni; ++i) {
+        const double u = double(i) / ni, v = double(j) / nj, w = double(k) / nk;
+        const Vec3 faces = (1 - u) * X(0, j, k) + u * X(ni, j, k) + (1 - v) * X(i, 0, k) + v * X(i, nj, k) +
+                           (1 - w) * X(i, j, 0) + w * X(i, j, nk);
+        const Vec3 edges = (1 - v) * (1 - w) * X(i, 0, 0) + (1 - v) * w * X(i, 0, nk) + v * (1 - w) * X(i, nj, 0) +
+                           v * w * X(i, nj, nk) + (1 - u) * (1 - w) * X(0, j, 0) + u * (1 - w) * X(ni, j, 0) +
+                           (1 - u) * w * X(0, j, nk) + u * w * X(ni, j, nk) + (1 - u) * (1 - v) * X(0, 0, k) +
+                           u * (1 - v) * X(ni, 0, k) + (1 - u) * v * X(0, nj, k) + u * v * X(ni, nj, k);
+        Vec3 corners = Vec3::Zero();
+        for (int q = 0; q < 8; ++q) {
+          const int *bit = kHexCorner[q];
+          corners += (bit[0] ? u : 1 - u) * (bit[1] ? v : 1 - v) * (bit[2] ? w : 1 - w) *
+                     X(bit[0] * ni, bit[1] * nj, bit[2] * nk);
+        }
+        x[size_t(id(i, j, k))] = faces - edges + corners;
+      }
+  Grid3 block;
+  block.n = {{ni, nj, nk}};
+  block.x.resize(size_t((ni + 1) * (nj + 1) * (nk + 1)));
+  for (int k = 0; k <= nk; ++k)
+    for (int j = 0; j <= nj; ++j)
+      for (int i = 0; i <= ni; ++i) block.at(i, j, k) = X(i, j, k);
+  if (winslow_where_folded(block))
+    for (int k = 1; k < nk; ++k)
+      for (int j = 1; j < nj; ++j)
+        for (int i = 1; i < ni; ++i) x[size_t(id(i, j, k))] = block.at(i, j, k);
+}
+
+// Cell b as block b: its grid, inner nodes, parameters and hexes.
+void mesh_cell(CellMesher &m, size_t b) {
+  const GraphCellComplex &c = m.c;
+  BlockMeshResult &out = m.out;
+  std::vector<Vec3> &x = out.nodes;
+  Cell cell = c.cells[b];
+  BlockGrid3 g;
+  if (!cell_grid(m, cell, g)) fail(Status::Internal, "mesh_blocks: a graph cell is no cube");
+  std::array<Index, 8> corner_nodes;
+  for (int q = 0; q < 8; ++q) corner_nodes[size_t(q)] = Index(cell.corners[size_t(q)]);
+  // The corner order is a cube's up to a mirror image: mirrored, its hexes would be inverted.
+  if (corner_orientation(x, corner_nodes) < 0) {
+    std::swap(cell.corners[1], cell.corners[3]);
+    std::swap(cell.corners[5], cell.corners[7]);
+    if (!cell_grid(m, cell, g)) fail(Status::Internal, "mesh_blocks: a graph cell is no cube");
+  }
+  const int ni = g.n[0], nj = g.n[1], nk = g.n[2];
+  g.first = m.nodes.add_nodes(Index((ni - 1) * (nj - 1) * (nk - 1)));
+  x.resize(size_t(m.nodes.num_nodes()), Vec3::Zero());
+  out.node_class.resize(x.size(), HexNodeClass::BlockInterior);
+  out.node_param.resize(x.size(), Vec3::Zero());
+  auto id = [&](int i, int j, int k) { return g.node(m.nodes, c, cell, i, j, k); };
+  fill_block(x, ni, nj, nk, id);
+  for (int k = 0; k <= nk; ++k)
+    for (int j = 0; j <= nj; ++j)
+      for (int i = 0; i <= ni; ++i) {
+        Vec3 &param = out.node_param[size_t(id(i, j, k))];
+        if (param.isZero()) param = Vec3(double(i) / ni, double(j) / nj, double(k) / nk);
+      }
+  for (int k = 0; k < nk; ++k)
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i < ni; ++i) {
+        out.hexes.push_back({{id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1),
+                              id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)}});
+        out.hex_block.push_back(int32_t(b));
+      }
+  std::array<Index, 8> bc;
+  for (int q = 0; q < 8; ++q) bc[size_t(q)] = Index(cell.corners[size_t(q)]);
+  out.block_corners.push_back(bc);
+}
+
+// The cells must fill the domain: a cell the graph missed, or one counted twice, shows here.
+// The faceting of curved boundaries by the quads is added back (faceting_gap.h): without the
+// curvature bound (intervals_per_turn 0) and with a coarse hex size it exceeds any fixed
+// share (6.7% on the sphere at hex size R / 2.5). The bound leaves room for what that estimate
+// misses (2.5% on the sphere at h = R / 5 without it, falling as h^2).
+void check_cells_fill(const CellMesher &m) {
+  const TetMesh &mesh = m.mesh;
+  double tet_volume = 0, hex_vol = 0;
+  for (const auto &t : mesh.tets) {
+    const Vec3 &o = mesh.points[size_t(t[0])];
+    tet_volume +=
+        (mesh.points[size_t(t[1])] - o).cross(mesh.points[size_t(t[2])] - o).dot(mesh.points[size_t(t[3])] - o) / 6.0;
+  }
+  for (const auto &h : m.out.hexes) hex_vol += hex_volume(m.out.nodes, h);
+  hex_vol += faceting_gap_volume(m.out.nodes, m.out.node_class, m.out.hexes, m.surface);
+  if (!(std::abs(hex_vol - tet_volume) < 0.05 * tet_volume))
+    not_implemented("the " + std::to_string(m.out.num_blocks) + " cells hold " + std::to_string(hex_vol) +
+                    " of the domain's volume " + std::to_string(tet_volume));
+}
+
 }  // namespace
 
 BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
-                                 const Progress &progress) {
+                                 double hex_size, const Progress &progress) {
   if (mesh.num_components != 1)
     not_implemented("the mesh has " + std::to_string(mesh.num_components) + " connected components");
   BlockMeshResult out;
-  out.hex_size = effective_hex_size(mesh, params);
-  if (!(out.hex_size > 0)) fail(Status::InvalidArgument, "mesh_blocks: the hex size must be positive");
+  out.hex_size = hex_size;
   progress.report(0.0, "cell complex of the singularity graph");
   GraphCellComplex c;
   const std::string why = build_graph_cells(mesh, graph, 0.5 * out.hex_size, c);
@@ -256,273 +547,35 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
   std::iota(all_tris.begin(), all_tris.end(), 0);
   const SideProjector surface(mesh, all_tris);
   CellNodes nodes(c, interval_counts(c, surface, out.hex_size, max_turn_per_interval(params)));
-  std::vector<Vec3> &x = out.nodes;
-  std::vector<HexNodeClass> &cls = out.node_class;
-  x.assign(size_t(nodes.num_nodes()), Vec3::Zero());
-  cls.assign(size_t(nodes.num_nodes()), HexNodeClass::BlockFace);
-  for (size_t v = 0; v < c.vertices.size(); ++v) {
-    x[v] = c.vertices[v];
-    if (c.vertex_is_corner[v]) {
-      cls[v] = HexNodeClass::Corner;
-    } else if (c.vertex_on_curve[v]) {
-      cls[v] = HexNodeClass::Curve;
-      x[v] = surface.onto_curve(x[v]);
-    } else if (c.vertex_on_boundary[v]) {
-      cls[v] = HexNodeClass::Surface;
-      x[v] = surface.onto_surface(x[v]);
-    }
-  }
-  auto place_edge = [&](size_t e, const std::vector<Vec3> &polyline) {
-    const CellEdge &ce = c.edges[e];
-    const int n = nodes.edge_n(int(e));
-    const std::vector<Vec3> p = by_arc_length(polyline, n);
-    for (int k = 1; k < n; ++k) {
-      const size_t id = size_t(nodes.edge_node(int(e), k, ce.v[0]));
-      x[id] = ce.on_curve      ? surface.onto_curve(p[size_t(k)])
-              : ce.on_boundary ? surface.onto_surface(p[size_t(k)])
-                               : p[size_t(k)];
-      cls[id] = ce.on_curve ? HexNodeClass::Curve : ce.on_boundary ? HexNodeClass::Surface : HexNodeClass::BlockFace;
-    }
-  };
-  for (size_t e = 0; e < c.edges.size(); ++e) place_edge(e, c.edges[e].polyline);
-
-  // Two edges of a face leaving its corner nearly together, or nearly opposite, make a face
-  // with no room at the corner (or at the grid node across it): the hex there inverts whatever
-  // the grid does. Seen on the sphere: at h = 0.05 a separatrix traced from the far point
-  // reaches the corner along another one (the corner's own trace went astray, the diagonal
-  // line dropped above); at 0.045 two traces leave a point 169 degrees apart. The topology is
-  // right, the traces are not: one or both of the corner's edges are replaced by their chords
-  // (pulled onto the boundary for boundary edges), whichever leaves the most room at the
-  // corners along them; a curve piece is never moved. The room of a corner is its angle's
-  // distance to 0 or 180 degrees.
-  std::vector<std::vector<int>> faces_of_edge(c.edges.size());
+  CellMesher m{mesh, c, nodes, surface, out, {}};
+  place_vertices(m);
+  for (size_t e = 0; e < c.edges.size(); ++e) place_edge(m, e, c.edges[e].polyline);
+  out.num_ignored_lines += repair_narrow_corners(m);
+  m.on_face.assign(out.nodes.size(), 0);
   for (size_t f = 0; f < c.faces.size(); ++f)
-    for (int e : c.faces[f].edges) faces_of_edge[size_t(e)].push_back(int(f));
-  auto corner_room = [&](const CellFace &cf, int k) {
-    const int v = cf.verts[size_t(k)];
-    const Vec3 a = x[size_t(nodes.edge_node(cf.edges[size_t(k)], 1, v))] - x[size_t(v)];
-    const Vec3 b = x[size_t(nodes.edge_node(cf.edges[size_t((k + 3) % 4)], 1, v))] - x[size_t(v)];
-    const double degrees = std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / M_PI;
-    return std::min(degrees, 180.0 - degrees);
-  };
-  auto narrowest_at = [&](int e) {  // the least room at the corners of the faces along edge e at its ends
-    double worst = 180;
-    for (int f : faces_of_edge[size_t(e)])
-      for (int k = 0; k < 4; ++k)
-        if (c.faces[size_t(f)].verts[size_t(k)] == c.edges[size_t(e)].v[0] ||
-            c.faces[size_t(f)].verts[size_t(k)] == c.edges[size_t(e)].v[1])
-          worst = std::min(worst, corner_room(c.faces[size_t(f)], k));
-    return worst;
-  };
-  auto chord = [&](int e) {
-    const CellEdge &ce = c.edges[size_t(e)];
-    std::vector<Vec3> p;
-    for (int k = 0; k <= kSamples; ++k) {
-      const double t = double(k) / kSamples;
-      const Vec3 q = (1 - t) * x[size_t(ce.v[0])] + t * x[size_t(ce.v[1])];
-      p.push_back(ce.on_boundary && k > 0 && k < kSamples ? surface.onto_surface(q) : q);
-    }
-    return p;
-  };
-  // Repaired below 30 degrees of room when a chord gives more (a 154-degree corner on the
-  // sphere at h = 0.05 inverts its hex). What stays narrow is judged by the hexes: inverted
-  // ones refuse the mesh (Status::Blocks).
-  const double kRepair = 30.0;
-  std::vector<char> replaced(c.edges.size(), 0);
-  for (const CellFace &cf : c.faces)
-    for (int k = 0; k < 4; ++k) {
-      const double room = corner_room(cf, k);
-      if (room >= kRepair) continue;
-      const int ea = cf.edges[size_t(k)], eb = cf.edges[size_t((k + 3) % 4)];
-      std::vector<std::vector<int>> options;
-      if (!c.edges[size_t(ea)].on_curve) options.push_back({ea});
-      if (!c.edges[size_t(eb)].on_curve) options.push_back({eb});
-      if (options.size() == 2) options.push_back({ea, eb});
-      size_t best = options.size();
-      double best_room = room;
-      for (size_t o = 0; o < options.size(); ++o) {
-        for (int e : options[o]) place_edge(size_t(e), chord(e));
-        double r = 180;
-        for (int e : options[o]) r = std::min(r, narrowest_at(e));
-        if (r > best_room) best = o, best_room = r;
-        for (int e : options[o]) place_edge(size_t(e), c.edges[size_t(e)].polyline);
-      }
-      if (best < options.size())
-        for (int e : options[best]) {
-          place_edge(size_t(e), chord(e));
-          replaced[size_t(e)] = 1;
-        }
-    }
-  // The traced lines the mesh does not follow.
-  out.num_ignored_lines += int(std::count(replaced.begin(), replaced.end(), 1));
-  std::vector<char> on_face(x.size(), 0);  // face grid nodes (not on an edge)
-  auto coons_face = [&](size_t f) {
-    const CellFace &cf = c.faces[f];
-    const int n0 = nodes.face_n(cf, 0), n1 = nodes.face_n(cf, 1);
-    auto at = [&](int i, int j) { return x[size_t(nodes.face_node(int(f), i, j))]; };
-    for (int j = 1; j < n1; ++j)
-      for (int i = 1; i < n0; ++i) {
-        const double u = double(i) / n0, v = double(j) / n1;
-        const Vec3 p =
-            (1 - v) * at(i, 0) + v * at(i, n1) + (1 - u) * at(0, j) + u * at(n0, j) -
-            ((1 - u) * (1 - v) * at(0, 0) + u * (1 - v) * at(n0, 0) + u * v * at(n0, n1) + (1 - u) * v * at(0, n1));
-        const size_t id = size_t(nodes.face_node(int(f), i, j));
-        x[id] = cf.on_boundary ? surface.onto_surface(p) : p;
-        on_face[id] = 1;
-        cls[id] = cf.on_boundary ? HexNodeClass::Surface : HexNodeClass::BlockFace;
-      }
-  };
-  for (size_t f = 0; f < c.faces.size(); ++f)
-    if (c.faces[f].on_boundary) coons_face(f);
-  relax_boundary_faces(c, nodes, surface, x);
-  // Each boundary 4-cycle must bound a disc of the boundary, and together they must cover it
-  // once: a 4-cycle around no disc of its own (a belt of the surface) doubles or misses area.
-  double quad_area = 0, boundary_area = 0;
-  for (size_t f = 0; f < c.faces.size(); ++f) {
-    const CellFace &cf = c.faces[f];
-    if (!cf.on_boundary) continue;
-    auto at = [&](int i, int j) { return x[size_t(nodes.face_node(int(f), i, j))]; };
-    for (int j = 0; j < nodes.face_n(cf, 1); ++j)
-      for (int i = 0; i < nodes.face_n(cf, 0); ++i)
-        quad_area += 0.5 * ((at(i + 1, j) - at(i, j)).cross(at(i + 1, j + 1) - at(i, j)).norm() +
-                            (at(i + 1, j + 1) - at(i, j)).cross(at(i, j + 1) - at(i, j)).norm());
-  }
-  for (const auto &t : mesh.boundary_tris)
-    boundary_area += 0.5 * (mesh.points[size_t(t[1])] - mesh.points[size_t(t[0])])
-                               .cross(mesh.points[size_t(t[2])] - mesh.points[size_t(t[0])])
-                               .norm();
-  if (!(std::abs(quad_area - boundary_area) < 0.05 * boundary_area))
-    not_implemented(
-        "the " +
-        std::to_string(std::count_if(c.faces.begin(), c.faces.end(), [](const CellFace &f) { return f.on_boundary; })) +
-        " boundary 4-cycles cover " + std::to_string(quad_area) + " of the boundary's area " +
-        std::to_string(boundary_area));
+    if (c.faces[f].on_boundary) coons_face(m, f);
+  relax_boundary_faces(c, nodes, surface, out.nodes);
+  check_boundary_cover(m);
   // The inner faces from the boundary edges.
   for (size_t f = 0; f < c.faces.size(); ++f)
-    if (!c.faces[f].on_boundary) coons_face(f);
+    if (!c.faces[f].on_boundary) coons_face(m, f);
 
   progress.report(0.5, "blocks");
-  out.node_param.assign(x.size(), Vec3::Zero());
-  for (size_t b = 0; b < c.cells.size(); ++b) {
-    Cell cell = c.cells[b];
-    BlockGrid3 g;
-    auto build_grid = [&]() -> bool {
-      for (int a = 0; a < 3; ++a) {
-        const int e = cell_edge(c, cell, cell.corners[0], cell.corners[a == 0 ? 1 : a == 1 ? 3 : 4]);
-        if (e < 0) return false;
-        g.n[size_t(a)] = nodes.edge_n(e);
-      }
-      for (int q = 0; q < 8; ++q)
-        for (int a = 0; a < 3; ++a) g.corner_at[size_t(q)][size_t(a)] = kHexCorner[q][a] * g.n[size_t(a)];
-      for (int a = 0; a < 3; ++a)
-        for (int s = 0; s < 2; ++s) {
-          std::array<int, 4> want{}, have{};
-          int m = 0;
-          for (int q = 0; q < 8; ++q)
-            if (kHexCorner[q][a] == s) want[size_t(m++)] = cell.corners[size_t(q)];
-          std::sort(want.begin(), want.end());
-          g.face_of_side[size_t(2 * a + s)] = -1;
-          for (int f : cell.faces) {
-            have = c.faces[size_t(f)].verts;
-            std::sort(have.begin(), have.end());
-            if (have == want) g.face_of_side[size_t(2 * a + s)] = f;
-          }
-          if (g.face_of_side[size_t(2 * a + s)] < 0) return false;
-        }
-      return true;
-    };
-    if (!build_grid()) fail(Status::Internal, "mesh_blocks: a graph cell is no cube");
-    std::array<Index, 8> corner_nodes;
-    for (int q = 0; q < 8; ++q) corner_nodes[size_t(q)] = Index(cell.corners[size_t(q)]);
-    // The corner order is a cube's up to a mirror image: mirrored, its hexes would be inverted.
-    if (corner_orientation(x, corner_nodes) < 0) {
-      std::swap(cell.corners[1], cell.corners[3]);
-      std::swap(cell.corners[5], cell.corners[7]);
-      if (!build_grid()) fail(Status::Internal, "mesh_blocks: a graph cell is no cube");
-    }
-    const int ni = g.n[0], nj = g.n[1], nk = g.n[2];
-    g.first = nodes.add_nodes(Index((ni - 1) * (nj - 1) * (nk - 1)));
-    x.resize(size_t(nodes.num_nodes()), Vec3::Zero());
-    cls.resize(x.size(), HexNodeClass::BlockInterior);
-    out.node_param.resize(x.size(), Vec3::Zero());
-    auto id = [&](int i, int j, int k) { return g.node(nodes, c, cell, i, j, k); };
-    auto X = [&](int i, int j, int k) { return x[size_t(id(i, j, k))]; };
-    for (int k = 1; k < nk; ++k)
-      for (int j = 1; j < nj; ++j)
-        for (int i = 1; i < ni; ++i) {
-          const double u = double(i) / ni, v = double(j) / nj, w = double(k) / nk;
-          const Vec3 faces = (1 - u) * X(0, j, k) + u * X(ni, j, k) + (1 - v) * X(i, 0, k) + v * X(i, nj, k) +
-                             (1 - w) * X(i, j, 0) + w * X(i, j, nk);
-          const Vec3 edges = (1 - v) * (1 - w) * X(i, 0, 0) + (1 - v) * w * X(i, 0, nk) + v * (1 - w) * X(i, nj, 0) +
-                             v * w * X(i, nj, nk) + (1 - u) * (1 - w) * X(0, j, 0) + u * (1 - w) * X(ni, j, 0) +
-                             (1 - u) * w * X(0, j, nk) + u * w * X(ni, j, nk) + (1 - u) * (1 - v) * X(0, 0, k) +
-                             u * (1 - v) * X(ni, 0, k) + (1 - u) * v * X(0, nj, k) + u * v * X(ni, nj, k);
-          Vec3 corners = Vec3::Zero();
-          for (int q = 0; q < 8; ++q) {
-            const int *bit = kHexCorner[q];
-            corners += (bit[0] ? u : 1 - u) * (bit[1] ? v : 1 - v) * (bit[2] ? w : 1 - w) *
-                       X(bit[0] * ni, bit[1] * nj, bit[2] * nk);
-          }
-          x[size_t(id(i, j, k))] = faces - edges + corners;
-        }
-    // Where the transfinite interpolation folds a hex, Winslow's grid with the same faces
-    // (winslow_block.h) replaces it if its worst hex is better.
-    Grid3 block;
-    block.n = {{ni, nj, nk}};
-    block.x.resize(size_t((ni + 1) * (nj + 1) * (nk + 1)));
-    for (int k = 0; k <= nk; ++k)
-      for (int j = 0; j <= nj; ++j)
-        for (int i = 0; i <= ni; ++i) block.at(i, j, k) = X(i, j, k);
-    if (winslow_where_folded(block))
-      for (int k = 1; k < nk; ++k)
-        for (int j = 1; j < nj; ++j)
-          for (int i = 1; i < ni; ++i) x[size_t(id(i, j, k))] = block.at(i, j, k);
-    for (int k = 0; k <= nk; ++k)
-      for (int j = 0; j <= nj; ++j)
-        for (int i = 0; i <= ni; ++i) {
-          Vec3 &param = out.node_param[size_t(id(i, j, k))];
-          if (param.isZero()) param = Vec3(double(i) / ni, double(j) / nj, double(k) / nk);
-        }
-    for (int k = 0; k < nk; ++k)
-      for (int j = 0; j < nj; ++j)
-        for (int i = 0; i < ni; ++i) {
-          out.hexes.push_back({{id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1),
-                                id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)}});
-          out.hex_block.push_back(int32_t(b));
-        }
-    std::array<Index, 8> bc;
-    for (int q = 0; q < 8; ++q) bc[size_t(q)] = Index(cell.corners[size_t(q)]);
-    out.block_corners.push_back(bc);
-  }
+  out.node_param.assign(out.nodes.size(), Vec3::Zero());
+  for (size_t b = 0; b < c.cells.size(); ++b) mesh_cell(m, b);
   out.num_blocks = int(c.cells.size());
   out.num_ignored_lines += c.num_ignored_lines;
   for (const CellFace &f : c.faces) ++(f.on_boundary ? out.num_boundary_block_faces : out.num_inner_block_faces);
-
-  // The cells must fill the domain: a cell the graph missed, or one counted twice, shows here.
-  // The faceting of curved boundaries by the quads is added back (faceting_gap.h): without the
-  // curvature bound (intervals_per_turn 0) and with a coarse hex size it exceeds any fixed
-  // share (6.7% on the sphere at hex size R / 2.5). The bound leaves room for what that estimate
-  // misses (2.5% on the sphere at h = R / 5 without it, falling as h^2).
-  double tet_volume = 0, hex_vol = 0;
-  for (const auto &t : mesh.tets) {
-    const Vec3 &o = mesh.points[size_t(t[0])];
-    tet_volume +=
-        (mesh.points[size_t(t[1])] - o).cross(mesh.points[size_t(t[2])] - o).dot(mesh.points[size_t(t[3])] - o) / 6.0;
-  }
-  for (const auto &h : out.hexes) hex_vol += hex_volume(x, h);
-  hex_vol += faceting_gap_volume(x, out.node_class, out.hexes, surface);
-  if (!(std::abs(hex_vol - tet_volume) < 0.05 * tet_volume))
-    not_implemented("the " + std::to_string(out.num_blocks) + " cells hold " + std::to_string(hex_vol) +
-                    " of the domain's volume " + std::to_string(tet_volume));
+  check_cells_fill(m);
 
   progress.report(0.8, "hex smoothing");
   // The face grids of the boundary may be poor where the field puts a block corner's
   // separatrices far from 120 degrees apart (a flat corner quad whose diagonal node nearly
   // meets the corner): their inner nodes slide on the boundary too.
-  on_face.resize(x.size(), 0);
+  m.on_face.resize(out.nodes.size(), 0);
   smooth_and_measure(out, 20, "hex mesh of the graph's cells", [&](size_t v, Vec3 &p) {
-    if (!on_face[v]) return false;
-    p = surface.onto_surface(p);
+    if (!m.on_face[v]) return false;
+    p = m.surface.onto_surface(p);
     return true;
   });
   progress.report(1.0, "hex mesh");

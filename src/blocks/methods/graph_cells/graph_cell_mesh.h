@@ -9,7 +9,8 @@
 
 namespace hb {
 
+// hex_size: the resolved hex edge length (> 0), the dispatcher's.
 BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
-                                 const Progress &progress);
+                                 double hex_size, const Progress &progress);
 
 }  // namespace hb

@@ -17,8 +17,6 @@ namespace hb {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 using NodeSets = DisjointSets<Index>;
 
 // P1 element data: the gradients of the four hat functions and the volume.

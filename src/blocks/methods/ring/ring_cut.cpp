@@ -161,6 +161,217 @@ void classify_cut_boundary(const TetMesh &mesh, const std::vector<std::array<Ind
   input.tri_tag = std::move(tag);
 }
 
+// What the steps of cut_ring share: the node positions (moved onto the plane, split nodes
+// appended), their signed distances and sides, the tets around each node, the parts made.
+struct RingCutter {
+  struct Part {
+    std::array<Index, 4> tet;
+    int side;
+  };
+  const TetMesh &mesh;
+  RingCut &out;
+  std::vector<Vec3> x;
+  std::vector<double> phi;
+  std::vector<int> sign;
+  std::vector<Index> tet_offsets, node_tets;  // the tets of node v: node_tets[tet_offsets[v] ..]
+  std::map<std::pair<Index, Index>, Index> edge_node;
+  std::vector<Index> source;
+  std::vector<std::array<Index, 2>> made_of;  // the mesh node {v, -1} or edge {p, q} it lies on
+  std::vector<Part> parts;
+  std::vector<char> on_cut;  // grows with x
+
+  bool crossed(const std::array<Index, 4> &t) const {
+    int lo = 1, hi = -1, zeros = 0;
+    for (Index v : t) {
+      lo = std::min(lo, sign[size_t(v)]);
+      hi = std::max(hi, sign[size_t(v)]);
+      zeros += sign[size_t(v)] == 0;
+    }
+    return (lo < 0 && hi > 0) || zeros == 3;
+  }
+};
+
+void index_node_tets(RingCutter &rc) {
+  const size_t n = rc.mesh.points.size();
+  rc.tet_offsets.assign(n + 1, 0);
+  for (const auto &t : rc.mesh.tets)
+    for (Index v : t) ++rc.tet_offsets[size_t(v) + 1];
+  for (size_t v = 0; v < n; ++v) rc.tet_offsets[v + 1] += rc.tet_offsets[v];
+  rc.node_tets.resize(size_t(rc.tet_offsets[n]));
+  std::vector<Index> fill(rc.tet_offsets.begin(), rc.tet_offsets.end() - 1);
+  for (size_t t = 0; t < rc.mesh.tets.size(); ++t)
+    for (Index v : rc.mesh.tets[t]) rc.node_tets[size_t(fill[size_t(v)]++)] = Index(t);
+}
+
+// The connected piece of the section through the disc: tets that the plane crosses (or that
+// have a face on it), neighbours through faces it crosses or nodes on it, from the crossed tet
+// nearest the disc's centre.
+std::vector<char> section_piece(const RingCutter &rc) {
+  const TetMesh &mesh = rc.mesh;
+  std::vector<char> in(mesh.tets.size(), 0);
+  Index start = -1;
+  double best = 1e300;
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    if (!rc.crossed(mesh.tets[t])) continue;
+    Vec3 c = Vec3::Zero();
+    for (Index v : mesh.tets[t]) c += 0.25 * rc.x[size_t(v)];
+    if ((c - rc.out.origin).norm() < best) best = (c - rc.out.origin).norm(), start = Index(t);
+  }
+  if (start < 0) return in;
+  std::vector<Index> stack{start};
+  in[size_t(start)] = 1;
+  auto visit = [&](Index u) {
+    if (u >= 0 && !in[size_t(u)] && rc.crossed(mesh.tets[size_t(u)])) {
+      in[size_t(u)] = 1;
+      stack.push_back(u);
+    }
+  };
+  while (!stack.empty()) {
+    const Index t = stack.back();
+    stack.pop_back();
+    for (Index f : mesh.tet_faces[size_t(t)]) {
+      const auto &fn = mesh.faces[size_t(f)];
+      int lo = 1, hi = -1;
+      for (Index v : fn) lo = std::min(lo, rc.sign[size_t(v)]), hi = std::max(hi, rc.sign[size_t(v)]);
+      if (lo < 0 && hi > 0)
+        for (Index u : mesh.face_tets[size_t(f)]) visit(u);
+    }
+    // Through the nodes on the plane too: near the rim a tet may meet the rest at one node.
+    for (Index v : mesh.tets[size_t(t)])
+      if (rc.sign[size_t(v)] == 0)
+        for (Index i = rc.tet_offsets[size_t(v)]; i < rc.tet_offsets[size_t(v) + 1]; ++i) visit(rc.node_tets[size_t(i)]);
+  }
+  return in;
+}
+
+// Nodes of the piece's crossed edges within 15% of the plane move onto it: no sliver tets.
+void snap_to_plane(RingCutter &rc, const std::vector<char> &in_piece) {
+  const TetMesh &mesh = rc.mesh;
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    if (!in_piece[t]) continue;
+    const auto &tet = mesh.tets[t];
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        const Index p = tet[size_t(i)], q = tet[size_t(j)];
+        if (rc.sign[size_t(p)] * rc.sign[size_t(q)] >= 0) continue;
+        const double s = rc.phi[size_t(p)] / (rc.phi[size_t(p)] - rc.phi[size_t(q)]);
+        const Index near = s < 0.15 ? p : s > 0.85 ? q : -1;
+        if (near >= 0) rc.sign[size_t(near)] = 0;
+      }
+  }
+  for (size_t v = 0; v < mesh.points.size(); ++v)
+    if (rc.sign[v] == 0 && rc.phi[v] != 0) {
+      rc.x[v] -= rc.phi[v] * rc.out.normal;
+      rc.phi[v] = 0;
+    }
+}
+
+// The new node where the plane crosses edge pq (made once per edge).
+Index split_node(RingCutter &rc, Index p, Index q) {
+  const auto key = std::make_pair(std::min(p, q), std::max(p, q));
+  auto it = rc.edge_node.find(key);
+  if (it != rc.edge_node.end()) return it->second;
+  const double s = rc.phi[size_t(p)] / (rc.phi[size_t(p)] - rc.phi[size_t(q)]);
+  rc.x.push_back((1 - s) * rc.x[size_t(p)] + s * rc.x[size_t(q)]);
+  rc.sign.push_back(0);
+  rc.source.push_back(s < 0.5 ? p : q);
+  rc.made_of.push_back({{p, q}});
+  const Index id = Index(rc.x.size() - 1);
+  rc.edge_node[key] = id;
+  return id;
+}
+
+void add_part(RingCutter &rc, std::array<Index, 4> t, int side) {
+  const auto &x = rc.x;
+  const double vol = (x[size_t(t[1])] - x[size_t(t[0])]).cross(x[size_t(t[2])] - x[size_t(t[0])]).dot(x[size_t(t[3])] - x[size_t(t[0])]);
+  if (vol < 0) std::swap(t[2], t[3]);
+  rc.parts.push_back({t, side});
+}
+
+// The convex part of a crossed tet on one side of the plane, coned from its lowest-numbered
+// vertex over its faces (quads split through their lowest vertex): neighbouring parts agree on
+// every shared face.
+void split_tet_side(RingCutter &rc, const std::array<Index, 4> &tet, int side) {
+  std::vector<std::vector<Index>> faces;
+  std::vector<Index> cut;
+  for (int k = 0; k < 4; ++k) {
+    std::array<Index, 3> f;
+    for (int c = 0, m = 0; c < 4; ++c)
+      if (c != k) f[size_t(m++)] = tet[size_t(c)];
+    std::vector<Index> poly;
+    bool off_plane = false;
+    for (int c = 0; c < 3; ++c) {
+      const Index p = f[size_t(c)], q = f[size_t((c + 1) % 3)];
+      if (rc.sign[size_t(p)] * side >= 0) {
+        poly.push_back(p);
+        off_plane = off_plane || rc.sign[size_t(p)] != 0;
+      }
+      if (rc.sign[size_t(p)] * rc.sign[size_t(q)] < 0) poly.push_back(split_node(rc, p, q));
+    }
+    if (poly.size() >= 3 && off_plane) faces.push_back(poly);
+  }
+  for (Index v : tet)
+    if (rc.sign[size_t(v)] == 0) cut.push_back(v);
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      if (rc.sign[size_t(tet[size_t(i)])] * rc.sign[size_t(tet[size_t(j)])] < 0)
+        cut.push_back(split_node(rc, tet[size_t(i)], tet[size_t(j)]));
+  rc.on_cut.resize(rc.x.size(), 0);
+  for (Index v : cut) rc.on_cut[size_t(v)] = 1;
+  // The cut polygon in cyclic order about its centre.
+  const auto &x = rc.x;
+  Vec3 c = Vec3::Zero();
+  for (Index v : cut) c += x[size_t(v)] / double(cut.size());
+  const Vec3 e1 = (x[size_t(cut[0])] - c).normalized(), e2 = rc.out.normal.cross(e1);
+  std::sort(cut.begin(), cut.end(), [&](Index p, Index q) {
+    const Vec3 a = x[size_t(p)] - c, b = x[size_t(q)] - c;
+    return std::atan2(a.dot(e2), a.dot(e1)) < std::atan2(b.dot(e2), b.dot(e1));
+  });
+  faces.push_back(cut);
+  Index apex = std::numeric_limits<Index>::max();
+  for (const auto &f : faces)
+    for (Index v : f) apex = std::min(apex, v);
+  for (const auto &f : faces) {
+    if (std::find(f.begin(), f.end(), apex) != f.end()) continue;
+    if (f.size() == 3) {
+      add_part(rc, {{apex, f[0], f[1], f[2]}}, side);
+      continue;
+    }
+    const size_t m = size_t(std::min_element(f.begin(), f.end()) - f.begin());
+    const Index a = f[m], b = f[(m + 1) % 4], cc = f[(m + 2) % 4], d = f[(m + 3) % 4];
+    add_part(rc, {{apex, a, b, cc}}, side);
+    add_part(rc, {{apex, a, cc, d}}, side);
+  }
+}
+
+// The nodes on the cut are doubled: the parts below the plane take the copies; the cut mesh's
+// input from the parts. Returns the number of nodes before the copies, or -1 for a flat tet.
+Index double_cut_nodes(RingCutter &rc) {
+  auto &x = rc.x;
+  rc.out.twin.assign(x.size(), -1);
+  const size_t before = x.size();
+  for (size_t v = 0; v < before; ++v)
+    if (rc.on_cut[v]) {
+      x.push_back(x[v]);
+      rc.source.push_back(rc.source[v]);
+      rc.made_of.push_back(rc.made_of[v]);
+      rc.out.twin[v] = Index(x.size() - 1);
+      rc.out.twin.push_back(Index(v));
+    }
+  for (RingCutter::Part &p : rc.parts) {
+    if (p.side > 0) continue;
+    for (Index &v : p.tet)
+      if (size_t(v) < before && rc.on_cut[size_t(v)]) v = rc.out.twin[size_t(v)];
+  }
+  for (const RingCutter::Part &p : rc.parts) {
+    const auto &t = p.tet;
+    const double vol = (x[size_t(t[1])] - x[size_t(t[0])]).cross(x[size_t(t[2])] - x[size_t(t[0])]).dot(x[size_t(t[3])] - x[size_t(t[0])]);
+    if (!(vol > 1e-12 * std::pow(rc.mesh.mean_edge_length, 3))) return -1;
+    for (Index v : t) rc.out.input.tets.push_back(v);
+  }
+  return Index(before);
+}
+
 }  // namespace
 
 bool is_ring(const TetMesh &mesh) {
@@ -193,219 +404,46 @@ std::string cut_ring(const TetMesh &mesh, const Vec3 &origin, const Vec3 &normal
   out.origin = origin;
   out.normal = normal.normalized();
   const size_t n = mesh.points.size();
-  std::vector<Vec3> x = mesh.points;
-  std::vector<double> phi(n);
-  for (size_t v = 0; v < n; ++v) phi[v] = (x[v] - out.origin).dot(out.normal);
-  std::vector<int> sign(n);
-  for (size_t v = 0; v < n; ++v) sign[v] = phi[v] > 0 ? 1 : phi[v] < 0 ? -1 : 0;
-
-  // The connected piece of the section through the disc: tets that the plane crosses (or that
-  // have a face on it), neighbours through faces it crosses or nodes on it, from the crossed tet nearest the
-  // disc's centre.
-  auto crossed = [&](const std::array<Index, 4> &t) {
-    int lo = 1, hi = -1, zeros = 0;
-    for (Index v : t) {
-      lo = std::min(lo, sign[size_t(v)]);
-      hi = std::max(hi, sign[size_t(v)]);
-      zeros += sign[size_t(v)] == 0;
-    }
-    return (lo < 0 && hi > 0) || zeros == 3;
-  };
-  std::vector<Index> tet_offsets(n + 1, 0), node_tets;
-  for (const auto &t : mesh.tets)
-    for (Index v : t) ++tet_offsets[size_t(v) + 1];
-  for (size_t v = 0; v < n; ++v) tet_offsets[v + 1] += tet_offsets[v];
-  node_tets.resize(size_t(tet_offsets[n]));
-  {
-    std::vector<Index> fill(tet_offsets.begin(), tet_offsets.end() - 1);
-    for (size_t t = 0; t < mesh.tets.size(); ++t)
-      for (Index v : mesh.tets[t]) node_tets[size_t(fill[size_t(v)]++)] = Index(t);
-  }
-  auto piece = [&]() {
-    std::vector<char> in(mesh.tets.size(), 0);
-    Index start = -1;
-    double best = 1e300;
-    for (size_t t = 0; t < mesh.tets.size(); ++t) {
-      if (!crossed(mesh.tets[t])) continue;
-      Vec3 c = Vec3::Zero();
-      for (Index v : mesh.tets[t]) c += 0.25 * x[size_t(v)];
-      if ((c - out.origin).norm() < best) best = (c - out.origin).norm(), start = Index(t);
-    }
-    if (start < 0) return in;
-    std::vector<Index> stack{start};
-    in[size_t(start)] = 1;
-    auto visit = [&](Index u) {
-      if (u >= 0 && !in[size_t(u)] && crossed(mesh.tets[size_t(u)])) {
-        in[size_t(u)] = 1;
-        stack.push_back(u);
-      }
-    };
-    while (!stack.empty()) {
-      const Index t = stack.back();
-      stack.pop_back();
-      for (Index f : mesh.tet_faces[size_t(t)]) {
-        const auto &fn = mesh.faces[size_t(f)];
-        int lo = 1, hi = -1;
-        for (Index v : fn) lo = std::min(lo, sign[size_t(v)]), hi = std::max(hi, sign[size_t(v)]);
-        if (lo < 0 && hi > 0)
-          for (Index u : mesh.face_tets[size_t(f)]) visit(u);
-      }
-      // Through the nodes on the plane too: near the rim a tet may meet the rest at one node.
-      for (Index v : mesh.tets[size_t(t)])
-        if (sign[size_t(v)] == 0)
-          for (Index i = tet_offsets[size_t(v)]; i < tet_offsets[size_t(v) + 1]; ++i) visit(node_tets[size_t(i)]);
-    }
-    return in;
-  };
-  std::vector<char> in_piece = piece();
-  // Nodes of the piece's crossed edges within 15% of the plane move onto it: no sliver tets.
-  for (size_t t = 0; t < mesh.tets.size(); ++t) {
-    if (!in_piece[t]) continue;
-    const auto &tet = mesh.tets[t];
-    for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j) {
-        const Index p = tet[size_t(i)], q = tet[size_t(j)];
-        if (sign[size_t(p)] * sign[size_t(q)] >= 0) continue;
-        const double s = phi[size_t(p)] / (phi[size_t(p)] - phi[size_t(q)]);
-        const Index near = s < 0.15 ? p : s > 0.85 ? q : -1;
-        if (near >= 0) sign[size_t(near)] = 0;
-      }
-  }
-  for (size_t v = 0; v < n; ++v)
-    if (sign[v] == 0 && phi[v] != 0) {
-      x[v] -= phi[v] * out.normal;
-      phi[v] = 0;
-    }
-  in_piece = piece();
+  RingCutter rc{mesh, out, mesh.points, std::vector<double>(n), std::vector<int>(n), {}, {}, {}, {}, {}, {}, {}};
+  for (size_t v = 0; v < n; ++v) rc.phi[v] = (rc.x[v] - out.origin).dot(out.normal);
+  for (size_t v = 0; v < n; ++v) rc.sign[v] = rc.phi[v] > 0 ? 1 : rc.phi[v] < 0 ? -1 : 0;
+  index_node_tets(rc);
+  snap_to_plane(rc, section_piece(rc));
+  const std::vector<char> in_piece = section_piece(rc);
 
   // New nodes at the crossed edges of the piece; the piece's tets split into the convex parts on
-  // either side, each coned from its lowest-numbered vertex over its faces (quads split through
-  // their lowest vertex): neighbouring parts agree on every shared face.
-  std::map<std::pair<Index, Index>, Index> edge_node;
-  std::vector<Index> source(n);
-  std::iota(source.begin(), source.end(), Index(0));
-  std::vector<std::array<Index, 2>> made_of(n);  // the mesh node {v, -1} or edge {p, q} it lies on
-  for (size_t v = 0; v < n; ++v) made_of[v] = {{Index(v), -1}};
-  auto split_node = [&](Index p, Index q) {
-    const auto key = std::make_pair(std::min(p, q), std::max(p, q));
-    auto it = edge_node.find(key);
-    if (it != edge_node.end()) return it->second;
-    const double s = phi[size_t(p)] / (phi[size_t(p)] - phi[size_t(q)]);
-    x.push_back((1 - s) * x[size_t(p)] + s * x[size_t(q)]);
-    sign.push_back(0);
-    source.push_back(s < 0.5 ? p : q);
-    made_of.push_back({{p, q}});
-    const Index id = Index(x.size() - 1);
-    edge_node[key] = id;
-    return id;
-  };
-  struct Part {
-    std::array<Index, 4> tet;
-    int side;
-  };
-  std::vector<Part> parts;
-  std::vector<char> on_cut(n, 0);  // grows with x
-  auto add_tet = [&](std::array<Index, 4> t, int side) {
-    const double vol = (x[size_t(t[1])] - x[size_t(t[0])]).cross(x[size_t(t[2])] - x[size_t(t[0])]).dot(x[size_t(t[3])] - x[size_t(t[0])]);
-    if (vol < 0) std::swap(t[2], t[3]);
-    parts.push_back({t, side});
-  };
+  // either side.
+  rc.source.resize(n);
+  std::iota(rc.source.begin(), rc.source.end(), Index(0));
+  rc.made_of.resize(n);
+  for (size_t v = 0; v < n; ++v) rc.made_of[v] = {{Index(v), -1}};
+  rc.on_cut.assign(n, 0);
   for (size_t t = 0; t < mesh.tets.size(); ++t) {
     const auto &tet = mesh.tets[t];
     int lo = 1, hi = -1;
-    for (Index v : tet) lo = std::min(lo, sign[size_t(v)]), hi = std::max(hi, sign[size_t(v)]);
+    for (Index v : tet) lo = std::min(lo, rc.sign[size_t(v)]), hi = std::max(hi, rc.sign[size_t(v)]);
     if (!in_piece[t] || !(lo < 0 && hi > 0)) {
-      parts.push_back({tet, hi > 0 ? 1 : -1});
-      on_cut.resize(x.size(), 0);
+      rc.parts.push_back({tet, hi > 0 ? 1 : -1});
+      rc.on_cut.resize(rc.x.size(), 0);
       if (in_piece[t])  // a face on the plane
         for (Index v : tet)
-          if (sign[size_t(v)] == 0) on_cut[size_t(v)] = 1;
+          if (rc.sign[size_t(v)] == 0) rc.on_cut[size_t(v)] = 1;
       continue;
     }
-    for (int side : {1, -1}) {
-      std::vector<std::vector<Index>> faces;
-      std::vector<Index> cut;
-      for (int k = 0; k < 4; ++k) {
-        std::array<Index, 3> f;
-        for (int c = 0, m = 0; c < 4; ++c)
-          if (c != k) f[size_t(m++)] = tet[size_t(c)];
-        std::vector<Index> poly;
-        bool off_plane = false;
-        for (int c = 0; c < 3; ++c) {
-          const Index p = f[size_t(c)], q = f[size_t((c + 1) % 3)];
-          if (sign[size_t(p)] * side >= 0) {
-            poly.push_back(p);
-            off_plane = off_plane || sign[size_t(p)] != 0;
-          }
-          if (sign[size_t(p)] * sign[size_t(q)] < 0) poly.push_back(split_node(p, q));
-        }
-        if (poly.size() >= 3 && off_plane) faces.push_back(poly);
-      }
-      for (Index v : tet)
-        if (sign[size_t(v)] == 0) cut.push_back(v);
-      for (int i = 0; i < 4; ++i)
-        for (int j = i + 1; j < 4; ++j)
-          if (sign[size_t(tet[size_t(i)])] * sign[size_t(tet[size_t(j)])] < 0) cut.push_back(split_node(tet[size_t(i)], tet[size_t(j)]));
-      on_cut.resize(x.size(), 0);
-      for (Index v : cut) on_cut[size_t(v)] = 1;
-      // The cut polygon in cyclic order about its centre.
-      Vec3 c = Vec3::Zero();
-      for (Index v : cut) c += x[size_t(v)] / double(cut.size());
-      const Vec3 e1 = (x[size_t(cut[0])] - c).normalized(), e2 = out.normal.cross(e1);
-      std::sort(cut.begin(), cut.end(), [&](Index p, Index q) {
-        const Vec3 a = x[size_t(p)] - c, b = x[size_t(q)] - c;
-        return std::atan2(a.dot(e2), a.dot(e1)) < std::atan2(b.dot(e2), b.dot(e1));
-      });
-      faces.push_back(cut);
-      Index apex = std::numeric_limits<Index>::max();
-      for (const auto &f : faces)
-        for (Index v : f) apex = std::min(apex, v);
-      for (const auto &f : faces) {
-        if (std::find(f.begin(), f.end(), apex) != f.end()) continue;
-        if (f.size() == 3) {
-          add_tet({{apex, f[0], f[1], f[2]}}, side);
-          continue;
-        }
-        const size_t m = size_t(std::min_element(f.begin(), f.end()) - f.begin());
-        const Index a = f[m], b = f[(m + 1) % 4], cc = f[(m + 2) % 4], d = f[(m + 3) % 4];
-        add_tet({{apex, a, b, cc}}, side);
-        add_tet({{apex, a, cc, d}}, side);
-      }
-    }
+    for (int side : {1, -1}) split_tet_side(rc, tet, side);
   }
-  on_cut.resize(x.size(), 0);
+  rc.on_cut.resize(rc.x.size(), 0);
 
-  // The nodes on the cut are doubled: the parts below the plane take the copies.
-  out.twin.assign(x.size(), -1);
-  const size_t before = x.size();
-  for (size_t v = 0; v < before; ++v)
-    if (on_cut[v]) {
-      x.push_back(x[v]);
-      source.push_back(source[v]);
-      made_of.push_back(made_of[v]);
-      out.twin[v] = Index(x.size() - 1);
-      out.twin.push_back(Index(v));
-    }
-  for (Part &p : parts) {
-    if (p.side > 0) continue;
-    for (Index &v : p.tet)
-      if (size_t(v) < before && on_cut[size_t(v)]) v = out.twin[size_t(v)];
-  }
-  for (const Part &p : parts) {
-    const auto &t = p.tet;
-    const double vol = (x[size_t(t[1])] - x[size_t(t[0])]).cross(x[size_t(t[2])] - x[size_t(t[0])]).dot(x[size_t(t[3])] - x[size_t(t[0])]);
-    if (!(vol > 1e-12 * std::pow(mesh.mean_edge_length, 3)))
-      return "cutting the ring along its section leaves a flat tet";
-    for (Index v : t) out.input.tets.push_back(v);
-  }
-  for (const Vec3 &p : x)
+  const Index before = double_cut_nodes(rc);
+  if (before < 0) return "cutting the ring along its section leaves a flat tet";
+  for (const Vec3 &p : rc.x)
     for (int k = 0; k < 3; ++k) out.input.xyz.push_back(p[k]);
   std::vector<std::array<Index, 4>> tets;
-  for (const Part &p : parts) tets.push_back(p.tet);
-  std::vector<char> cut_node(x.size(), 1);  // the nodes on the cut: on_cut, and their copies
-  for (size_t v = 0; v < before; ++v) cut_node[v] = on_cut[v];
-  classify_cut_boundary(mesh, tets, made_of, cut_node, before, out.input);
-  out.source_node = std::move(source);
+  for (const RingCutter::Part &p : rc.parts) tets.push_back(p.tet);
+  std::vector<char> cut_node(rc.x.size(), 1);  // the nodes on the cut: on_cut, and their copies
+  for (size_t v = 0; v < size_t(before); ++v) cut_node[v] = rc.on_cut[v];
+  classify_cut_boundary(mesh, tets, rc.made_of, cut_node, size_t(before), out.input);
+  out.source_node = std::move(rc.source);
   return "";
 }
 

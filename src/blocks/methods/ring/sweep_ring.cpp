@@ -130,7 +130,7 @@ BlockMeshResult close_ring(const TetMesh &mesh, const BlockMeshResult &s) {
   out.num_inner_block_faces = kRingSegments * (s.num_inner_block_faces + blocks2d);
   out.num_boundary_block_faces = kRingSegments * outline_sides;
   out.min_scaled_jacobian_unsmoothed =
-      std::min(measure_and_untangle(out, "closed ring"), s.min_scaled_jacobian_unsmoothed);
+      std::min(measure_and_untangle(out), s.min_scaled_jacobian_unsmoothed);
   if (!(out.min_scaled_jacobian > 0))
     reject_blocks("mesh_blocks: the closed ring has inverted hexes (minimum scaled Jacobian " +
                       std::to_string(out.min_scaled_jacobian) + ")",
@@ -236,7 +236,7 @@ std::vector<Section> candidate_sections(const TetMesh &mesh, const SingularityGr
 
 // The ring cut open along one section, swept following the re-smoothed field's lines, closed;
 // progress in [from, to].
-BlockMeshResult sweep_cut_ring(const TetMesh &mesh, const FrameField &field, const Params &params,
+BlockMeshResult sweep_cut_ring(const TetMesh &mesh, const FrameField &field, const Params &params, double hex_size,
                                const Progress &progress, double from, double to, const Section &section) {
   auto at = [&](double a) { return from + a * (to - from); };
   RingCut rc;
@@ -246,9 +246,7 @@ BlockMeshResult sweep_cut_ring(const TetMesh &mesh, const FrameField &field, con
   const SingularityGraph graph =
       one_side_of_cut(cut, rc, extract_graph(cut, frames, params, sub_progress(progress, at(0.5), at(0.6))));
   // The hex size of the ring, not of its cut (whose split tets are smaller).
-  Params swept = params;
-  swept.hex_size = effective_hex_size(mesh, params);
-  return close_ring(mesh, mesh_swept_blocks(cut, graph, swept, sub_progress(progress, at(0.6), at(1.0)),
+  return close_ring(mesh, mesh_swept_blocks(cut, graph, params, hex_size, sub_progress(progress, at(0.6), at(1.0)),
                                             SweepLines::Follow));
 }
 
@@ -259,20 +257,19 @@ BlockMeshResult sweep_cut_ring(const TetMesh &mesh, const FrameField &field, con
 // round-off, yet sweeping round one way or the other closes differently (torus at 0.1: SJ min
 // 0.62 one way, 0.54 the other): both ways are swept and the better closed ring kept.
 BlockMeshResult sweep_section_layout(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
-                                     const Progress &progress, double from, double to, const Section &section) {
+                                     double hex_size, const Progress &progress, double from, double to,
+                                     const Section &section) {
   RingCut rc;
   const TetMesh cut = cut_open(mesh, section.origin, section.normal, params, rc);
   SingularityGraph no_lines;
   no_lines.num_singular_faces = graph.num_singular_faces;
-  Params swept = params;
-  swept.hex_size = effective_hex_size(mesh, params);
   BlockMeshResult best;
   std::string why;
   bool found = false;
   for (int base = 0; base < 2; ++base) {
     try {
       const double mid = 0.5 * (from + to);
-      BlockMeshResult r = close_ring(mesh, mesh_swept_blocks(cut, no_lines, swept,
+      BlockMeshResult r = close_ring(mesh, mesh_swept_blocks(cut, no_lines, params, hex_size,
                                                              sub_progress(progress, base ? mid : from, base ? to : mid),
                                                              SweepLines::None, base));
       if (!found || r.min_scaled_jacobian > best.min_scaled_jacobian) best = std::move(r);
@@ -294,7 +291,7 @@ BlockMeshResult sweep_section_layout(const TetMesh &mesh, const SingularityGraph
 // whose re-smoothed field has lines across it, an oval whose lines meet inside). Each attempt
 // tries the sections in turn; the reasons of every one are reported when all fail.
 BlockMeshResult mesh_ring_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
-                                 const Params &params, const Progress &progress) {
+                                 const Params &params, double hex_size, const Progress &progress) {
   if (!is_ring(mesh)) not_a_ring("a piece of the boundary is no closed surface of genus 1");
   Section rough;
   const std::string why = rough_section(mesh, rough.origin, rough.normal);
@@ -310,8 +307,8 @@ BlockMeshResult mesh_ring_blocks(const TetMesh &mesh, const FrameField &field, c
       const double lo = layout ? 0.8 : 0.05, hi = layout ? 1.0 : 0.8;
       const double from = lo + (hi - lo) * double(i) / double(tries), to = lo + (hi - lo) * double(i + 1) / double(tries);
       try {
-        return layout ? sweep_section_layout(mesh, graph, params, progress, from, to, sections[i])
-                      : sweep_cut_ring(mesh, field, params, progress, from, to, sections[i]);
+        return layout ? sweep_section_layout(mesh, graph, params, hex_size, progress, from, to, sections[i])
+                      : sweep_cut_ring(mesh, field, params, hex_size, progress, from, to, sections[i]);
       } catch (const Error &e) {
         // A section whose ring is refused (Status::Blocks) is only a bad cut: the next one may
         // do. Its rejected structure goes with it; if no section does, the ring is

@@ -22,7 +22,9 @@ inline constexpr size_t kRingSectionsTried = 3;
 
 // Throws NotImplemented (with the reasons) when the domain is no ring or both sweeps fail at
 // every section tried. graph: the field's, for where not to cut.
+// hex_size: the ring's resolved hex edge length (> 0), also that of the sweep of its cut (whose
+// split tets are smaller); params (the caller's) for the stages run on the cut.
 BlockMeshResult mesh_ring_blocks(const TetMesh &mesh, const FrameField &field, const SingularityGraph &graph,
-                                 const Params &params, const Progress &progress);
+                                 const Params &params, double hex_size, const Progress &progress);
 
 }  // namespace hb

@@ -68,44 +68,29 @@ HexNodeClass level_class(const NodeSlab &ns, int lo, int hi, size_t q, bool on_s
   return sharps ? HexNodeClass::Corner : HexNodeClass::Curve;
 }
 
-}  // namespace
+// The extrusion's hex nodes: per layer k of the stack (first[s]: slab s's first layer) and
+// quad-mesh node q used by a slab there, id[k * nq + q]; unprojected: where the extrusion put
+// each, before the side projection.
+struct SteppedNodes {
+  std::vector<Index> id;
+  std::vector<Vec3> unprojected;
+};
 
-BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, const Progress &progress) {
-  if (mesh.num_components != 1) refuse("the mesh has " + std::to_string(mesh.num_components) + " connected components");
-  BlockMeshResult out;
-  out.hex_size = effective_hex_size(mesh, params);
-  if (!(out.hex_size > 0)) fail(Status::InvalidArgument, "mesh_blocks: the hex size must be positive");
-  const double tol = 1e-3 * mesh.bbox_diagonal;
-  progress.report(0.0, "stepped extrusion");
-  SteppedExtrusion ex;
-  std::string why = detect_stepped_extrusion(mesh, ex);
-  if (!why.empty()) fail(Status::NotImplemented, why);
-  const size_t slabs = ex.sections.size();
-  char axis[128];
-  std::snprintf(axis, sizeof axis, "along (%.3f, %.3f, %.3f) with %zu slabs: ", ex.frame.d.x(), ex.frame.d.y(),
-                ex.frame.d.z(), slabs);
+// The class of an extruded node: at a level between slabs (lo != hi) from both; inside a slab
+// from its outline and corners.
+HexNodeClass extruded_class(const NodeSlab &ns, const CapQuadMesh &quads, int lo, int hi, size_t q) {
+  if (lo != hi) return level_class(ns, lo, hi, q, quads.on_side[q]);
+  if (ns.outline[size_t(lo)][q]) return ns.sharp[size_t(lo)][q] ? HexNodeClass::Curve : HexNodeClass::Surface;
+  return quads.on_side[q] ? HexNodeClass::BlockFace : HexNodeClass::BlockInterior;
+}
 
-  progress.report(0.1, "overlay block structure and quad mesh");
-  SteppedLayout lay;
-  why = build_stepped_layout(ex, tol, lay);
-  if (!why.empty()) refuse(axis + why);
-  CapQuadMesh quads;
-  why = build_cap_quads(lay.graph, out.hex_size, max_turn_per_interval(params), quads);
-  if (!why.empty()) refuse(axis + why);
-  if (!(quads.min_quality > 0)) refuse(axis + std::string("the quad mesh of the overlay folds"));
-
-  // Layers: per slab from its height, at least one; layer k of the whole stack at level w(k),
-  // the step levels exact.
-  progress.report(0.6, "extrusion");
-  std::vector<int> first(slabs + 1, 0);
-  for (size_t s = 0; s < slabs; ++s)
-    first[s + 1] = first[s] + clamped_count(std::round((ex.levels[s + 1] - ex.levels[s]) / out.hex_size), 1);
+SteppedNodes extrude_nodes(const TetMesh &mesh, const SteppedExtrusion &ex, const CapQuadMesh &quads,
+                           const NodeSlab &ns, const std::vector<int> &first, BlockMeshResult &out) {
+  const size_t slabs = ex.sections.size(), nq = quads.nodes.size();
   const int layers = first[slabs];
-  const NodeSlab ns = node_slabs(ex, lay, quads, tol);
   const SideProjector side(mesh, ex.lateral_tris);
-  const size_t nq = quads.nodes.size();
-  std::vector<Index> id(size_t(layers + 1) * nq, -1);
-  std::vector<Vec3> unprojected;  // per hex node: where the extrusion put it
+  SteppedNodes sn;
+  sn.id.assign(size_t(layers + 1) * nq, -1);
   size_t s_of = 0;
   for (int k = 0; k <= layers; ++k) {
     while (s_of + 1 < slabs && k >= first[s_of + 1]) ++s_of;
@@ -120,7 +105,7 @@ BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, c
       const bool use_lo = lo >= 0 && ns.used[size_t(lo)][q], use_hi = hi >= 0 && ns.used[size_t(hi)][q];
       if (!use_lo && !use_hi) continue;
       Vec3 p = ex.frame.to3d(quads.nodes[q], w);
-      unprojected.push_back(p);
+      sn.unprojected.push_back(p);
       const bool on_outline = (use_lo && ns.outline[size_t(lo)][q]) || (use_hi && ns.outline[size_t(hi)][q]);
       const bool sharp = (use_lo && ns.sharp[size_t(lo)][q]) || (use_hi && ns.sharp[size_t(hi)][q]);
       // The outline polygon cuts a curved side by its sagitta; prism edges are straight along d.
@@ -132,34 +117,31 @@ BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, c
         p = side.onto_surface(p);
         if (lo != hi) p += (w - ex.frame.level(p)) * ex.frame.d;
       }
-      HexNodeClass cls;
-      if (lo != hi) {
-        cls = level_class(ns, lo, hi, q, quads.on_side[q]);
-      } else if (ns.outline[size_t(lo)][q]) {
-        cls = ns.sharp[size_t(lo)][q] ? HexNodeClass::Curve : HexNodeClass::Surface;
-      } else {
-        cls = quads.on_side[q] ? HexNodeClass::BlockFace : HexNodeClass::BlockInterior;
-      }
-      id[size_t(k) * nq + q] = Index(out.nodes.size());
+      sn.id[size_t(k) * nq + q] = Index(out.nodes.size());
       out.nodes.push_back(p);
       out.node_param.emplace_back(quads.nodes[q].x(), quads.nodes[q].y(), w);
-      out.node_class.push_back(cls);
+      out.node_class.push_back(extruded_class(ns, quads, lo, hi, q));
     }
   }
+  return sn;
+}
 
-  // Blocks: a 2D block times a slab whose section holds it.
-  const size_t nf = lay.graph.faces.size();
+// Blocks: a 2D block times a slab whose section holds it (block[f][s], -1: none); their hexes
+// and corners. The quads all turn one way (counter-clockwise about d): one orientation for
+// every hex, the one that makes the total volume positive (as the plain sweep decides it).
+std::vector<std::vector<int>> stepped_hexes(const SteppedExtrusion &ex, const SteppedLayout &lay,
+                                            const CapQuadMesh &quads, const std::vector<int> &first,
+                                            const SteppedNodes &sn, BlockMeshResult &out) {
+  const size_t slabs = ex.sections.size(), nq = quads.nodes.size(), nf = lay.graph.faces.size();
   std::vector<std::vector<int>> block(nf, std::vector<int>(slabs, -1));
   for (size_t f = 0; f < nf; ++f)
     for (size_t s = 0; s < slabs; ++s)
       if (lay.in_slab[f][s]) block[f][s] = out.num_blocks++;
   auto node = [&](int k, int q) {
-    const Index v = id[size_t(k) * nq + size_t(q)];
+    const Index v = sn.id[size_t(k) * nq + size_t(q)];
     if (v < 0) fail(Status::Internal, "mesh_stepped_blocks: a hex node was not made");
     return v;
   };
-  // The quads all turn one way (counter-clockwise about d): one orientation for every hex, the
-  // one that makes the total volume positive (as the plain sweep decides it).
   for (size_t s = 0; s < slabs; ++s)
     for (size_t f = 0; f < quads.quads.size(); ++f) {
       const int b = block[size_t(quads.quad_face[f])][s];
@@ -196,8 +178,13 @@ BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, c
         std::swap(h[5], h[7]);
       }
   }
-  // Block faces: between slabs where a 2D block continues, and between two 2D blocks sharing
-  // a side within a slab; the rest of the 6 per block are on the boundary.
+  return block;
+}
+
+// Block faces: between slabs where a 2D block continues, and between two 2D blocks sharing a
+// side within a slab; the rest of the 6 per block are on the boundary.
+void count_stepped_block_faces(const SteppedLayout &lay, const std::vector<std::vector<int>> &block, BlockMeshResult &out) {
+  const size_t nf = lay.graph.faces.size(), slabs = block.empty() ? 0 : block[0].size();
   std::map<int, std::vector<int>> edge_faces;
   for (size_t f = 0; f < nf; ++f)
     for (int h : lay.graph.faces[f].half_edges) edge_faces[h / 2].push_back(int(f));
@@ -211,15 +198,51 @@ BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, c
   out.num_inner_block_faces = inner;
   out.num_boundary_block_faces = 6 * out.num_blocks - 2 * inner;
   out.num_planes = {{0, 0, 0}};
+}
+
+}  // namespace
+
+BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, double hex_size,
+                                    const Progress &progress) {
+  if (mesh.num_components != 1) refuse("the mesh has " + std::to_string(mesh.num_components) + " connected components");
+  BlockMeshResult out;
+  out.hex_size = hex_size;
+  const double tol = 1e-3 * mesh.bbox_diagonal;
+  progress.report(0.0, "stepped extrusion");
+  SteppedExtrusion ex;
+  std::string why = detect_stepped_extrusion(mesh, ex);
+  if (!why.empty()) fail(Status::NotImplemented, why);
+  const size_t slabs = ex.sections.size();
+  char axis[128];
+  std::snprintf(axis, sizeof axis, "along (%.3f, %.3f, %.3f) with %zu slabs: ", ex.frame.d.x(), ex.frame.d.y(),
+                ex.frame.d.z(), slabs);
+
+  progress.report(0.1, "overlay block structure and quad mesh");
+  SteppedLayout lay;
+  why = build_stepped_layout(ex, tol, lay);
+  if (!why.empty()) refuse(axis + why);
+  CapQuadMesh quads;
+  why = build_cap_quads(lay.graph, out.hex_size, max_turn_per_interval(params), quads);
+  if (!why.empty()) refuse(axis + why);
+  if (!(quads.min_quality > 0)) refuse(axis + std::string("the quad mesh of the overlay folds"));
+
+  // Layers: per slab from its height, at least one; layer k of the whole stack at level w(k),
+  // the step levels exact.
+  progress.report(0.6, "extrusion");
+  std::vector<int> first(slabs + 1, 0);
+  for (size_t s = 0; s < slabs; ++s)
+    first[s + 1] = first[s] + clamped_count(std::round((ex.levels[s + 1] - ex.levels[s]) / out.hex_size), 1);
+  const NodeSlab ns = node_slabs(ex, lay, quads, tol);
+  const SteppedNodes sn = extrude_nodes(mesh, ex, quads, ns, first, out);
+  count_stepped_block_faces(lay, stepped_hexes(ex, lay, quads, first, sn, out), out);
 
   // As in the sweeps: a hex that the side projection folds keeps its nodes where the extrusion
   // put them (within a sagitta of the side).
-  const int restored = restore_folding_projections(unprojected, out);
-  if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "stepped: %d projected nodes restored\n", restored);
+  restore_folding_projections(sn.unprojected, out);
 
   progress.report(0.9, "hex quality");
   out.min_scaled_jacobian_unsmoothed =
-      std::min(measure_and_untangle(out, "stepped extrusion"), quads.min_quality_unsmoothed);
+      std::min(measure_and_untangle(out), quads.min_quality_unsmoothed);
   if (!(out.min_scaled_jacobian > 0))
     refuse(axis + std::string("the extruded hex mesh has inverted hexes (minimum scaled Jacobian ") +
            std::to_string(out.min_scaled_jacobian) + ")");

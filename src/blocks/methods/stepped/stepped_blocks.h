@@ -7,6 +7,8 @@
 
 namespace hb {
 
-BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, const Progress &progress);
+// hex_size: the resolved hex edge length (> 0), the dispatcher's.
+BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, double hex_size,
+                                    const Progress &progress);
 
 }  // namespace hb

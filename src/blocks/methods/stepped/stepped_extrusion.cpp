@@ -135,13 +135,6 @@ std::string try_axis(const TetMesh &mesh, const Vec3 &d, const std::vector<Vec3>
                                         ex.on_feature[s], ex.max_segment[s]);
     if (!r.empty()) return "slab " + std::to_string(s) + ": " + r;
   }
-  if (std::getenv("HB_DEBUG"))
-    for (size_t s = 0; s < slabs; ++s)
-      for (const auto &loop : ex.sections[s]) {
-        double area = 0;
-        for (size_t i = 0; i < loop.size(); ++i) area += 0.5 * (loop[i].x() * loop[(i + 1) % loop.size()].y() - loop[(i + 1) % loop.size()].x() * loop[i].y());
-        std::fprintf(stderr, "stepped: slab %zu [%.4f, %.4f] loop of %zu points, area %.4f\n", s, ex.levels[s], ex.levels[s + 1], loop.size(), area);
-      }
   // A side node at a step level is on the section of one of the two slabs there.
   for (Index t : ex.lateral_tris)
     for (Index v : mesh.boundary_tris[size_t(t)]) {

@@ -126,13 +126,8 @@ void square_rays(const Vec2 &c, double radius, const std::vector<Vec2> &targets,
   for (const Vec2 &d : dirs) start.push_back(c + kSquareFraction * radius * d);
 }
 
-}  // namespace
-
-std::string add_round_ogrid(const std::vector<std::vector<Vec2>> &loops,
-                            const std::vector<std::vector<std::vector<Vec2>>> &sections,
-                            const std::vector<Vec2> &targets, double tol, double side_tol,
-                            std::vector<std::vector<Vec2>> &curves) {
-  // One loop for a round outline that several slabs share (every node of one on the other).
+// One loop for a round outline that several slabs share (every node of one on the other).
+std::vector<std::vector<Vec2>> distinct_round_loops(const std::vector<std::vector<Vec2>> &loops, double side_tol) {
   std::vector<std::vector<Vec2>> round;
   for (const auto &l : loops) {
     bool dup = false;
@@ -143,8 +138,12 @@ std::string add_round_ogrid(const std::vector<std::vector<Vec2>> &loops,
     }
     if (!dup) round.push_back(l);
   }
-  const int nr = int(round.size());
-  if (nr == 0) return "";
+  return round;
+}
+
+// Round loops meet neither the cornered outlines' curves nor each other; else why not.
+std::string round_loops_apart(const std::vector<std::vector<Vec2>> &round, const std::vector<std::vector<Vec2>> &curves,
+                              double side_tol) {
   for (const auto &curve : curves)
     for (size_t i = 0; i < curve.size(); ++i) {
       if (distance_to_loops(round, curve[i]) < side_tol) return "a cornered outline touches a round one";
@@ -155,6 +154,20 @@ std::string add_round_ogrid(const std::vector<std::vector<Vec2>> &loops,
   for (size_t a = 0; a < round.size(); ++a)
     for (size_t b = 0; b < round.size(); ++b)
       if (a != b && distance_to_loops({round[b]}, round[a].front()) < side_tol) return "two round outlines touch";
+  return "";
+}
+
+}  // namespace
+
+std::string add_round_ogrid(const std::vector<std::vector<Vec2>> &loops,
+                            const std::vector<std::vector<std::vector<Vec2>>> &sections,
+                            const std::vector<Vec2> &targets, double tol, double side_tol,
+                            std::vector<std::vector<Vec2>> &curves) {
+  const std::vector<std::vector<Vec2>> round = distinct_round_loops(loops, side_tol);
+  const int nr = int(round.size());
+  if (nr == 0) return "";
+  const std::string apart = round_loops_apart(round, curves, side_tol);
+  if (!apart.empty()) return apart;
   auto in_domain = [&](const Vec2 &q) {
     for (const auto &section : sections) {
       bool inside = false;

@@ -257,13 +257,12 @@ std::vector<Vec3> curved_layers(const TetMesh &mesh, const CurvedSweep &sw, cons
 }
 
 // The sweep, following the field's inner lines or (ignore_lines) none of them.
-BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
+BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph, const Params &params, double hex_size,
                              const Progress &progress, bool ignore_lines, int base_cap) {
   if (mesh.num_components != 1)
     not_implemented(graph, "the mesh has " + std::to_string(mesh.num_components) + " connected components");
   BlockMeshResult out;
-  out.hex_size = effective_hex_size(mesh, params);
-  if (!(out.hex_size > 0)) fail(Status::InvalidArgument, "mesh_blocks: the hex size must be positive");
+  out.hex_size = hex_size;
   const double reconnect = params.reconnect_distance * out.hex_size;
   const double max_turn = max_turn_per_interval(params);
   const double tol = 1e-3 * mesh.bbox_diagonal;
@@ -336,7 +335,7 @@ BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph,
   out.num_boundary_block_faces = 2 * out.num_blocks + quads.num_outline_sides;
 
   progress.report(0.9, "hex quality");
-  out.min_scaled_jacobian_unsmoothed = std::min(measure_and_untangle(out, "sweep"), quads.min_quality_unsmoothed);
+  out.min_scaled_jacobian_unsmoothed = std::min(measure_and_untangle(out), quads.min_quality_unsmoothed);
   if (!(out.min_scaled_jacobian > 0))
     reject_blocks("mesh_blocks: the swept hex mesh has inverted hexes (minimum scaled Jacobian " +
                       std::to_string(out.min_scaled_jacobian) + ")",
@@ -354,23 +353,20 @@ BlockMeshResult sweep_blocks(const TetMesh &mesh, const SingularityGraph &graph,
 // blocks, no folded quad, no inverted hex), and the lines left out are counted. When it fails
 // too, the first reason is the one reported.
 BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
-                                  const Progress &progress, SweepLines lines, int base_cap) {
+                                  double hex_size, const Progress &progress, SweepLines lines, int base_cap) {
   if (lines != SweepLines::FollowThenNone)
-    return sweep_blocks(mesh, graph, params, progress, lines == SweepLines::None, base_cap);
+    return sweep_blocks(mesh, graph, params, hex_size, progress, lines == SweepLines::None, base_cap);
   try {
-    return sweep_blocks(mesh, graph, params, progress, false, base_cap);
+    return sweep_blocks(mesh, graph, params, hex_size, progress, false, base_cap);
   } catch (const Error &e) {
     bool has_lines = false;
     for (const GraphLine &l : graph.lines) has_lines = has_lines || l.kind == LineKind::Inner;
     if (e.status() != Status::NotImplemented || !has_lines) throw;
-    // HB_DEBUG: both reasons (the first is not reported when the sweep with no line works, the
-    // second never), to see why a structure changes with the size.
-    if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "sweep following the lines refused: %s\n", e.what());
+    // The first reason is the one reported: the sweep with no line is the fallback.
     try {
-      return sweep_blocks(mesh, graph, params, progress, true, base_cap);
+      return sweep_blocks(mesh, graph, params, hex_size, progress, true, base_cap);
     } catch (const Error &f) {
       if (f.status() != Status::NotImplemented) throw;
-      if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "sweep with no line refused: %s\n", f.what());
       throw e;
     }
   }

@@ -16,8 +16,9 @@ enum class SweepLines { FollowThenNone, Follow, None };
 
 // base_cap: -1 sweeps from the cap whose quad mesh is better, 0 or 1 from that cap (refused
 // when it has no valid structure).
+// hex_size: the resolved hex edge length (> 0), the dispatcher's.
 BlockMeshResult mesh_swept_blocks(const TetMesh &mesh, const SingularityGraph &graph, const Params &params,
-                                  const Progress &progress, SweepLines lines = SweepLines::FollowThenNone,
+                                  double hex_size, const Progress &progress, SweepLines lines = SweepLines::FollowThenNone,
                                   int base_cap = -1);
 
 }  // namespace hb

@@ -1,25 +1,21 @@
 #include "blocks/methods/sweep/sweep_harmonic.h"
 
-#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+
+#include "blocks/kernels/cg_solve.h"
+#include "blocks/kernels/p1_gradients.h"
 
 namespace hb {
 
 namespace {
 
-// Gradients of the 4 barycentric functions of tet t, and its volume.
+// Gradients of the 4 barycentric functions of tet t, and its volume (p1_gradients.h).
 double tet_gradients(const TetMesh &mesh, Index t, std::array<Vec3, 4> &g) {
   const auto &tet = mesh.tets[size_t(t)];
-  const Vec3 &p0 = mesh.points[size_t(tet[0])];
-  Eigen::Matrix3d j;
-  for (int c = 0; c < 3; ++c) j.col(c) = mesh.points[size_t(tet[size_t(c + 1)])] - p0;
-  const double det = j.determinant();
-  const Eigen::Matrix3d inv = j.inverse();  // rows: gradients of lambda_1..3
-  g[0] = -(inv.row(0) + inv.row(1) + inv.row(2)).transpose();
-  for (int c = 0; c < 3; ++c) g[size_t(c + 1)] = inv.row(c).transpose();
-  return det / 6.0;
+  return p1_gradients(mesh.points[size_t(tet[0])], mesh.points[size_t(tet[1])], mesh.points[size_t(tet[2])],
+                      mesh.points[size_t(tet[3])], g);
 }
 
 // Surface ids whose triangles all lie in one plane.
@@ -139,12 +135,8 @@ std::string build_curved_sweep(const TetMesh &mesh, const std::array<Index, 2> &
   if (nu > 0) {
     Eigen::SparseMatrix<double> a(nu, nu);
     a.setFromTriplets(trip.begin(), trip.end());
-    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
-    cg.setTolerance(1e-10);
-    cg.setMaxIterations(std::max<Index>(1000, 4 * nu));
-    cg.compute(a);
-    const Eigen::VectorXd x = cg.solve(rhs);
-    if (cg.info() != Eigen::Success) return "the harmonic sweep coordinate did not converge";
+    Eigen::VectorXd x;
+    if (!cg_solve(a, rhs, nullptr, 1e-10, 0, x).empty()) return "the harmonic sweep coordinate did not converge";
     for (size_t v = 0; v < n; ++v)
       if (unknown[v] >= 0) out.t[v] = x[unknown[v]];
   }

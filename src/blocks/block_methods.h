@@ -1,0 +1,77 @@
+// The block methods as one table, in priority order: each row says whether the method fits the
+// domain (a typed refusal with its reason when it does not, decided before it builds anything)
+// and lays its blocks out. The dispatcher (block_mesh.cpp) walks the rows; a new method is a
+// new row.
+//
+// The refusal policy is the same for every row: a method that cannot lay its blocks out says so
+// with a Refusal (Status::NotImplemented when nothing else fits), and the next row is tried. Any
+// other error (an inverted result, Status::Blocks; a cancellation; an internal error) ends the
+// dispatch with that error.
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "blocks/block_mesh.h"
+
+namespace hb {
+
+struct Refusal {
+  BlockMethod method = BlockMethod::None;
+  std::string reason;  // may be empty: a method that says no more than its name
+};
+
+// What every method may read, the hex size resolved once (block_mesh.cpp).
+struct BlockInputs {
+  const TetMesh &mesh;
+  const FrameField &field;
+  const SingularityGraph &graph;
+  const Params &params;  // the caller's (hex_size may be 0: derived)
+  const Progress &progress;
+  double hex_size;       // resolved once (> 0): the hex edge length every method uses
+};
+
+// Analysis more than one row needs, computed once per dispatch on first use (the consistent
+// frames of a singularity-free field, its polycube map).
+struct SharedAnalysis;
+
+// A row's view of one dispatch: the inputs and the shared analysis.
+class MethodContext {
+ public:
+  explicit MethodContext(const BlockInputs &in);
+  ~MethodContext();
+  const BlockInputs &in;
+  SharedAnalysis &shared() const { return *shared_; }
+
+ private:
+  std::unique_ptr<SharedAnalysis> shared_;
+};
+
+using BlockLayout = std::variant<BlockMeshResult, Refusal>;
+
+struct BlockMethodRow {
+  BlockMethod id;
+  const char *name;  // hb_block_method_name's text
+  // Empty when the method fits; else why it does not.
+  std::optional<Refusal> (*fits)(const MethodContext &);
+  // The blocks, or a refusal found while laying them out.
+  BlockLayout (*lay_out)(const MethodContext &);
+  // false: tried only while no earlier row has produced a result (first fit wins).
+  // true: tried even after an earlier row produced one; the better result is kept
+  // (better_blocks).
+  bool competes = false;
+};
+
+// The rows in priority order.
+const std::vector<BlockMethodRow> &block_method_rows();
+
+// The row of a method, or null.
+const BlockMethodRow *find_block_method(BlockMethod id);
+
+// Whether a is a better result than b: a higher minimum scaled Jacobian (beyond round-off),
+// then fewer blocks.
+bool better_blocks(const BlockMeshResult &a, const BlockMeshResult &b);
+
+}  // namespace hb
