@@ -43,6 +43,9 @@ struct Row {
   double h;
   std::vector<Expect> expect;
   std::vector<Refused> refused;
+  // Bounds every result of the row meets besides (the suites' own): the hexes' volume within
+  // this share of the tets', their mean scaled Jacobian above this.
+  double max_volume_error = 0.01, min_mean_sj = 0.0;
 };
 
 const BlockMethod kAuto = BlockMethod::None;
@@ -56,45 +59,47 @@ const std::vector<Row> &rows() {
       {"rotated_box", 0.15, {{kAuto, BlockMethod::Polycube, 1, 0.999}}, {}},
       {"l_prism", 0.15, {{kAuto, BlockMethod::Polycube, 3, 0.999}}, {}},
       {"t_prism", 0.15, {{kAuto, BlockMethod::Polycube, 4, 0.999}}, {}},
-      // test_sweep_blocks.cpp: sweeps between two caps, the ring.
-      {"cylinder", 0.12, {{kAuto, BlockMethod::Sweep, 5, 0.762}}, {{BlockMethod::Polycube, "singular lines"}}},
-      {"tri_prism", 0.12, {{kAuto, BlockMethod::Sweep, 3, 0.844}}, {}},
-      {"pent_prism", 0.12, {{kAuto, BlockMethod::Sweep, 5, 0.935}}, {}},
-      {"box_hole", 0.12, {{kAuto, BlockMethod::Sweep, 12, 0.897}}, {}},
-      {"pipe", 0.12, {{kAuto, BlockMethod::Sweep, 4, 0.973}}, {}},
-      {"quarter_bend", 0.1, {{kAuto, BlockMethod::Sweep, 4, 0.927}}, {}},
-      {"bend_rod", 0.1, {{kAuto, BlockMethod::Sweep, 5, 0.769}}, {}},
-      {"rounded_box", 0.1, {{kAuto, BlockMethod::Sweep, 5, 0.789}}, {}},
-      {"off_hole", 0.1, {{kAuto, BlockMethod::Sweep, 4, 0.913}}, {}},
-      {"l_hole", 0.1, {{kAuto, BlockMethod::Sweep, 16, 0.860}}, {}},
-      {"hex_prism", 0.1, {{kAuto, BlockMethod::Sweep, 6, 0.866}}, {}},
-      {"hex_nut", 0.1, {{kAuto, BlockMethod::Sweep, 18, 0.866}}, {}},
-      {"plate_holes", 0.1, {{kAuto, BlockMethod::Sweep, 21, 0.838}}, {}},
-      {"three_holes", 0.1, {{kAuto, BlockMethod::Sweep, 48, 0.477}}, {}},
-      {"torus", 0.08, {{kAuto, BlockMethod::Ring, 20, 0.651}}, {}},
-      {"torus", 0.1, {{kAuto, BlockMethod::Ring, 20, 0.619}}, {}},
-      {"oval_torus", 0.1, {{kAuto, BlockMethod::Ring, 20, 0.495}}, {}},
-      {"diamond_ring", 0.07, {{kAuto, BlockMethod::Ring, 4, 0.976}}, {}},
-      {"hollow_torus", 0.1, {{kAuto, BlockMethod::Ring, 16, 0.592}}, {}},
+      // test_sweep_blocks.cpp: sweeps between two caps, the ring; these rows are that suite's
+      // coarsest checks (its check_prism: mean SJ above 0.9), which it runs at the finer sizes.
+      {"cylinder", 0.12, {{kAuto, BlockMethod::Sweep, 5, 0.762}}, {{BlockMethod::Polycube, "singular lines"}}, 0.01, 0.9},
+      {"tri_prism", 0.12, {{kAuto, BlockMethod::Sweep, 3, 0.844}}, {}, 0.01, 0.9},
+      {"pent_prism", 0.12, {{kAuto, BlockMethod::Sweep, 5, 0.935}}, {}, 0.01, 0.9},
+      {"box_hole", 0.12, {{kAuto, BlockMethod::Sweep, 12, 0.897}}, {}, 0.01, 0.9},
+      {"pipe", 0.12, {{kAuto, BlockMethod::Sweep, 4, 0.973}}, {}, 0.01, 0.9},
+      {"quarter_bend", 0.1, {{kAuto, BlockMethod::Sweep, 4, 0.927}}, {}, 0.01, 0.9},
+      {"bend_rod", 0.1, {{kAuto, BlockMethod::Sweep, 5, 0.769}}, {}, 0.01, 0.9},
+      {"rounded_box", 0.1, {{kAuto, BlockMethod::Sweep, 5, 0.789}}, {}, 0.01, 0.9},
+      {"off_hole", 0.1, {{kAuto, BlockMethod::Sweep, 4, 0.913}}, {}, 0.01, 0.9},
+      {"l_hole", 0.1, {{kAuto, BlockMethod::Sweep, 16, 0.860}}, {}, 0.01, 0.9},
+      {"hex_prism", 0.1, {{kAuto, BlockMethod::Sweep, 6, 0.866}}, {}, 0.01, 0.9},
+      {"hex_nut", 0.1, {{kAuto, BlockMethod::Sweep, 18, 0.866}}, {}, 0.01, 0.9},
+      {"plate_holes", 0.1, {{kAuto, BlockMethod::Sweep, 21, 0.838}}, {}, 0.01, 0.9},
+      {"three_holes", 0.1, {{kAuto, BlockMethod::Sweep, 48, 0.477}}, {}, 0.01, 0.9},
+      {"torus", 0.08, {{kAuto, BlockMethod::Ring, 20, 0.651}}, {}, 0.01, 0.9},
+      {"torus", 0.1, {{kAuto, BlockMethod::Ring, 20, 0.619}}, {}, 0.01, 0.9},
+      {"oval_torus", 0.1, {{kAuto, BlockMethod::Ring, 20, 0.495}}, {}, 0.01, 0.9},
+      {"diamond_ring", 0.07, {{kAuto, BlockMethod::Ring, 4, 0.976}}, {}, 0.01, 0.9},
+      {"hollow_torus", 0.1, {{kAuto, BlockMethod::Ring, 16, 0.592}}, {}, 0.01, 0.9},
       // test_cell_blocks.cpp: the cubed sphere.
       {"sphere", 0.1, {{kAuto, BlockMethod::GraphCells, 7, 0.295}}, {}},
       {"hexme:s04o_tetrahedron", 0.15, {{kAuto, BlockMethod::GraphCells, 4, 0.532}}, {}},
       // test_stepped_blocks.cpp: stepped extrusions; the slot and the pocket are the polycube's
-      // first, the stepped extrusion's when forced.
-      {"notch", 0.1, {{kAuto, BlockMethod::Stepped, 13, 0.821}}, {}},
-      {"slot_step", 0.1, {{kAuto, BlockMethod::Polycube, 11, 0.999}, {BlockMethod::Stepped, BlockMethod::Stepped, 11, 0.999}}, {}},
-      {"stepped_shaft", 0.1, {{kAuto, BlockMethod::Stepped, 14, 0.706}}, {}},
-      {"blind_hole", 0.1, {{kAuto, BlockMethod::Stepped, 13, 0.703}}, {}},
-      {"counterbore", 0.1, {{kAuto, BlockMethod::Stepped, 12, 0.947}}, {}},
-      {"boss", 0.1, {{kAuto, BlockMethod::Stepped, 14, 0.588}}, {}},
-      {"flange", 0.1, {{kAuto, BlockMethod::Stepped, 6, 0.707}}, {}},
-      {"blind_holes", 0.1, {{kAuto, BlockMethod::Stepped, 100, 0.706}}, {}},
-      {"pocket", 0.1, {{kAuto, BlockMethod::Polycube, 17, 0.999}, {BlockMethod::Stepped, BlockMethod::Stepped, 17, 0.999}}, {}},
+      // first, the stepped extrusion's when forced. These rows are that suite's h = 0.1 checks
+      // (its check_stepped: mean SJ above 0.9), which it runs at 0.07 only.
+      {"notch", 0.1, {{kAuto, BlockMethod::Stepped, 13, 0.821}}, {}, 0.01, 0.9},
+      {"slot_step", 0.1, {{kAuto, BlockMethod::Polycube, 11, 0.999}, {BlockMethod::Stepped, BlockMethod::Stepped, 11, 0.999}}, {}, 0.01, 0.9},
+      {"stepped_shaft", 0.1, {{kAuto, BlockMethod::Stepped, 14, 0.706}}, {}, 0.01, 0.9},
+      {"blind_hole", 0.1, {{kAuto, BlockMethod::Stepped, 13, 0.703}}, {}, 0.01, 0.9},
+      {"counterbore", 0.1, {{kAuto, BlockMethod::Stepped, 12, 0.947}}, {}, 0.01, 0.9},
+      {"boss", 0.1, {{kAuto, BlockMethod::Stepped, 14, 0.588}}, {}, 0.01, 0.9},
+      {"flange", 0.1, {{kAuto, BlockMethod::Stepped, 6, 0.707}}, {}, 0.01, 0.9},
+      {"blind_holes", 0.1, {{kAuto, BlockMethod::Stepped, 100, 0.706}}, {}, 0.01, 0.9},
+      {"pocket", 0.1, {{kAuto, BlockMethod::Polycube, 17, 0.999}, {BlockMethod::Stepped, BlockMethod::Stepped, 17, 0.999}}, {}, 0.01, 0.9},
       // test_boundary_polycube.cpp: the fallback.
       {"slanted_hole", 0.12, {{kAuto, BlockMethod::BoundaryPolycube, 88, 0.014}}, {{BlockMethod::Stepped, "stepped extrusion"}}},
       {"hexme:s05o_cube_sphere", 0.15, {{kAuto, BlockMethod::BoundaryPolycube, 10, 0.178}}, {}},
-      {"hexme:s06o_dodecahedron", 0.25, {{kAuto, BlockMethod::BoundaryPolycube, 1, 0.324}}, {}},
-      {"hexme:s08o_cross_cyls_dr", 0.075, {{kAuto, BlockMethod::BoundaryPolycube, 11, 0.304}}, {}},
+      {"hexme:s06o_dodecahedron", 0.25, {{kAuto, BlockMethod::BoundaryPolycube, 1, 0.324}}, {}, 0.02},
+      {"hexme:s08o_cross_cyls_dr", 0.075, {{kAuto, BlockMethod::BoundaryPolycube, 11, 0.304}}, {}, 0.04},
   };
   return table;
 }
@@ -139,11 +144,18 @@ void check_expect(const Row &row, const Prepared &p, const Expect &e, int &failu
     return;
   }
   const HexMeshReport c = check_hex_mesh(b, p.mesh);
+  // The node classes agree with the boundary quads; the boundary nodes lie on the tets'
+  // boundary (within 1e-3 of the bounding box diagonal).
   const bool ok = b.method == e.method && b.num_blocks == e.blocks && c.min_sj >= e.min_sj &&
-                  std::abs(c.min_sj - b.min_scaled_jacobian) < 1e-9 && c.conformity.empty() && c.blocks.empty();
-  std::printf("  %-24s h %.3f forced %d: method %d (expected %d)  blocks %d (expected %d)  SJ min %.6f (bound %.3f) %s%s%s\n",
+                  std::abs(c.min_sj - b.min_scaled_jacobian) < 1e-9 && c.conformity.empty() && c.blocks.empty() &&
+                  c.class_mismatches == 0 && c.boundary_distance < 1e-3 && c.volume_error < row.max_volume_error &&
+                  c.mean_sj > row.min_mean_sj &&
+                  b.num_boundary_block_faces == 6 * b.num_blocks - 2 * b.num_inner_block_faces;
+  std::printf("  %-24s h %.3f forced %d: method %d (expected %d)  blocks %d (expected %d)  SJ min %.6f (bound %.3f) "
+              "mean %.4f  volume error %.2e  boundary distance %.1e  class mismatches %zu %s%s%s\n",
               row.shape, row.h, int(e.forced), int(b.method), int(e.method), b.num_blocks, e.blocks, c.min_sj,
-              e.min_sj, c.conformity.c_str(), c.blocks.c_str(), ok ? "" : "  <- FAILS");
+              e.min_sj, c.mean_sj, c.volume_error, c.boundary_distance, c.class_mismatches, c.conformity.c_str(),
+              c.blocks.c_str(), ok ? "" : "  <- FAILS");
   failures += !ok;
 }
 

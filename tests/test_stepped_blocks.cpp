@@ -27,7 +27,9 @@
 using namespace hb;
 using namespace hbtest;
 
-// Returns the block count. forced: the stepped method forced through the dispatcher
+// Each shape here is checked at h = 0.1 by test_blocks_by_method (the same checks: method,
+// blocks, SJ, mean SJ above 0.9, volume, boundary, node classes, conformity); this suite adds
+// the finer size. Returns the block count. forced: the stepped method forced through the dispatcher
 // (HB_PARAM_BLOCK_METHOD) on a domain that another method meshes first.
 static int check_stepped(const char *shape, double h, bool forced = false) {
   Params params;
@@ -81,7 +83,6 @@ static int check_stepped(const char *shape, double h, bool forced = false) {
 // The overlay of the two sections: the quarter disc (3 corners: 3 quads around its centre) and
 // the rest of the square (5 corners: 5 quads); 8 blocks in the full slab, 5 in the grooved one.
 static void notch_is_thirteen_blocks(void **) {
-  assert_int_equal(check_stepped("notch", 0.1), 13);
   assert_int_equal(check_stepped("notch", 0.07), 13);
 }
 
@@ -91,7 +92,6 @@ static void notch_is_thirteen_blocks(void **) {
 // five rectangles, 6 regions of 4 corners, each one block: 6 in the full slab, 5 in the grooved
 // one, the polycube's 11.
 static void slot_step_continues_concave_corners(void **) {
-  assert_int_equal(check_stepped("slot_step", 0.1, true), 11);
   assert_int_equal(check_stepped("slot_step", 0.07, true), 11);
 }
 
@@ -100,7 +100,6 @@ static void slot_step_continues_concave_corners(void **) {
 // blocks around it, between the circles a ring of 4. 5 blocks in the thin slab and 9 in the
 // thick one, at both sizes.
 static void stepped_shaft_is_a_stack_of_ogrids(void **) {
-  assert_int_equal(check_stepped("stepped_shaft", 0.1), 14);
   assert_int_equal(check_stepped("stepped_shaft", 0.07), 14);
 }
 
@@ -149,9 +148,7 @@ static void stepped_shaft_shoulder_is_covered(void **) {
 // in both: 13. The counterbore (radius 0.5, a hole of 0.15 widened to 0.3 at the top): rings
 // of 4 between the circles, 0.15 to 0.3 in the lower slab, 0.3 to 0.5 in both: 12.
 static void round_holes_are_rings_of_the_ogrid(void **) {
-  assert_int_equal(check_stepped("blind_hole", 0.1), 13);
   assert_int_equal(check_stepped("blind_hole", 0.07), 13);
-  assert_int_equal(check_stepped("counterbore", 0.1), 12);
   assert_int_equal(check_stepped("counterbore", 0.07), 12);
 }
 
@@ -160,7 +157,6 @@ static void round_holes_are_rings_of_the_ogrid(void **) {
 // more), so the ring between the circle and the square is 4 blocks, not 5-cornered regions
 // split into 5 each: the cylinder's 5 blocks in both slabs and the ring in the lower one.
 static void off_centre_boss_aims_at_the_corners(void **) {
-  assert_int_equal(check_stepped("boss", 0.1), 14);
   assert_int_equal(check_stepped("boss", 0.07), 14);
 }
 
@@ -168,7 +164,6 @@ static void off_centre_boss_aims_at_the_corners(void **) {
 // corners the rays' starts: the square and the ring of 4 around it in the flange's slab, the
 // square alone above: 6.
 static void flange_boss_is_the_ogrid_square(void **) {
-  assert_int_equal(check_stepped("flange", 0.1), 6);
   assert_int_equal(check_stepped("flange", 0.07), 6);
 }
 
@@ -177,8 +172,7 @@ static void flange_boss_is_the_ogrid_square(void **) {
 // and each other, so regions of 5 and 6 corners are split at their sides' midpoints: a valid
 // layout but a heavy one (100 blocks), the same at both sizes.
 static void two_round_holes_are_two_ogrids(void **) {
-  const int coarse = check_stepped("blind_holes", 0.1);
-  assert_int_equal(check_stepped("blind_holes", 0.07), coarse);
+  assert_int_equal(check_stepped("blind_holes", 0.07), 100);
 }
 
 // A hole with corners in a section (a rectangular pocket from the top of a cube): the sides
@@ -186,7 +180,6 @@ static void two_round_holes_are_two_ogrids(void **) {
 // the full slab and 8 around the pocket: 17, the polycube's count (which the dispatcher meshes
 // first, so the stepped method is called itself).
 static void pocket_is_cut_from_its_corners(void **) {
-  assert_int_equal(check_stepped("pocket", 0.1, true), 17);
   assert_int_equal(check_stepped("pocket", 0.07, true), 17);
 }
 

@@ -102,6 +102,9 @@ static Checks check_hex_mesh(const Run &r) {
   return c;
 }
 
+// The coarsest size of each shape here is checked by test_blocks_by_method (the same checks:
+// method, blocks, block faces, SJ, mean SJ above 0.9, volume within 1%, boundary, node classes,
+// conformity); this suite adds the finer sizes and what only it asserts (lines ignored).
 // Returns the number of inner lines the structure ignores.
 static int check_prism(const char *shape, double h, int expected_blocks, double min_mean_sj = 0.9,
                        double max_volume_error = 0.01, double min_min_sj = 0.5) {
@@ -143,15 +146,12 @@ static int check_same_structure(const char *shape, std::initializer_list<double>
 }
 
 static void cylinder_is_five_block_o_grid(void **) {
-  check_prism("cylinder", 0.12, 5);
   check_prism("cylinder", 0.08, 5);
 }
 static void tri_prism_is_three_blocks(void **) {
-  check_prism("tri_prism", 0.12, 3);
   check_prism("tri_prism", 0.08, 3);
 }
 static void pent_prism_is_five_blocks(void **) {
-  check_prism("pent_prism", 0.12, 5);
   check_prism("pent_prism", 0.08, 5);
 }
 
@@ -175,13 +175,12 @@ static void slanted_hole_is_no_sweep(void **) {
 // Each cap loses some of the separatrices to the hole (from h = 0.1 on); restored across the
 // hole to the opposite point they made a 20-block fallback at 0.05, restored to the hole it is
 // 12 at every size.
-static void box_hole_is_twelve_blocks(void **) { check_same_structure("box_hole", {0.12, 0.1, 0.05}, 12); }
+static void box_hole_is_twelve_blocks(void **) { check_same_structure("box_hole", {0.1, 0.05}, 12); }
 
 // The pipe's field has no singular line, and turns around the hole: no polycube. It is a
 // sweep of a ring with no separatrix, which four cuts along the hole's normals split into four
 // blocks (the O-grid of a ring).
 static void pipe_is_four_blocks(void **) {
-  check_prism("pipe", 0.12, 4);
   check_prism("pipe", 0.06, 4);
 }
 
@@ -193,7 +192,6 @@ static void pipe_is_four_blocks(void **) {
 // on. From h = 0.08 on, the smoothed field of the ring holds valence-3/5 line pairs across the
 // wall, which the sweep leaves out (num_ignored_lines).
 static void quarter_bend_is_four_blocks(void **) {
-  check_prism("quarter_bend", 0.1, 4);
   check_prism("quarter_bend", 0.07, 4);
   check_prism("quarter_bend", 0.05, 4);
 }
@@ -203,13 +201,12 @@ static void quarter_bend_is_four_blocks(void **) {
 // the same 5 blocks at the default size and twice as fine. At h = 0.1 the O-grid of its 0.3
 // radius section lost 1.4% of the volume to the chords before its outline's turning set the
 // intervals; within 1% now, as on the quarter bend.
-static void bend_rod_is_five_block_o_grid(void **) { check_same_structure("bend_rod", {0.1, 0.07, 0.05}, 5); }
+static void bend_rod_is_five_block_o_grid(void **) { check_same_structure("bend_rod", {0.07, 0.05}, 5); }
 
 // A box with filleted vertical edges: the cap's outline is smooth, the fillets' ends are CAD
 // vertices at which the outline goes straight on. The field puts a valence-3 line by each
 // fillet, and their separatrices run along the fillets to the straight sides: the O-grid.
 static void rounded_box_is_five_block_o_grid(void **) {
-  check_prism("rounded_box", 0.1, 5);
   check_prism("rounded_box", 0.07, 5);
 }
 
@@ -254,13 +251,13 @@ static void extrusions_are_detected(void **) {
 // points 0.01 apart) is one; two points that already share a separatrix are not paired again
 // when each lost its own to the hole.
 // At 0.05 the separatrix lost at one point was restored straight across the hole (refused).
-static void l_with_hole_is_sixteen_blocks(void **) { check_same_structure("l_hole", {0.1, 0.07, 0.05}, 16); }
+static void l_with_hole_is_sixteen_blocks(void **) { check_same_structure("l_hole", {0.07, 0.05}, 16); }
 
 // Sections whose field lines fit no sweep and whose own layout (corners, hole cuts) has blocks
 // with 3, 5 or 6 corners: the layout is split at its blocks' side midpoints. A hexagonal prism
 // (its field puts valence-5 lines by two of its 120-degree edges, whose separatrices fan into
 // them) becomes 6 blocks around a valence-6 centre.
-static void hexagonal_sections_are_split_at_midpoints(void **) { check_same_structure("hex_prism", {0.1, 0.07}, 6); }
+static void hexagonal_sections_are_split_at_midpoints(void **) { check_same_structure("hex_prism", {0.07}, 6); }
 
 // The hex nut follows its field at every size: one valence-5 line by each of the six
 // 120-degree edges (on the annulus, whose Euler characteristic is 0, each corner that one
@@ -282,7 +279,7 @@ static void hex_nut_is_eighteen_blocks_at_every_size(void **) {
 static void plate_with_two_holes_keeps_its_structure(void **) {
   // At 0.06 a separatrix runs within 1e-3 of a hole: the side nodes of that sliver stay where
   // the sweep put them rather than fold their hexes onto the facets.
-  check_same_structure("plate_holes", {0.1, 0.08, 0.06, 0.05}, 21);
+  check_same_structure("plate_holes", {0.08, 0.06, 0.05}, 21);
 }
 
 // A disc (r 0.6, 0.5 thick) with three holes (r 0.1 at radius 0.3, 120 degrees apart). Its
@@ -300,7 +297,7 @@ static void plate_with_two_holes_keeps_its_structure(void **) {
 // a 6-gon whose skewed wall chords tilt by 0.21: no extrusion was found. There its first layer
 // of hexes by a hole is the worst (SJ min 0.48, 0.71 to 0.78 from 0.08 on).
 static void three_holes_is_forty_eight_blocks(void **) {
-  check_same_structure("three_holes", {0.1, 0.08, 0.07, 0.05}, 48, 0.9, 0.45);
+  check_same_structure("three_holes", {0.08, 0.07, 0.05}, 48, 0.9, 0.45);
 }
 
 // Closed rings (sweep_ring): no cap; cut open along one section into a sweep whose two caps lie
@@ -315,7 +312,6 @@ static void torus_is_twenty_blocks(void **) {
   check_prism("torus", 0.05, 20);
 }
 static void diamond_ring_is_four_blocks(void **) {
-  check_prism("diamond_ring", 0.07, 4);
   check_prism("diamond_ring", 0.05, 4);
 }
 
@@ -340,7 +336,6 @@ static double chord_loss(double h, double r) { return 1 - std::sin(h / r) / (h /
 
 static void coarse_torus_sweeps_its_section(void **) {
   assert_true(check_prism("torus", 0.1, 20, 0.9, chord_loss(0.1, 0.2)) > 0);  // the lines were left out
-  check_prism("torus", 0.08, 20, 0.9, chord_loss(0.08, 0.2));
 }
 static void oval_torus_sweeps_its_section(void **) {
   // The oval's sections change along the loop (a circle where it crosses the y axis, an
@@ -353,7 +348,6 @@ static void oval_torus_sweeps_its_section(void **) {
 static void coarse_hollow_torus_sweeps_its_section(void **) {
   // The inner tube (radius 0.1) is faceted the other way (its chords add volume): the outer
   // tube's loss bounds the error.
-  check_prism("hollow_torus", 0.1, 16, 0.9, chord_loss(0.1, 0.2));
   check_prism("hollow_torus", 0.07, 16, 0.9, chord_loss(0.07, 0.2));
 }
 

@@ -6,7 +6,9 @@
 // The refusal policy is the same for every row: a method that cannot lay its blocks out says so
 // with a Refusal (Status::NotImplemented when nothing else fits), and the next row is tried. Any
 // other error (an inverted result, Status::Blocks; a cancellation; an internal error) ends the
-// dispatch with that error.
+// dispatch with that error. Inside a method, an attempt that inverts may still be one of its
+// own refusals: the stepped extrusion refuses an inverted extrusion, the ring tries its next
+// section after an inverted one (their results on the test shapes depend on it).
 #pragma once
 #include <memory>
 #include <optional>
