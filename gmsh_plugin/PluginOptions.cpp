@@ -44,6 +44,10 @@ StringXNumber HexBlocksOptions_Number[OPT_NUMBER_COUNT] = {
    "exit code 1 right after the error, so that the script's later commands (Save) do not write "
    "a result that is not the hexahedral mesh; 0: the script goes on (gmsh still exits with 1). "
    "The GUI and the API never exit"},
+  {GMSH_FULLRC, "BlockMethod", nullptr, 0.,
+   "Block method: 0 auto (the first that fits, in the engine's order); else the one to use, "
+   "which must fit or the blocks stage fails saying why: 1 sweep, 2 ring, 3 graph cells, "
+   "4 stepped extrusion, 5 polycube, 6 boundary polycube, 7 tet split"},
 };
 
 StringXString HexBlocksOptions_String[OPT_STRING_COUNT] = {
@@ -89,6 +93,8 @@ void setEngineParameters(hb_context *ctx, int numThreads)
         hb_set_param_int(ctx, HB_PARAM_INTERVALS_PER_TURN,
                          engineIntegerOption(OPT_INTERVALS_PER_TURN)),
         "IntervalsPerTurn");
+  check(ctx, hb_set_param_int(ctx, HB_PARAM_BLOCK_METHOD, engineIntegerOption(OPT_BLOCK_METHOD)),
+        "BlockMethod");
 }
 
 }  // namespace hbgmsh

@@ -1,6 +1,6 @@
-// The rejected block structure through the public ABI (libhexblocks.so): a shape that the
-// engine refuses with HB_ERR_BLOCKS (the quarter bend at h = 0.25, one or two tets across its
-// wall: its swept hexes invert) must leave the stage at HB_STAGE_GRAPH, the blocks results
+// The rejected block structure through the public ABI (libhexblocks.so): a shape whose forced
+// sweep the engine refuses with HB_ERR_BLOCKS (the quarter bend at h = 0.25, one or two tets
+// across its wall: its swept hexes invert) must leave the stage at HB_STAGE_GRAPH, the blocks results
 // unavailable, and the refused hexes readable through HB_ARRAY_REJECTED_*, until the stage
 // runs again or the mesh is replaced. Written in C++ only to mesh the CAD shape (test_shapes);
 // everything else goes through the C functions.
@@ -67,6 +67,18 @@ static void inverted_sweep_is_kept_for_inspection(void **) {
   int64_t n, v;
   assert_int_equal(hb_get_array_int64(ctx, HB_ARRAY_REJECTED_HEXES, &p, &n), HB_ERR_NO_RESULT);
 
+  // In auto mode an inverted sweep is one more refusal, and a later method meshes the bend
+  // (the tet split, or the boundary polycube when its mesh is the better).
+  assert_int_equal(hb_mesh_blocks(ctx), HB_OK);
+  assert_int_equal(hb_get_result_int(ctx, HB_RESULT_BLOCK_METHOD, &v), HB_OK);
+  std::printf("  auto: %s\n", hb_block_method_name(int(v)));
+  assert_true(v == HB_BLOCKS_TET_SPLIT || v == HB_BLOCKS_BOUNDARY_POLYCUBE);
+  double min_sj = 0;
+  assert_int_equal(hb_get_result_double(ctx, HB_RESULT_HEX_MIN_SCALED_JACOBIAN, &min_sj), HB_OK);
+  assert_true(min_sj > 0);
+
+  // The sweep forced: its inverted hexes are the stage's error.
+  assert_int_equal(hb_set_param_int(ctx, HB_PARAM_BLOCK_METHOD, HB_BLOCKS_SWEEP), HB_OK);
   assert_int_equal(hb_mesh_blocks(ctx), HB_ERR_BLOCKS);
   std::printf("  %s\n", hb_last_error(ctx));
   hb_stage stage;

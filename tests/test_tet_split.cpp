@@ -110,7 +110,7 @@ static void box_splits_into_four_hexes_per_tet(void **) {
   const BlockStructure s = tet_split_structure(mesh);
   assert_int_equal(s.num_blocks(), 4 * mesh.num_tets());
   assert_int_equal(s.num_corners(), mesh.num_nodes() + mesh.num_edges() + mesh.num_faces() + mesh.num_tets());
-  const BlockMeshResult b = mesh_tet_split_blocks(mesh, Params(), Progress());
+  const BlockMeshResult b = mesh_tet_split_blocks(mesh, mesh.mean_edge_length, Progress());
   const HexMeshReport c = check_hex_mesh(b, mesh);
   std::printf("  box 3^3: %d tets -> %d blocks, %zu hexes, SJ %.3f / %.3f, volume error %.1e\n", mesh.num_tets(),
               b.num_blocks, b.hexes.size(), c.min_sj, c.mean_sj, c.volume_error);
@@ -131,7 +131,7 @@ static void finer_hex_size_keeps_the_grid_conforming(void **) {
   const TetMesh mesh = box_mesh(2, 1.0);
   Params params;
   params.hex_size = 0.12;
-  const BlockMeshResult b = mesh_tet_split_blocks(mesh, params, Progress());
+  const BlockMeshResult b = mesh_tet_split_blocks(mesh, params.hex_size, Progress());
   const HexMeshReport c = check_hex_mesh(b, mesh);
   std::printf("  box 2^3 at hex size %.2f: %d blocks, %zu hexes, SJ %.3f / %.3f, volume error %.1e\n",
               params.hex_size, b.num_blocks, b.hexes.size(), c.min_sj, c.mean_sj, c.volume_error);
@@ -145,7 +145,7 @@ static void huge_request_is_refused(void **) {
   Params params;
   params.hex_size = 1e-6;
   try {
-    (void)mesh_tet_split_blocks(mesh, params, Progress());
+    (void)mesh_tet_split_blocks(mesh, params.hex_size, Progress());
     assert_true(false);  // no refusal
   } catch (const Error &e) {
     std::printf("  hex size 1e-6: %s\n", e.what());
@@ -158,7 +158,7 @@ static void huge_request_is_refused(void **) {
 // of the CAD carries hex faces, the volume is the tets', and the mesh is valid.
 static void box_with_hole_keeps_every_surface(void **) {
   const TetMesh mesh = build_tet_mesh(mesh_shape("box_hole", 0.2), Params(), Progress());
-  const BlockMeshResult b = mesh_tet_split_blocks(mesh, Params(), Progress());
+  const BlockMeshResult b = mesh_tet_split_blocks(mesh, mesh.mean_edge_length, Progress());
   const HexMeshReport c = check_hex_mesh(b, mesh);
   std::printf("  box with a hole at 0.2: %d tets, %d surfaces -> %zu hexes, SJ %.3f / %.3f (before smoothing %.3f), "
               "volume error %.1e\n",
@@ -200,7 +200,7 @@ static void box_with_hole_keeps_every_surface(void **) {
 // moved off their places; and its value on a mesh of cubes, 3 per corner.
 static void shape_energy_gradient_matches_differences(void **) {
   const TetMesh mesh = box_mesh(1, 1.0);
-  BlockMeshResult b = mesh_tet_split_blocks(mesh, Params(), Progress());
+  BlockMeshResult b = mesh_tet_split_blocks(mesh, mesh.mean_edge_length, Progress());
   std::vector<Vec3> x = b.nodes;
   for (size_t v = 0; v < x.size(); ++v) x[v] += 0.01 * Vec3(std::sin(3.0 * double(v)), std::cos(5.0 * double(v)), std::sin(7.0 * double(v)));
   const double eps = 1e-4;
@@ -228,7 +228,7 @@ static void shape_energy_gradient_matches_differences(void **) {
 // corner and the feature edges beside it are lost.
 static void feature_fidelity_counts_corners_and_curves(void **) {
   const TetMesh mesh = box_mesh(3, 1.0);
-  BlockMeshResult b = mesh_tet_split_blocks(mesh, Params(), Progress());
+  BlockMeshResult b = mesh_tet_split_blocks(mesh, mesh.mean_edge_length, Progress());
   const FeatureFidelity kept = feature_fidelity(mesh, b);
   std::printf("  box split: corners %d/%d, feature edges %d/%d\n", kept.corners_kept, kept.corners,
               kept.feature_edges_kept, kept.feature_edges);

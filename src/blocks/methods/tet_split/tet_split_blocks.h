@@ -7,6 +7,7 @@
 
 namespace hb {
 
-BlockMeshResult mesh_tet_split_blocks(const TetMesh &mesh, const Params &params, const Progress &progress);
+// hex_size > 0: the hex edge length asked for (the tets' half edges set the finest).
+BlockMeshResult mesh_tet_split_blocks(const TetMesh &mesh, double hex_size, const Progress &progress);
 
 }  // namespace hb
