@@ -37,8 +37,6 @@ using namespace hbtest;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // 1 - sin(theta) / theta: the area an inscribed polygon whose sides turn by theta loses.
 double chord_loss(double theta) { return 1 - std::sin(theta) / theta; }
 
