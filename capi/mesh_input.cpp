@@ -1,4 +1,5 @@
 // hb_set_mesh and the optional CAD classification.
+#include <cstdint>
 #include <string>
 
 #include "capi/context.h"
@@ -21,8 +22,17 @@ void require_mesh(const hb_context *ctx, const char *what) {
   if (!ctx->mesh) hb::fail(hb::Status::State, std::string(what) + " needs a mesh: call hb_set_mesh first");
 }
 
-void check_count(int64_t n, const char *name) {
+// A count of entries of `width` values each (4 per tet, 3 per node): the values must be
+// countable in int64 (width * n would otherwise wrap: 2^62 + 3 tets read as 3), and the entries
+// numbered by the engine's int32 indices.
+void check_count(int64_t n, int64_t width, const char *name) {
   if (n < 0) hb::fail(hb::Status::InvalidArgument, std::string(name) + " is negative");
+  if (n > INT64_MAX / width)
+    hb::fail(hb::Status::InvalidArgument, std::string(name) + " = " + std::to_string(n) + ": " +
+                                              std::to_string(width) + " * " + name + " does not fit in int64");
+  if (n > INT32_MAX)
+    hb::fail(hb::Status::InvalidArgument,
+             std::string(name) + " = " + std::to_string(n) + ": more than 2^31-1, the most the engine numbers");
 }
 
 void check_nodes(const hb_context *ctx, const int64_t *idx, int64_t count, const char *what) {
@@ -54,8 +64,8 @@ HB_API hb_status hb_set_mesh(hb_context *ctx, int64_t num_nodes, const double *x
   if ((num_nodes > 0 && !xyz) || (num_tets > 0 && !tets))
     return hbc::set_error(ctx, HB_ERR_NULL_ARGUMENT, "hb_set_mesh: xyz or tets is NULL");
   return hbc::guarded(ctx, [&] {
-    check_count(num_nodes, "num_nodes");
-    check_count(num_tets, "num_tets");
+    check_count(num_nodes, 3, "num_nodes");
+    check_count(num_tets, 4, "num_tets");
     ctx->invalidate_from(HB_STAGE_MESH);
     ctx->input = hb::MeshInput();
     ctx->input.xyz.assign(xyz, xyz + 3 * num_nodes);
@@ -100,7 +110,7 @@ HB_API hb_status hb_set_boundary_triangles(hb_context *ctx, int64_t num_triangle
     return hbc::set_error(ctx, HB_ERR_NULL_ARGUMENT, "hb_set_boundary_triangles: tri or surface_tag is NULL");
   return hbc::guarded(ctx, [&] {
     require_mesh(ctx, "hb_set_boundary_triangles");
-    check_count(num_triangles, "num_triangles");
+    check_count(num_triangles, 3, "num_triangles");
     check_nodes(ctx, tri, 3 * num_triangles, "triangle");
     ctx->input.tri.assign(tri, tri + 3 * num_triangles);
     ctx->input.tri_tag.assign(surface_tag, surface_tag + num_triangles);
@@ -116,7 +126,7 @@ HB_API hb_status hb_set_feature_segments(hb_context *ctx, int64_t num_segments, 
     return hbc::set_error(ctx, HB_ERR_NULL_ARGUMENT, "hb_set_feature_segments: seg or curve_tag is NULL");
   return hbc::guarded(ctx, [&] {
     require_mesh(ctx, "hb_set_feature_segments");
-    check_count(num_segments, "num_segments");
+    check_count(num_segments, 2, "num_segments");
     check_nodes(ctx, seg, 2 * num_segments, "segment");
     ctx->input.seg.assign(seg, seg + 2 * num_segments);
     ctx->input.seg_tag.assign(curve_tag, curve_tag + num_segments);

@@ -6,7 +6,7 @@
 //               bit2  boundary triangles follow
 //               bit3  feature segments follow
 //               bit4  a progress callback cancels at its k-th call (k: last byte read)
-//               bit5-7 plan: 0 mesh only, 1 + field, 2 + smooth, 3 + graph,
+//               bit5-7 plan: 0 mesh only, 1 + field, 2 + smooth, 3 + graph + blocks,
 //                      4 graph then field/smooth/graph again, 5 graph then hb_set_mesh again and
 //                      graph, 6 stages out of order, 7 graph with classification set after field
 //   u8  num_nodes, u8 num_tets, u8 num_params
@@ -23,6 +23,8 @@
 // is never NULL and is not empty after a failure on a context, HB_ERR_INTERNAL never happens,
 // hb_get_stage follows the documented rules (a stage that succeeded is the current stage, a
 // stage that failed leaves an earlier one), every result array is readable over its count.
+// HB_ERR_OUT_OF_MEMORY is a finding but from hb_mesh_blocks refusing a hex grid it counted
+// beforehand ("would need"): a tiny mesh with huge extents and a small hex size asks for that.
 // The thread count is forced to 1 and the L-BFGS iteration limit to at most 40 so that one input
 // runs in milliseconds.
 #include <cstdint>
@@ -73,7 +75,8 @@ hb_status check(hb_status s, const hb_context *ctx, const char *call) {
   if (!msg) finding("hb_last_error is NULL", call, v, msg);
   if (!hb_status_string(s)) finding("hb_status_string is NULL", call, v, msg);
   if (s == HB_ERR_INTERNAL) finding("HB_ERR_INTERNAL (a bug by the ABI's own definition)", call, v, msg);
-  if (s == HB_ERR_OUT_OF_MEMORY) finding("out of memory on a tiny input", call, v, msg);
+  const bool counted = std::strcmp(call, "hb_mesh_blocks") == 0 && msg && std::strstr(msg, "would need");
+  if (s == HB_ERR_OUT_OF_MEMORY && !counted) finding("out of memory on a tiny input", call, v, msg);
   if (s != HB_OK && ctx && !getter && msg[0] == '\0') finding("failure with an empty message", call, v, msg);
   return s;
 }
@@ -251,6 +254,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     if (last >= 2 && run(ctx, hb_smooth, HB_STAGE_SMOOTH, "hb_smooth") != HB_OK) return;
     read_results(ctx);
     if (last >= 3 && run(ctx, hb_extract_graph, HB_STAGE_GRAPH, "hb_extract_graph") != HB_OK) return;
+    if (last == 3 && plan == 3) run(ctx, hb_mesh_blocks, HB_STAGE_BLOCKS, "hb_mesh_blocks");
   };
 
   if (plan == 6) {  // out of order: every stage must refuse or run, never crash

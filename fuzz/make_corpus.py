@@ -144,6 +144,13 @@ def main():
         params = [(1, 1), (2, 45.0), (3, 1), (4, 5), (5, 1e-3), (6, 0.25), (7, 0), (8, 1.5), (9, 1.0), (10, 0), (11, 0)]
         seeds[f"grid{n}_params"] = encode(xyz, tets, 3 << 5, params=params)
         seeds[f"grid{n}_quadratic"] = encode(xyz, tets, 3 << 5, params=[(3, 2), (4, 3)])
+    # Huge extents, hex size 1: the fine grid's node count wraps int64 (issue 21); the blocks
+    # stage must refuse it (HB_ERR_OUT_OF_MEMORY, "would need"), not write past a short array.
+    box_xyz, box_tets = grid(1)
+    for name, ext in (("box_hex_grid_wraps", (214284.0, 16721980.0, 5148019.0)),
+                      ("box_hex_grid_2p64", (1048575.0, 1048575.0, 16777215.0))):
+        scaled = [tuple(p[r] * ext[r] for r in range(3)) for p in box_xyz]
+        seeds[name] = encode(scaled, box_tets, 3 << 5, params=[(6, 1.0)], raw=True)
     for name, data in seeds.items():
         with open(os.path.join(out, name + ".bin"), "wb") as f:
             f.write(data)

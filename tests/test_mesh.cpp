@@ -240,8 +240,9 @@ static void bad_inputs_give_their_status(void **) {
       m.xyz = {0, 0, 0, s, 0, 0, 0, s, 0, s, s, 0, 0, 0, s};
       m.tets = {0, 1, 2, 4, 1, 2, 3, 0};
       expect_status(m, Status::MeshDegenerate, "tetrahedron 1 (1, 2, 3, 0) has zero volume");
-      // A genuine but thin tet (relative height 1e-6) is fine.
-      m.xyz[11] = 1e-6 * s;
+      // A genuine but thin tet (relative height 1e-6) is fine: below the face it shares with
+      // tet 0, not above it, where the two would overlap (a fold).
+      m.xyz[11] = -1e-6 * s;
       assert_int_equal(int(status_of(m)), int(Status::Ok));
     }
   }

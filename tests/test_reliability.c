@@ -41,19 +41,10 @@
 #include <cmocka.h>
 
 #include "c_support/grid_mesh.h"
+#include "c_support/sanitized.h"
 #include "c_support/stage_calls.h"
 #include "hexblocks/hexblocks.h"
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#  define HBT_SANITIZED 1
-#elif defined(__has_feature)
-#  if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-#    define HBT_SANITIZED 1
-#  endif
-#endif
-#ifndef HBT_SANITIZED
-#  define HBT_SANITIZED 0
-#endif
 
 enum { MAX_ITERATIONS = 40, NUM_STAGES = 3 };
 

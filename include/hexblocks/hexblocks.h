@@ -97,7 +97,10 @@ HB_API int hb_version_number(void);         /* HB_VERSION_NUMBER of the library 
 /* --------------------------------------------------------------- lifecycle */
 
 HB_API hb_status hb_create(hb_context **out);
-HB_API void hb_destroy(hb_context *ctx);     /* NULL is a no-op */
+/* Frees ctx and everything it holds; NULL is a no-op. ctx is invalid afterwards: passing it to
+ * any call again, hb_destroy included, is undefined behaviour (a double free), as with
+ * sqlite3_close or ZSTD_freeCCtx. Set your pointer to NULL after hb_destroy. */
+HB_API void hb_destroy(hb_context *ctx);
 
 /* ------------------------------------------------------------------ stages */
 typedef enum hb_stage {
@@ -138,7 +141,7 @@ HB_API hb_status hb_set_feature_segments(hb_context *ctx, int64_t num_segments,
 /* -------------------------------------------------------------- parameters */
 /* Keys are fixed forever; new ones are appended. Ranges and defaults in docs/parameters.md. */
 typedef enum hb_param {
-  HB_PARAM_NUM_THREADS = 1,          /* int, 0 = all cores (default 0), 0..1024 */
+  HB_PARAM_NUM_THREADS = 1,          /* int, 0 = all cores (default 0), 0..1024; at most the cores */
   HB_PARAM_FEATURE_ANGLE = 2,        /* double, degrees, dihedral deviation that makes a feature
                                         edge when no classification is given; default 30, (0,180) */
   HB_PARAM_INIT_METHOD = 3,          /* int, hb_init_method; default HB_INIT_ADVANCING_FRONT */

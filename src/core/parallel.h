@@ -4,7 +4,8 @@
 
 namespace hb {
 
-// Resolves the user parameter (0 = all cores) to a positive count.
+// Resolves the user parameter (0 = all cores) to a positive count, at most the cores the
+// process may run on (omp_get_num_procs: the affinity mask).
 int resolve_threads(int requested);
 
 }  // namespace hb

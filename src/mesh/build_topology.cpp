@@ -41,6 +41,7 @@ TetMesh build_topology_impl(const MeshInput &input, const ProgressSpan &span, in
   build_faces(m, threads);
   span.report(0.8, "building the boundary");
   build_boundary(m);
+  check_folds(m);
   m.num_components = count_components(m);
 
   // Serial sums: the same value for every thread count.

@@ -31,6 +31,10 @@ void build_faces(TetMesh &mesh, int threads);
 // node_btri_offsets/node_btris, and the manifold checks of the boundary surface.
 void build_boundary(TetMesh &mesh);
 
+// fold_check.cpp: after reorientation, no inner face with both tets on one side and the tets'
+// volume equal to the boundary's (MeshDegenerate with the place otherwise).
+void check_folds(const TetMesh &mesh);
+
 // build_topology.cpp: connected components through faces; the whole first half.
 int count_components(const TetMesh &mesh);
 TetMesh build_topology_impl(const MeshInput &input, const ProgressSpan &span, int threads);

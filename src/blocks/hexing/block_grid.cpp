@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/checked_size.h"
 #include "core/error.h"
 
 namespace hb {
@@ -12,7 +13,9 @@ BlockGrid build_block_grid(const std::array<std::vector<double>, 3> &planes, con
   BlockGrid g;
   g.planes = planes;
   const int n0 = g.slabs(0), n1 = g.slabs(1), n2 = g.slabs(2);
-  g.block.assign(size_t(int64_t(n0) * n1 * n2), -1);
+  g.block.assign(checked_size({n0, n1, n2}, sizeof(int32_t), "the block grid's boxes",
+                              "the parametrization has too many distinct block planes"),
+                 -1);
   double covered = 0;
   for (int l = 0; l < n2; ++l)
     for (int j = 0; j < n1; ++j)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/checked_size.h"
 #include "core/clamped_count.h"
 
 namespace hb {
@@ -17,8 +18,17 @@ struct AxisGrid {
   int cells() const { return int(slab.size()); }
 };
 
+constexpr const char *kHexSizeHint = "the hex size is too small for this part: choose a larger one";
+
 AxisGrid axis_grid(const std::vector<double> &planes, double hex_size) {
   AxisGrid a;
+  // Each slab's count is at most kMaxCount, but their sum along the axis is an int too.
+  int64_t cells = 0;
+  for (size_t s = 0; s + 1 < planes.size(); ++s)
+    cells += clamped_count(std::round((planes[s + 1] - planes[s]) / hex_size), 1);
+  const size_t nodes = checked_size({cells + 1}, sizeof(double) + sizeof(int) + 1,
+                                    "the hex grid's nodes along one axis", kHexSizeHint);
+  a.coord.reserve(nodes);
   for (size_t s = 0; s + 1 < planes.size(); ++s) {
     const double len = planes[s + 1] - planes[s];
     const int count = clamped_count(std::round(len / hex_size), 1);
@@ -49,9 +59,11 @@ void build_hex_grid(const BlockGrid &grid, double hex_size, BlockMeshResult &out
     if (i < 0 || j < 0 || l < 0 || i >= n[0] || j >= n[1] || l >= n[2]) return -1;
     return grid.block_at(ax[0].slab[i], ax[1].slab[j], ax[2].slab[l]);
   };
-  // Nodes: the fine grid points touching at least one inside cell, numbered x fastest.
+  // Nodes: the fine grid points touching at least one inside cell, numbered x fastest. A grid
+  // node may become a hex node (its coordinates and class) and a hex (8 ids and a block).
   const int64_t m0 = n[0] + 1, m1 = n[1] + 1, m2 = n[2] + 1;
-  std::vector<Index> node_id(size_t(m0 * m1 * m2), -1);
+  const size_t per_node = sizeof(Index) + sizeof(Vec3) + sizeof(HexNodeClass) + 9 * sizeof(Index);
+  std::vector<Index> node_id(checked_size({m0, m1, m2}, per_node, "the hex grid's nodes", kHexSizeHint), -1);
   out.node_param.clear();
   out.node_class.clear();
   for (int l = 0; l <= n[2]; ++l)

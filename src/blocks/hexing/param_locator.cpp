@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/checked_size.h"
 #include "core/clamped_count.h"
 
 namespace hb {
@@ -64,6 +65,12 @@ ParamLocator::ParamLocator(const TetMesh &mesh, const std::vector<Vec3> &uvw) : 
   for (int pass = 0; pass < 2; ++pass) {
     std::vector<Index> fill;
     if (pass == 1) {
+      // A tet spans several cells: the entries sum over tets of their cells, checked before
+      // the prefix sum runs in Index.
+      int64_t entries = 0;
+      for (int64_t c = 0; c < ncells; ++c) entries += cell_start_[size_t(c + 1)];
+      checked_size({entries}, sizeof(Index), "the parameter locator's (cell, tet) entries",
+                   "the parametrization is too distorted to locate points in");
       for (int64_t c = 0; c < ncells; ++c) cell_start_[size_t(c + 1)] += cell_start_[size_t(c)];
       cell_tets_.resize(size_t(cell_start_.back()));
       fill.assign(cell_start_.begin(), cell_start_.end() - 1);

@@ -9,10 +9,15 @@
 #include "blocks/hexing/curvature_intervals.h"
 #include "blocks/planar/sweep_cap_internal.h"
 #include "blocks/hexing/winslow_grid.h"
+#include "core/checked_size.h"
 #include "core/clamped_count.h"
 #include "core/disjoint_sets.h"
 
 namespace hb {
+
+namespace {
+constexpr const char *kSmallHexSize = "the hex size is too small for this part: choose a larger one";
+}  // namespace
 
 using namespace cap_detail;  // poly_length, by_arc_length, cross2
 
@@ -147,7 +152,8 @@ std::string build_cap_quads(const CapGraph &g, double hex_size, double max_turn,
                            l = side_nodes(fs[3], m);
     if (b.empty() || r.empty() || t.empty() || l.empty()) return "a shared side of 2D block " + std::to_string(f) + " has two counts";
     // grid(i, j): bottom j = 0 (b), right i = n (r), top j = m (t reversed), left i = 0 (l reversed).
-    std::vector<int> grid(size_t((n + 1) * (m + 1)), -1);
+    std::vector<int> grid(checked_size({n + 1, m + 1}, sizeof(int) + 2 * sizeof(Vec2), "a 2D block's nodes", kSmallHexSize),
+                          -1);
     auto at = [&](int i, int j) -> int & { return grid[size_t(j * (n + 1) + i)]; };
     for (int i = 0; i <= n; ++i) {
       at(i, 0) = b[size_t(i)];
@@ -170,7 +176,7 @@ std::string build_cap_quads(const CapGraph &g, double hex_size, double max_turn,
     Grid2 block;
     block.n = n;
     block.m = m;
-    block.x.resize(size_t((n + 1) * (m + 1)));
+    block.x.resize(grid.size());
     for (int j = 0; j <= m; ++j)
       for (int i = 0; i <= n; ++i) block.at(i, j) = P(i, j);
     if (winslow_where_folded(block))

@@ -13,12 +13,17 @@
 #include "blocks/structure/hex_topology.h"
 #include "blocks/hexing/sweep_projector.h"
 #include "blocks/hexing/winslow_block.h"
+#include "core/checked_size.h"
 #include "core/clamped_count.h"
 #include "core/disjoint_sets.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
 
 namespace hb {
+
+namespace {
+constexpr const char *kSmallHexSize = "the hex size is too small for this part: choose a larger one";
+}  // namespace
 
 namespace {
 
@@ -441,7 +446,10 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
       if (!build_grid()) fail(Status::Internal, "mesh_blocks: a graph cell is no cube");
     }
     const int ni = g.n[0], nj = g.n[1], nk = g.n[2];
-    g.first = nodes.add_nodes(Index((ni - 1) * (nj - 1) * (nk - 1)));
+    const int64_t inner = int64_t(checked_size({ni - 1, nj - 1, nk - 1}, 1, "a block's inner nodes", kSmallHexSize));
+    checked_size({int64_t(nodes.num_nodes()) + inner}, 2 * sizeof(Vec3) + 9 * sizeof(Index) + 1, "the hex mesh's nodes",
+                 kSmallHexSize);
+    g.first = nodes.add_nodes(Index(inner));
     x.resize(size_t(nodes.num_nodes()), Vec3::Zero());
     cls.resize(x.size(), HexNodeClass::BlockInterior);
     out.node_param.resize(x.size(), Vec3::Zero());
@@ -469,7 +477,7 @@ BlockMeshResult mesh_graph_cells(const TetMesh &mesh, const SingularityGraph &gr
     // (winslow_block.h) replaces it if its worst hex is better.
     Grid3 block;
     block.n = {{ni, nj, nk}};
-    block.x.resize(size_t((ni + 1) * (nj + 1) * (nk + 1)));
+    block.x.resize(size_t(ni + 1) * size_t(nj + 1) * size_t(nk + 1));  // within the check above
     for (int k = 0; k <= nk; ++k)
       for (int j = 0; j <= nj; ++j)
         for (int i = 0; i <= ni; ++i) block.at(i, j, k) = X(i, j, k);

@@ -15,6 +15,7 @@
 #include "blocks/methods/stepped/stepped_overlay.h"
 #include "blocks/hexing/sweep_projector.h"
 #include "blocks/planar/sweep_quads.h"
+#include "core/checked_size.h"
 #include "core/clamped_count.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
@@ -97,14 +98,21 @@ BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, c
   // Layers: per slab from its height, at least one; layer k of the whole stack at level w(k),
   // the step levels exact.
   progress.report(0.6, "extrusion");
+  // Each slab's count is at most kMaxCount, their sum is checked before it becomes an int.
+  const char *small_hex = "the hex size is too small for this part: choose a larger one";
   std::vector<int> first(slabs + 1, 0);
-  for (size_t s = 0; s < slabs; ++s)
-    first[s + 1] = first[s] + clamped_count(std::round((ex.levels[s + 1] - ex.levels[s]) / out.hex_size), 1);
+  int64_t total = 0;
+  for (size_t s = 0; s < slabs; ++s) {
+    total += clamped_count(std::round((ex.levels[s + 1] - ex.levels[s]) / out.hex_size), 1);
+    first[s + 1] = int(checked_size({total}, 1, "the stepped mesh's layers", small_hex));
+  }
   const int layers = first[slabs];
   const NodeSlab ns = node_slabs(ex, lay, quads, tol);
   const SideProjector side(mesh, ex.lateral_tris);
   const size_t nq = quads.nodes.size();
-  std::vector<Index> id(size_t(layers + 1) * nq, -1);
+  std::vector<Index> id(checked_size({layers + 1, int64_t(nq)}, 3 * sizeof(Vec3) + 9 * sizeof(Index),
+                                     "the stepped mesh's nodes (layers x cap nodes)", small_hex),
+                        -1);
   std::vector<Vec3> unprojected;  // per hex node: where the extrusion put it
   size_t s_of = 0;
   for (int k = 0; k <= layers; ++k) {

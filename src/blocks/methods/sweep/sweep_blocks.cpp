@@ -16,6 +16,7 @@
 #include "blocks/methods/sweep/sweep_harmonic.h"
 #include "blocks/hexing/sweep_projector.h"
 #include "blocks/planar/sweep_quads.h"
+#include "core/checked_size.h"
 #include "core/clamped_count.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
@@ -239,7 +240,9 @@ std::vector<Vec3> curved_layers(const TetMesh &mesh, const CurvedSweep &sw, cons
     if (q % 256 == 0) progress.report(0.6 + 0.3 * double(q) / double(nq), "sweep");
   }
   layers = std::max(turning, clamped_count(std::round(length / double(nq) / hex_size), 0));
-  std::vector<Vec3> layer(size_t(layers + 1) * nq);
+  std::vector<Vec3> layer(checked_size({layers + 1, int64_t(nq)}, 3 * sizeof(Vec3) + 9 * sizeof(Index),
+                                       "the swept mesh's nodes (layers x cap nodes)",
+                                       "the hex size is too small for this part: choose a larger one"));
   unprojected.assign(layer.size(), Vec3::Zero());
   for (int k = 0; k <= layers; ++k) {
     const double s = double(fine) * k / layers;
