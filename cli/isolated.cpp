@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,6 +21,43 @@ namespace {
 
 unsigned g_time_limit = 0;
 unsigned long g_deaths = 0;
+volatile sig_atomic_t g_child = 0;  // the running child, 0 if none
+
+// SIGINT / SIGTERM while a child runs: the child (Gmsh meshing, TetGen) goes with the parent,
+// then the signal does what it did before (the progress bar's cancel flag, or the default).
+struct sigaction g_previous[2];
+extern "C" void kill_child_and_forward(int sig) {
+  if (g_child > 0) kill(pid_t(g_child), SIGKILL);
+  const struct sigaction &prev = g_previous[sig == SIGTERM ? 1 : 0];
+  if (prev.sa_handler == SIG_IGN) return;
+  if (prev.sa_handler != SIG_DFL && !(prev.sa_flags & SA_SIGINFO)) {
+    prev.sa_handler(sig);
+    return;
+  }
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+// Installs the handler for the life of one child.
+class ChildGuard {
+ public:
+  explicit ChildGuard(pid_t pid) {
+    g_child = pid;
+    struct sigaction sa;
+    std::memset(&sa, 0, sizeof sa);
+    sa.sa_handler = kill_child_and_forward;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &g_previous[0]);
+    sigaction(SIGTERM, &sa, &g_previous[1]);
+  }
+  ~ChildGuard() {
+    sigaction(SIGINT, &g_previous[0], nullptr);
+    sigaction(SIGTERM, &g_previous[1], nullptr);
+    g_child = 0;
+  }
+  ChildGuard(const ChildGuard &) = delete;
+  ChildGuard &operator=(const ChildGuard &) = delete;
+};
 
 // stdout and stderr to /dev/null while it lives.
 class Silence {
@@ -65,7 +103,14 @@ bool write_all(int fd, const char *p, size_t n) {
 
 // The child: runs work, writes 'K' + answer or 'E' + message, and leaves without running
 // destructors or atexit handlers (the parent's, copied by fork, are not the child's to run).
-[[noreturn]] void child(int fd, const std::string &what, bool quiet, const std::function<void(std::string &)> &work) {
+[[noreturn]] void child(int fd, pid_t parent, const std::string &what, bool quiet,
+                        const std::function<void(std::string &)> &work) {
+  // The child dies with the parent, whatever ends the parent (SIGKILL included); a parent gone
+  // before prctl took effect is seen as a new parent.
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != parent) _exit(4);
+  signal(SIGINT, SIG_DFL);
+  signal(SIGTERM, SIG_DFL);
   // A crash must end the child by its signal, not run the parent's handlers (the sanitizers',
   // libFuzzer's) in a copy of the parent.
   for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTRAP, SIGALRM}) signal(sig, SIG_DFL);
@@ -118,6 +163,7 @@ std::string run_isolated(const std::string &what, const std::string &program, bo
   if (pipe(fds) != 0) throw InputError(what + ": cannot create a pipe: " + std::strerror(errno));
   std::fflush(stdout);  // or the child would print the parent's buffered output again
   std::fflush(stderr);
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
     close(fds[0]);
@@ -126,8 +172,9 @@ std::string run_isolated(const std::string &what, const std::string &program, bo
   }
   if (pid == 0) {
     close(fds[0]);
-    child(fds[1], what, quiet, work);
+    child(fds[1], parent, what, quiet, work);
   }
+  ChildGuard guard(pid);
   close(fds[1]);
   std::string answer;
   char buf[1 << 16];

@@ -13,6 +13,7 @@
 #include "engine.h"
 #include "input_mesh.h"
 #include "options.h"
+#include "output_paths.h"
 #include "outputs.h"
 #include "paths.h"
 #include "pipeline.h"
@@ -61,7 +62,13 @@ int run(int argc, char **argv) {
     opt.vtk = opt.json = true;
     if (!opt.quiet) std::printf("No input given: meshing the bundled example %s\n", opt.input.c_str());
   }
-  const std::string prefix = opt.output.empty() ? default_prefix(opt.input) : opt.output;
+  std::string prefix, prefix_note;
+  try {
+    prefix = output_prefix(opt.input, opt.output, prefix_note);  // never the input, never "dir/.msh"
+  } catch (const UsageError &e) {
+    return fail(2, e.what());
+  }
+  if (!prefix_note.empty()) warn(opt, prefix_note);
 
   // The engine first, so that a parameter it refuses stops us before the meshing.
   Engine engine;
@@ -78,6 +85,7 @@ int run(int argc, char **argv) {
   mo.tets = opt.tets.value_or(0);
   mo.verbose = opt.verbose;
   TetInput input;
+  if (!opt.demo && !script_input_notice(opt.input).empty()) warn(opt, script_input_notice(opt.input));
   try {
     input = read_input(opt.input, mo);
   } catch (const InputError &e) {
@@ -103,8 +111,11 @@ int run(int argc, char **argv) {
   summary.log = &log;
   Written written;
   try {
-    written = write_outputs(engine, input, opt, prefix);
+    const std::string staging = staging_prefix(prefix);  // then renamed: whole files or none
+    written = write_outputs(engine, input, opt, staging);
+    publish_outputs(written, staging, prefix, opt, opt.input);
   } catch (const std::exception &e) {
+    discard_staged(staging_prefix(prefix));
     return fail(1, e.what());
   }
   summary.written = &written;
@@ -146,10 +157,11 @@ int run(int argc, char **argv) {
   if (opt.json) {
     summary.extra_files.push_back(prefix + ".json");
     summary.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::ofstream out(prefix + ".json");
-    out << report_json(engine, opt, summary);
-    out.close();
-    if (!out) return fail(1, "cannot write '" + prefix + ".json'");
+    try {
+      write_file_atomically(prefix + ".json", report_json(engine, opt, summary));
+    } catch (const std::exception &e) {
+      return fail(1, e.what());
+    }
   }
   if (!opt.quiet) std::fputs(summary_text(engine, summary).c_str(), stdout);
   return code;

@@ -44,4 +44,11 @@ std::string default_prefix(const std::string &input) {
   return base.empty() ? "hexblocks" : base;
 }
 
+std::string script_input_notice(const std::string &input) {
+  const size_t dot = input.find_last_of('.');
+  if (dot == std::string::npos || input.compare(dot, std::string::npos, ".geo") != 0) return "";
+  return input + " is a Gmsh script: it runs as a program with your rights (System and SystemCall run shell "
+                 "commands); read only .geo files you trust, and .step, .brep, .msh or .stl files from others";
+}
+
 }  // namespace hbcli

@@ -101,3 +101,17 @@ if(HB_XVFB_RUN AND HB_GMSH_EXE)
   hb_cli_test(cli_png ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--stage@@field@@--vtk@@--png@@--quiet" RC "0@@3"
     DEFS "-DEXPECT_FILES=box.png@@box_field.vtk")
 endif()
+
+# Output safety and the Gmsh child (issue 21): scripts of their own, several runs each.
+if(HB_GMSH_EXE)
+  add_test(NAME cli_output_paths COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:hexblocks_cli> -DGMSH=${HB_GMSH_EXE}
+    -DGEO=${CMAKE_SOURCE_DIR}/examples/box.geo -DWORKDIR=${_cli_work}/cli_output_paths
+    -P ${CMAKE_CURRENT_LIST_DIR}/check_output_paths.cmake)
+  set_tests_properties(cli_output_paths PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 300)
+endif()
+add_test(NAME cli_gmsh_child_dies_with_parent COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_child_dies.sh
+  $<TARGET_FILE:hexblocks_cli> ${CMAKE_SOURCE_DIR}/examples/box.geo ${_cli_work}/cli_gmsh_child_dies_with_parent)
+set_tests_properties(cli_gmsh_child_dies_with_parent PROPERTIES TIMEOUT 120)
+# A .geo is a program: the tool says so before Gmsh runs it.
+hb_cli_test(cli_geo_is_trusted_code ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--stage@@field@@-o@@trusted" RC "0@@3"
+  DEFS "-DSTDERR_MATCH=box.geo is a Gmsh script: it runs as a program with your rights")
