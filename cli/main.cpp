@@ -20,6 +20,7 @@
 #include "progress.h"
 #include "render_png.h"
 #include "report.h"
+#include "work_limits.h"
 
 namespace {
 
@@ -84,6 +85,7 @@ int run(int argc, char **argv) {
   mo.size = opt.size.value_or(0);
   mo.tets = opt.tets.value_or(0);
   mo.verbose = opt.verbose;
+  if (!tets_over_limit(opt).empty()) return fail(2, tets_over_limit(opt));
   TetInput input;
   if (!opt.demo && !script_input_notice(opt.input).empty()) warn(opt, script_input_notice(opt.input));
   try {
@@ -92,6 +94,7 @@ int run(int argc, char **argv) {
     return fail(1, e.what());
   }
   for (const auto &w : input.warnings) warn(opt, w);
+  if (!hexes_over_limit(opt, input).empty()) return fail(2, hexes_over_limit(opt, input));
 
   ProgressBar bar(!opt.quiet && ProgressBar::stderr_is_terminal());
   RunLog log;

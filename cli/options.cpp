@@ -15,7 +15,9 @@ bool parse_double(const std::string &s, double &out) {
   errno = 0;
   char *end = nullptr;
   out = std::strtod(s.c_str(), &end);
-  return errno == 0 && end && *end == '\0' && std::isfinite(out);
+  // ERANGE with a non-zero finite result is a subnormal (1e-320): a number, whose own checks
+  // (the hex size's) say what is wrong with it; underflow to 0 or overflow to inf is refused.
+  return (errno == 0 || (errno == ERANGE && out != 0)) && end && *end == '\0' && std::isfinite(out);
 }
 
 bool parse_int(const std::string &s, long long &out) {
@@ -69,6 +71,7 @@ std::string help_text(const char *program) {
       "  --intervals-per-turn N  a curved boundary block edge gets at least N intervals per\n"
       "                       full turn; 0 = the hex size alone decides, 0..1000 (default 48)\n"
       "  --threads N          threads of the engine, 0 = all cores (default 0)\n"
+      "  --no-work-limit      run even when the estimated tets or hexes exceed what memory holds\n"
       "\n"
       "Tetrahedral mesh of the input (CAD and surface inputs):\n"
       "  --size H             target tet edge length (default: the CAD file's own sizes,\n"
@@ -147,6 +150,7 @@ ParseResult parse_options(int argc, char **argv, Options &opt, std::string &erro
       if (name == "--per-block") { if (!flag(opt.per_block)) return ParseResult::Error; continue; }
       if (name == "--quiet" || name == "-q") { if (!flag(opt.quiet)) return ParseResult::Error; continue; }
       if (name == "--verbose" || name == "-v") { if (!flag(opt.verbose)) return ParseResult::Error; continue; }
+      if (name == "--no-work-limit") { if (!flag(opt.no_work_limit)) return ParseResult::Error; continue; }
 
       if (name == "--stage") {
         if (!take()) return ParseResult::Error;

@@ -37,6 +37,7 @@ struct Options {
   std::string output;                // prefix; empty: the input's base name in the cwd
   bool vtk = false, json = false, png = false, per_block = false;
   bool quiet = false, verbose = false;
+  bool no_work_limit = false;        // --no-work-limit: past the estimate's refusal (work_limits.h)
 };
 
 enum class ParseResult { Run, Help, Version, Error };
