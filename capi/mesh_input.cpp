@@ -3,6 +3,7 @@
 #include <string>
 
 #include "capi/context.h"
+#include "capi/input_range.h"
 #include "core/timer.h"
 
 namespace {
@@ -72,6 +73,7 @@ HB_API hb_status hb_set_mesh(hb_context *ctx, int64_t num_nodes, const double *x
     ctx->input.tets.assign(tets, tets + 4 * num_tets);
     hb::Timer timer;
     try {
+      hbc::check_coordinate_range(ctx->input.xyz);
       ctx->mesh = std::make_unique<hb::TetMesh>(
           hb::build_tet_mesh(ctx->input, ctx->params, ctx->progress(HB_STAGE_MESH)));
     } catch (...) {

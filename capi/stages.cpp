@@ -5,6 +5,7 @@
 
 #include "blocks/structure/blocks_error.h"
 #include "capi/context.h"
+#include "capi/input_range.h"
 #include "core/timer.h"
 
 namespace hbc {
@@ -67,6 +68,7 @@ HB_API hb_status hb_mesh_blocks(hb_context *ctx) {
   std::shared_ptr<const hb::BlockMeshResult> rejected;
   const hb_status status = run_stage(ctx, HB_STAGE_BLOCKS, "hb_mesh_blocks", [&] {
     hb::Timer timer;
+    hbc::check_hex_size_fits(*ctx->mesh, ctx->params);
     try {
       ctx->blocks = hb::mesh_blocks(*ctx->mesh, ctx->smooth.frames, ctx->graph, ctx->params,
                                     ctx->progress(HB_STAGE_BLOCKS));

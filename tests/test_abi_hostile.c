@@ -294,6 +294,54 @@ static void test_1024_threads_under_address_limit(void **state) {
   if (a.status != HB_OK) fail_msg("status %d (%s)", a.status, a.message);
 }
 
+/* ------------------------------------------------ range of the numbers */
+
+static hb_status set_scaled_box(hb_context *ctx, double scale) {
+  hbt_grid g;
+  hb_status s;
+  int64_t i;
+  if (hbt_grid_make(&g, 2, 2, 2, 0.0) != 0) return HB_ERR_OUT_OF_MEMORY;
+  for (i = 0; i < 3 * g.num_nodes; ++i) g.xyz[i] *= scale;
+  s = hb_set_mesh(ctx, g.num_nodes, g.xyz, g.num_tets, g.tets);
+  hbt_grid_free(&g);
+  return s;
+}
+
+static void test_scale_outside_range_is_named(void **state) {
+  hb_context *ctx = NULL;
+  (void)state;
+  assert_int_equal(hb_create(&ctx), HB_OK);
+  assert_int_equal(hb_set_param_int(ctx, HB_PARAM_NUM_THREADS, 1), HB_OK);
+  /* A cube of edge 1e200 used to be "zero volume (... = nan)"; 1e-150 "zero volume" too. */
+  assert_int_equal(set_scaled_box(ctx, 1e200), HB_ERR_INVALID_ARGUMENT);
+  assert_non_null(strstr(hb_last_error(ctx), "beyond the engine's range"));
+  assert_int_equal(set_scaled_box(ctx, 1e150), HB_ERR_INVALID_ARGUMENT);
+  assert_int_equal(set_scaled_box(ctx, 1e-150), HB_ERR_INVALID_ARGUMENT);
+  assert_non_null(strstr(hb_last_error(ctx), "spans only"));
+  /* Inside the range the mesh is the unit one. */
+  assert_int_equal(set_scaled_box(ctx, 1e80), HB_OK);
+  assert_int_equal(set_scaled_box(ctx, 1e-80), HB_OK);
+  hb_destroy(ctx);
+}
+
+static void test_hex_size_larger_than_part(void **state) {
+  hb_context *ctx = NULL;
+  hb_status s;
+  (void)state;
+  assert_int_equal(hb_create(&ctx), HB_OK);
+  assert_int_equal(hb_set_param_int(ctx, HB_PARAM_NUM_THREADS, 1), HB_OK);
+  assert_int_equal(hb_set_param_double(ctx, HB_PARAM_HEX_SIZE, 5.0), HB_OK);
+  assert_int_equal(set_scaled_box(ctx, 1.0), HB_OK);
+  s = hb_init_field(ctx);
+  if (s == HB_OK) s = hb_smooth(ctx);
+  if (s == HB_OK) s = hb_extract_graph(ctx);
+  assert_int_equal(s, HB_OK);
+  /* It used to be "the polycube parametrization folds (... tets inverted)". */
+  assert_int_equal(hb_mesh_blocks(ctx), HB_ERR_INVALID_ARGUMENT);
+  assert_non_null(strstr(hb_last_error(ctx), "the hex size 5 exceeds the part, whose largest extent is 1"));
+  hb_destroy(ctx);
+}
+
 int main(void) {
   /* The forked children run OpenMP: first, before the parent's own OpenMP runtime starts
    * threads (a child of a process with an OpenMP thread pool waits for it forever). */
@@ -305,6 +353,8 @@ int main(void) {
       cmocka_unit_test(test_set_mesh_counts_that_wrap),
       cmocka_unit_test(test_folded_star_is_refused),
       cmocka_unit_test(test_consistently_inverted_mesh_is_accepted),
+      cmocka_unit_test(test_scale_outside_range_is_named),
+      cmocka_unit_test(test_hex_size_larger_than_part),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

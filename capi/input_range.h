@@ -1,0 +1,22 @@
+// Checks of the caller's numbers against the range the engine computes in, so that a mesh or a
+// hex size outside it gets a message naming the range instead of a misleading one from deep in
+// a stage (a cube of edge 1e200 had "zero volume (... = nan)": its squared lengths overflow; a
+// hex size larger than the part had "polycube parametrization folds").
+#pragma once
+#include <vector>
+
+#include "core/params.h"
+#include "mesh/tet_mesh.h"
+
+namespace hbc {
+
+// Coordinates up to kMaxCoordinate in magnitude and a mesh spanning at least kMinExtent, so that
+// lengths cubed (volumes, the degeneracy test) neither overflow nor underflow. Non-finite
+// values are left to the mesh validation (HB_ERR_MESH_NONFINITE). InvalidArgument otherwise.
+inline constexpr double kMaxCoordinate = 1e100, kMinExtent = 1e-90;
+void check_coordinate_range(const std::vector<double> &xyz);
+
+// A hex size (when set) no larger than the part's largest extent: InvalidArgument otherwise.
+void check_hex_size_fits(const hb::TetMesh &mesh, const hb::Params &params);
+
+}  // namespace hbc
