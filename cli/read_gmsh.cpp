@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "msh2_check.h"
+#include "msh_self_check.h"
 #include "classification.h"
 #include "input_mesh.h"
 #include "isolated.h"
@@ -266,6 +267,7 @@ TetInput read_with_gmsh(const std::string &path, bool is_cad, const MeshingOptio
   m.kind = is_cad ? "cad" : "tet mesh";
   m.mesher = is_cad ? "gmsh" : "none";
   if (!is_cad) check_msh2_node_references(path);
+  if (!is_cad) check_msh_self_consistency(path);
   const GmshDump d = unpack(run_isolated("cannot read '" + path + "'", "Gmsh", !mo.verbose,
                                          [&](std::string &out) { pack(out, read_in_gmsh(path, is_cad, mo)); }));
   m.mesh_size = d.mesh_size;

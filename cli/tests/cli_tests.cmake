@@ -122,3 +122,10 @@ hb_cli_test(cli_hex_size_over_limit ARGS "${_cli_data}/cube.stl@@--hex-size@@0.0
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--hex-size asks for about 1e\\+09 hexahedra.*--no-work-limit")
 hb_cli_test(cli_hex_size_subnormal ARGS "${_cli_data}/cube.stl@@--hex-size@@1e-320@@--no-work-limit@@--quiet" RC 1
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=out of memory: the hex grid's nodes would need .* the hex size is too small")
+# .msh files that contradict themselves (a node id twice, an $Elements count short): refused
+# with the line (cli/msh_self_check.cpp).
+if(HB_GMSH_EXE)
+  add_test(NAME cli_msh_self_check COMMAND python3 ${CMAKE_CURRENT_LIST_DIR}/check_msh_self.py
+    $<TARGET_FILE:hexblocks_cli> ${HB_GMSH_EXE} ${CMAKE_SOURCE_DIR}/examples/box.geo ${_cli_work}/cli_msh_self_check)
+  set_tests_properties(cli_msh_self_check PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 300)
+endif()
