@@ -1,6 +1,7 @@
 #include "isolated.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -21,6 +22,7 @@ namespace {
 
 unsigned g_time_limit = 0;
 unsigned long g_deaths = 0;
+bool g_heartbeat = false;
 volatile sig_atomic_t g_child = 0;  // the running child, 0 if none
 
 // SIGINT / SIGTERM while a child runs: the child (Gmsh meshing, TetGen) goes with the parent,
@@ -149,6 +151,8 @@ std::string death(int status) {
 
 void set_isolation_time_limit(unsigned seconds) { g_time_limit = seconds; }
 
+void set_isolation_heartbeat(bool on) { g_heartbeat = on; }
+
 unsigned long isolated_child_deaths() { return g_deaths; }
 
 std::string run_isolated(const std::string &what, const std::string &program, bool quiet,
@@ -178,13 +182,29 @@ std::string run_isolated(const std::string &what, const std::string &program, bo
   close(fds[1]);
   std::string answer;
   char buf[1 << 16];
+  // While the child works (Gmsh meshing a fine size takes minutes), a line on the terminal
+  // that counts the seconds, from the third one on.
+  int seconds = 0;
+  bool beat = false;
   for (;;) {
+    struct pollfd p = {fds[0], POLLIN, 0};
+    const int ready = poll(&p, 1, 1000);
+    if (ready == 0) {
+      if (g_heartbeat && ++seconds >= 3) {
+        std::fprintf(stderr, "\r%s working on the input: %d s (Ctrl-C stops it)", program.c_str(), seconds);
+        std::fflush(stderr);
+        beat = true;
+      }
+      continue;
+    }
+    if (ready < 0 && errno == EINTR) continue;
     const ssize_t r = read(fds[0], buf, sizeof buf);
     if (r < 0 && errno == EINTR) continue;
     if (r <= 0) break;
     answer.append(buf, size_t(r));
   }
   close(fds[0]);
+  if (beat) std::fprintf(stderr, "\r\033[K");
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }

@@ -29,6 +29,10 @@ std::string run_isolated(const std::string &what, const std::string &program, bo
 // a limit so that a reader that loops forever is a bounded, reported error there.
 void set_isolation_time_limit(unsigned seconds);
 
+// A line on stderr counting the seconds while a child runs longer than 2 s (off by default;
+// the tool turns it on when stderr is a terminal and --quiet is not given).
+void set_isolation_heartbeat(bool on);
+
 // How many children have died so far in this process (the fuzz targets count them).
 unsigned long isolated_child_deaths();
 

@@ -12,6 +12,7 @@
 
 #include "engine.h"
 #include "input_mesh.h"
+#include "isolated.h"
 #include "options.h"
 #include "output_paths.h"
 #include "outputs.h"
@@ -86,6 +87,7 @@ int run(int argc, char **argv) {
   mo.tets = opt.tets.value_or(0);
   mo.verbose = opt.verbose;
   if (!tets_over_limit(opt).empty()) return fail(2, tets_over_limit(opt));
+  set_isolation_heartbeat(!opt.quiet && ProgressBar::stderr_is_terminal());
   TetInput input;
   if (!opt.demo && !script_input_notice(opt.input).empty()) warn(opt, script_input_notice(opt.input));
   try {

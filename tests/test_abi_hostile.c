@@ -11,7 +11,11 @@
  *    hb_set_mesh with the two tets and the place (it used to reach the blocks stage and fail
  *    there as HB_ERR_INTERNAL); a mesh whose tets are all inverted is still accepted;
  *  - HB_PARAM_NUM_THREADS = 1024 under a 1 GiB address-space limit: the stages run (libgomp
- *    used to print "Thread creation failed" and exit(1), ending the host process).
+ *    used to print "Thread creation failed" and exit(1), ending the host process);
+ *  - a box scaled by 1e200, 1e150 or 1e-150: HB_ERR_INVALID_ARGUMENT naming the range (it was
+ *    "zero volume (... = nan)"); by 1e80 and 1e-80 accepted like the unit box;
+ *  - a hex size larger than the part: HB_ERR_INVALID_ARGUMENT saying so (it was "the polycube
+ *    parametrization folds").
  *
  * The cases that used to crash run in a forked child, so that the old behaviour is a failed
  * test and not a dead test program; they run first, and with 1 thread but for the thread case,

@@ -129,3 +129,10 @@ if(HB_GMSH_EXE)
     $<TARGET_FILE:hexblocks_cli> ${HB_GMSH_EXE} ${CMAKE_SOURCE_DIR}/examples/box.geo ${_cli_work}/cli_msh_self_check)
   set_tests_properties(cli_msh_self_check PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 300)
 endif()
+# Progress while Gmsh meshes: a line counting the seconds on a terminal (script(1) gives one).
+find_program(HB_SCRIPT_EXE script)
+if(HB_SCRIPT_EXE)
+  add_test(NAME cli_gmsh_heartbeat COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_heartbeat.sh
+    $<TARGET_FILE:hexblocks_cli> ${CMAKE_SOURCE_DIR}/examples/box.geo ${_cli_work}/cli_gmsh_heartbeat)
+  set_tests_properties(cli_gmsh_heartbeat PROPERTIES TIMEOUT 60)
+endif()
