@@ -13,7 +13,7 @@ std::string bundled_example();
 std::string default_prefix(const std::string &input);
 
 // For a .geo input, the notice that it is a program (Gmsh's System and SystemCall run shell
-// commands with the user's rights, and Gmsh 4.8 has no switch to turn them off): "" otherwise.
+// commands with the user's rights; the tool does not turn them off): "" otherwise.
 std::string script_input_notice(const std::string &input);
 
 }  // namespace hbcli
