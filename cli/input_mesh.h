@@ -46,6 +46,7 @@ struct MeshingOptions {
   double size = 0;        // > 0: target edge length
   long long tets = 0;     // > 0: target tet count
   bool verbose = false;
+  bool no_work_limit = false;  // past the refusal of a --size that asks for too many tets
 };
 
 // Lower-case extension with its dot, "" if none.

@@ -86,6 +86,7 @@ int run(int argc, char **argv) {
   mo.size = opt.size.value_or(0);
   mo.tets = opt.tets.value_or(0);
   mo.verbose = opt.verbose;
+  mo.no_work_limit = opt.no_work_limit;
   if (!tets_over_limit(opt).empty()) return fail(2, tets_over_limit(opt));
   set_isolation_heartbeat(!opt.quiet && ProgressBar::stderr_is_terminal());
   TetInput input;

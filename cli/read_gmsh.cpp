@@ -10,6 +10,7 @@
 
 #include "msh2_check.h"
 #include "msh_self_check.h"
+#include "work_limits.h"
 #include "classification.h"
 #include "input_mesh.h"
 #include "isolated.h"
@@ -194,6 +195,8 @@ GmshDump read_in_gmsh(const std::string &path, bool is_cad, const MeshingOptions
     gmsh_call("meshing '" + path + "' failed", [&] {
       const bool already = count_tets() > 0;
       if (mo.size > 0) {
+        const std::string too_many = mo.no_work_limit ? "" : size_over_limit(mo.size, model_volume());
+        if (!too_many.empty()) throw InputError(too_many);
         set_size(mo.size);
         d.mesh_size = mo.size;
       } else if (mo.tets > 0) {

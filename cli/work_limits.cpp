@@ -27,6 +27,14 @@ std::string refusal(const char *option, double count, const char *things, double
 
 }  // namespace
 
+std::string size_over_limit(double size, double volume) {
+  // A regular tet of edge h has volume h^3 / (6 sqrt 2).
+  const double tets = 6.0 * std::sqrt(2.0) * volume / (size * size * size);
+  const double limit = memory_budget() / kBytesPerTet;
+  if (!(tets > limit)) return "";
+  return refusal("--size", tets, "tetrahedra", limit, "choose a larger size");
+}
+
 std::string tets_over_limit(const Options &o) {
   if (o.no_work_limit || !o.tets) return "";
   const double limit = memory_budget() / kBytesPerTet;

@@ -16,6 +16,9 @@ namespace hbcli {
 // connectivity, scaled Jacobians), about 300 bytes, rounded up.
 inline constexpr double kBytesPerTet = 2000, kBytesPerHex = 400;
 
+// "" when `tets` tets (from --size and the model's volume) fit; otherwise why not.
+std::string size_over_limit(double size, double volume);
+
 // "" when --tets fits; otherwise why not (the estimate and the limit).
 std::string tets_over_limit(const Options &o);
 

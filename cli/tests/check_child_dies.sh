@@ -8,8 +8,8 @@ exe=$1 geo=$2 work=$3
 mkdir -p "$work" && cd "$work" || exit 1
 status=0
 for sig in TERM INT KILL; do
-  # A fine mesh of the box: Gmsh meshes for a minute or more.
-  "$exe" "$geo" --size 0.004 --quiet -o child_$sig >/dev/null 2>&1 &
+  # A fine mesh of the box (past the work limit): Gmsh meshes for a minute or more.
+  "$exe" "$geo" --size 0.004 --no-work-limit --quiet -o child_$sig >/dev/null 2>&1 &
   parent=$!
   child=""
   for _ in $(seq 1 100); do  # up to 10 s for the fork

@@ -6,7 +6,7 @@
 set -u
 exe=$1 geo=$2 work=$3
 mkdir -p "$work" && cd "$work" || exit 1
-timeout -s TERM 6 script -qfec "'$exe' '$geo' --size 0.004 -o beat" typescript >/dev/null 2>&1
+timeout -s TERM 6 script -qfec "'$exe' '$geo' --size 0.004 --no-work-limit -o beat" typescript >/dev/null 2>&1
 if grep -aq "working on the input: [3-9] s" typescript; then
   echo "heartbeat seen: $(grep -ao 'working on the input: [0-9]* s' typescript | tail -1)"
   exit 0

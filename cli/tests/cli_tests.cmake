@@ -118,6 +118,8 @@ hb_cli_test(cli_geo_is_trusted_code ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@
 # Work estimated before it starts (cli/work_limits.h), and the hex grid that used to overflow.
 hb_cli_test(cli_tets_over_limit ARGS "${_cli_data}/cube.stl@@--tets@@9223372036854775807@@--quiet" RC 2
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--tets asks for about 9.22e\\+18 tetrahedra.*--no-work-limit")
+hb_cli_test(cli_size_over_limit ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--size@@1e-4@@--quiet" RC 1
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--size asks for about 4.07e\\+12 tetrahedra.*--no-work-limit")
 hb_cli_test(cli_hex_size_over_limit ARGS "${_cli_data}/cube.stl@@--hex-size@@0.001@@--quiet" RC 2
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--hex-size asks for about 1e\\+09 hexahedra.*--no-work-limit")
 hb_cli_test(cli_hex_size_subnormal ARGS "${_cli_data}/cube.stl@@--hex-size@@1e-320@@--no-work-limit@@--quiet" RC 1
