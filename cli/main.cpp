@@ -12,13 +12,16 @@
 
 #include "engine.h"
 #include "input_mesh.h"
+#include "isolated.h"
 #include "options.h"
+#include "output_paths.h"
 #include "outputs.h"
 #include "paths.h"
 #include "pipeline.h"
 #include "progress.h"
 #include "render_png.h"
 #include "report.h"
+#include "work_limits.h"
 
 namespace {
 
@@ -62,7 +65,13 @@ int run(int argc, char **argv) {
     opt.vtk = opt.json = true;
     if (!opt.quiet) std::printf("No input given: meshing the bundled example %s\n", opt.input.c_str());
   }
-  const std::string prefix = opt.output.empty() ? default_prefix(opt.input) : opt.output;
+  std::string prefix, prefix_note;
+  try {
+    prefix = output_prefix(opt.input, opt.output, prefix_note);  // never the input, never "dir/.msh"
+  } catch (const UsageError &e) {
+    return fail(2, e.what());
+  }
+  if (!prefix_note.empty()) warn(opt, prefix_note);
 
   // The engine first, so that a parameter it refuses stops us before the meshing.
   Engine engine;
@@ -78,7 +87,11 @@ int run(int argc, char **argv) {
   mo.size = opt.size.value_or(0);
   mo.tets = opt.tets.value_or(0);
   mo.verbose = opt.verbose;
+  mo.no_work_limit = opt.no_work_limit;
+  if (!tets_over_limit(opt).empty()) return fail(2, tets_over_limit(opt));
+  set_isolation_heartbeat(!opt.quiet && ProgressBar::stderr_is_terminal());
   TetInput input;
+  if (!opt.demo && !script_input_notice(opt.input).empty()) warn(opt, script_input_notice(opt.input));
   try {
     input = read_input(opt.input, mo);
   } catch (const InputError &e) {
@@ -92,6 +105,7 @@ int run(int argc, char **argv) {
                        " volumes; HexBlocks cannot yet keep its blocks inside each volume, and merging them would "
                        "lose the volumes and their interface: fuse them into one volume, or mesh each volume from "
                        "a file of its own (--stage graph still shows the frame field of all of them)");
+  if (!hexes_over_limit(opt, input).empty()) return fail(2, hexes_over_limit(opt, input));
 
   ProgressBar bar(!opt.quiet && ProgressBar::stderr_is_terminal());
   RunLog log;
@@ -112,8 +126,11 @@ int run(int argc, char **argv) {
   summary.log = &log;
   Written written;
   try {
-    written = write_outputs(engine, input, opt, prefix);
+    const std::string staging = staging_prefix(prefix);  // then renamed: whole files or none
+    written = write_outputs(engine, input, opt, staging);
+    publish_outputs(written, staging, prefix, opt, opt.input);
   } catch (const std::exception &e) {
+    discard_staged(staging_prefix(prefix));
     return fail(1, e.what());
   }
   summary.written = &written;
@@ -155,10 +172,11 @@ int run(int argc, char **argv) {
   if (opt.json) {
     summary.extra_files.push_back(prefix + ".json");
     summary.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::ofstream out(prefix + ".json");
-    out << report_json(engine, opt, summary);
-    out.close();
-    if (!out) return fail(1, "cannot write '" + prefix + ".json'");
+    try {
+      write_file_atomically(prefix + ".json", report_json(engine, opt, summary));
+    } catch (const std::exception &e) {
+      return fail(1, e.what());
+    }
   }
   if (!opt.quiet) std::fputs(summary_text(engine, summary).c_str(), stdout);
   return code;

@@ -9,6 +9,8 @@
 #include <unordered_map>
 
 #include "msh2_check.h"
+#include "msh_self_check.h"
+#include "work_limits.h"
 #include "classification.h"
 #include "input_mesh.h"
 #include "isolated.h"
@@ -193,6 +195,8 @@ GmshDump read_in_gmsh(const std::string &path, bool is_cad, const MeshingOptions
     gmsh_call("meshing '" + path + "' failed", [&] {
       const bool already = count_tets() > 0;
       if (mo.size > 0) {
+        const std::string too_many = mo.no_work_limit ? "" : size_over_limit(mo.size, model_volume());
+        if (!too_many.empty()) throw InputError(too_many);
         set_size(mo.size);
         d.mesh_size = mo.size;
       } else if (mo.tets > 0) {
@@ -266,6 +270,7 @@ TetInput read_with_gmsh(const std::string &path, bool is_cad, const MeshingOptio
   m.kind = is_cad ? "cad" : "tet mesh";
   m.mesher = is_cad ? "gmsh" : "none";
   if (!is_cad) check_msh2_node_references(path);
+  if (!is_cad) check_msh_self_consistency(path);
   const GmshDump d = unpack(run_isolated("cannot read '" + path + "'", "Gmsh", !mo.verbose,
                                          [&](std::string &out) { pack(out, read_in_gmsh(path, is_cad, mo)); }));
   m.mesh_size = d.mesh_size;

@@ -79,8 +79,9 @@ endforeach()
 hb_cli_test(cli_lshape_blocks_vtk ARGS "${CMAKE_SOURCE_DIR}/examples/lshape.geo@@--vtk@@--quiet@@-o@@lshape" RC 0
   DEFS "-DEXPECT_FILES=lshape_blocks.vtk@@lshape_hex.vtk" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_blocks_vtk.py"
        "-DPY_ARGS=lshape_blocks.vtk@@3@@16@@2")
-# A refused block structure (its swept hexes invert) is written for inspection, and said so.
-hb_cli_test(cli_rejected_blocks_vtk ARGS "${_cli_data}/quarter_bend_coarse.geo@@--size@@0.25@@--quiet@@-o@@bend" RC 1
+# A refused block structure (the sweep forced: its hexes invert; in auto mode the tet split
+# meshes the bend) is written for inspection, and said so.
+hb_cli_test(cli_rejected_blocks_vtk ARGS "${_cli_data}/quarter_bend_coarse.geo@@--size@@0.25@@--block-method@@sweep@@--quiet@@-o@@bend" RC 1
   DEFS "-DEXPECT_FILES=bend_rejected.vtk" "-DSTDERR_LINES=2"
        "-DSTDERR_MATCH=stage blocks failed: .*inverted hexes.*the rejected block structure .4 blocks. is in bend_rejected.vtk")
 hb_cli_test(cli_geo_box_json ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--json@@--quiet@@--stage@@field" RC "0@@3"
@@ -119,3 +120,40 @@ hb_cli_test(cli_msh_surfaces ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--quiet
 hb_cli_test(cli_two_volumes_refused ARGS "${_cli_data}/two_boxes.geo@@--quiet@@-o@@two.msh" RC 1
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=the input has 2 volumes; HexBlocks cannot yet keep its blocks"
        "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_no_files.py" "-DPY_ARGS=two.msh@@two.msh.msh")
+
+# Output safety and the Gmsh child (issue 21): scripts of their own, several runs each.
+if(HB_GMSH_EXE)
+  add_test(NAME cli_output_paths COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:hexblocks_cli> -DGMSH=${HB_GMSH_EXE}
+    -DGEO=${CMAKE_SOURCE_DIR}/examples/box.geo -DWORKDIR=${_cli_work}/cli_output_paths
+    -P ${CMAKE_CURRENT_LIST_DIR}/check_output_paths.cmake)
+  set_tests_properties(cli_output_paths PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 300)
+endif()
+add_test(NAME cli_gmsh_child_dies_with_parent COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_child_dies.sh
+  $<TARGET_FILE:hexblocks_cli> ${CMAKE_SOURCE_DIR}/examples/box.geo ${_cli_work}/cli_gmsh_child_dies_with_parent)
+set_tests_properties(cli_gmsh_child_dies_with_parent PROPERTIES TIMEOUT 120)
+# A .geo is a program: the tool says so before Gmsh runs it.
+hb_cli_test(cli_geo_is_trusted_code ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--stage@@field@@-o@@trusted" RC "0@@3"
+  DEFS "-DSTDERR_MATCH=box.geo is a Gmsh script: it runs as a program with your rights")
+# Work estimated before it starts (cli/work_limits.h), and the hex grid that used to overflow.
+hb_cli_test(cli_tets_over_limit ARGS "${_cli_data}/cube.stl@@--tets@@9223372036854775807@@--quiet" RC 2
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--tets asks for about 9.22e\\+18 tetrahedra.*--no-work-limit")
+hb_cli_test(cli_size_over_limit ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--size@@1e-4@@--quiet" RC 1
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--size asks for about 4.07e\\+12 tetrahedra.*--no-work-limit")
+hb_cli_test(cli_hex_size_over_limit ARGS "${_cli_data}/cube.stl@@--hex-size@@0.001@@--quiet" RC 2
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--hex-size asks for about 1e\\+09 hexahedra.*--no-work-limit")
+hb_cli_test(cli_hex_size_subnormal ARGS "${_cli_data}/cube.stl@@--hex-size@@1e-320@@--no-work-limit@@--quiet" RC 1
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=out of memory: the hex grid's nodes would need .* the hex size is too small")
+# .msh files that contradict themselves (a node id twice, an $Elements count short): refused
+# with the line (cli/msh_self_check.cpp).
+if(HB_GMSH_EXE)
+  add_test(NAME cli_msh_self_check COMMAND python3 ${CMAKE_CURRENT_LIST_DIR}/check_msh_self.py
+    $<TARGET_FILE:hexblocks_cli> ${HB_GMSH_EXE} ${CMAKE_SOURCE_DIR}/examples/box.geo ${_cli_work}/cli_msh_self_check)
+  set_tests_properties(cli_msh_self_check PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 300)
+endif()
+# Progress while Gmsh meshes: a line counting the seconds on a terminal (script(1) gives one).
+find_program(HB_SCRIPT_EXE script)
+if(HB_SCRIPT_EXE)
+  add_test(NAME cli_gmsh_heartbeat COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_heartbeat.sh
+    $<TARGET_FILE:hexblocks_cli> ${CMAKE_SOURCE_DIR}/examples/box.geo ${_cli_work}/cli_gmsh_heartbeat)
+  set_tests_properties(cli_gmsh_heartbeat PROPERTIES TIMEOUT 60)
+endif()

@@ -10,10 +10,15 @@
 #include "blocks/kernels/coons_patch.h"
 #include "blocks/planar/sweep_cap_internal.h"
 #include "blocks/hexing/winslow_grid.h"
+#include "core/checked_size.h"
 #include "core/clamped_count.h"
 #include "core/disjoint_sets.h"
 
 namespace hb {
+
+namespace {
+constexpr const char *kSmallHexSize = "the hex size is too small for this part: choose a larger one";
+}  // namespace
 
 using namespace cap_detail;  // poly_length, by_arc_length, cross2
 
@@ -164,7 +169,8 @@ void grid_face(QuadNodes &qn, size_t f, int n, int m, const std::vector<int> &b,
                const std::vector<int> &t, const std::vector<int> &l) {
   CapQuadMesh &out = qn.out;
   // grid(i, j): bottom j = 0 (b), right i = n (r), top j = m (t reversed), left i = 0 (l reversed).
-  std::vector<int> grid(size_t((n + 1) * (m + 1)), -1);
+  std::vector<int> grid(checked_size({n + 1, m + 1}, sizeof(int) + 2 * sizeof(Vec2), "a 2D block's nodes", kSmallHexSize),
+                        -1);
   auto at = [&](int i, int j) -> int & { return grid[size_t(j * (n + 1) + i)]; };
   for (int i = 0; i <= n; ++i) {
     at(i, 0) = b[size_t(i)];

@@ -14,12 +14,17 @@
 #include "blocks/structure/hex_topology.h"
 #include "blocks/hexing/sweep_projector.h"
 #include "blocks/hexing/winslow_block.h"
+#include "core/checked_size.h"
 #include "core/clamped_count.h"
 #include "core/disjoint_sets.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
 
 namespace hb {
+
+namespace {
+constexpr const char *kSmallHexSize = "the hex size is too small for this part: choose a larger one";
+}  // namespace
 
 namespace {
 
@@ -485,7 +490,10 @@ void mesh_cell(CellMesher &m, size_t b) {
     if (!cell_grid(m, cell, g)) fail(Status::Internal, "mesh_blocks: a graph cell is no cube");
   }
   const int ni = g.n[0], nj = g.n[1], nk = g.n[2];
-  g.first = m.nodes.add_nodes(Index((ni - 1) * (nj - 1) * (nk - 1)));
+  const int64_t inner = int64_t(checked_size({ni - 1, nj - 1, nk - 1}, 1, "a block's inner nodes", kSmallHexSize));
+  checked_size({int64_t(m.nodes.num_nodes()) + inner}, 2 * sizeof(Vec3) + 9 * sizeof(Index) + 1, "the hex mesh's nodes",
+               kSmallHexSize);
+  g.first = m.nodes.add_nodes(Index(inner));
   x.resize(size_t(m.nodes.num_nodes()), Vec3::Zero());
   out.node_class.resize(x.size(), HexNodeClass::BlockInterior);
   out.node_param.resize(x.size(), Vec3::Zero());

@@ -15,6 +15,7 @@
 #include "blocks/methods/stepped/stepped_overlay.h"
 #include "blocks/hexing/sweep_projector.h"
 #include "blocks/planar/sweep_quads.h"
+#include "core/checked_size.h"
 #include "core/clamped_count.h"
 #include "core/error.h"
 #include "graph/boundary_lines.h"
@@ -22,6 +23,8 @@
 namespace hb {
 
 namespace {
+
+constexpr const char *kSmallHexSize = "the hex size is too small for this part: choose a larger one";
 
 [[noreturn]] void refuse(const std::string &why) { fail(Status::NotImplemented, "stepped extrusion: " + why); }
 
@@ -90,7 +93,9 @@ SteppedNodes extrude_nodes(const TetMesh &mesh, const SteppedExtrusion &ex, cons
   const int layers = first[slabs];
   const SideProjector side(mesh, ex.lateral_tris);
   SteppedNodes sn;
-  sn.id.assign(size_t(layers + 1) * nq, -1);
+  sn.id.assign(checked_size({layers + 1, int64_t(nq)}, 3 * sizeof(Vec3) + 9 * sizeof(Index),
+                            "the stepped mesh's nodes (layers x cap nodes)", kSmallHexSize),
+               -1);
   size_t s_of = 0;
   for (int k = 0; k <= layers; ++k) {
     while (s_of + 1 < slabs && k >= first[s_of + 1]) ++s_of;
@@ -231,7 +236,9 @@ BlockMeshResult mesh_stepped_blocks(const TetMesh &mesh, const Params &params, d
   progress.report(0.6, "extrusion");
   std::vector<int> first(slabs + 1, 0);
   for (size_t s = 0; s < slabs; ++s)
-    first[s + 1] = first[s] + clamped_count(std::round((ex.levels[s + 1] - ex.levels[s]) / out.hex_size), 1);
+    // Each slab's count is at most kMaxCount, their sum is checked before it becomes an int.
+    first[s + 1] = int(checked_size({int64_t(first[s]) + clamped_count(std::round((ex.levels[s + 1] - ex.levels[s]) / out.hex_size), 1)},
+                                    1, "the stepped mesh's layers", kSmallHexSize));
   const NodeSlab ns = node_slabs(ex, lay, quads, tol);
   const SteppedNodes sn = extrude_nodes(mesh, ex, quads, ns, first, out);
   count_stepped_block_faces(lay, stepped_hexes(ex, lay, quads, first, sn, out), out);
