@@ -24,6 +24,7 @@ struct TetInput {
   int num_input_volumes = 1;
   int64_t num_surface_triangles = 0;  // of the input surface (surface inputs)
   double mesh_size = 0;    // the target edge length used (0: the file's own)
+  std::string meshing;     // CAD: how the sizes were chosen and which Gmsh attempt meshed it
   double seconds = 0;      // reading and tetrahedralizing
   std::vector<std::string> warnings;  // shown unless --quiet
 
@@ -37,10 +38,8 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Default tet count of inputs that set no size (surfaces; CAD files whose own sizes give fewer
-// than kMinTets tets, too few to carry a frame field).
+// Default tet count of surfaces that set no size (CAD files: gmsh_sizes.h).
 constexpr double kDefaultTets = 5000;
-constexpr double kMinTets = 1000;
 
 struct MeshingOptions {
   double size = 0;        // > 0: target edge length

@@ -11,6 +11,8 @@
 #include "msh2_check.h"
 #include "classification.h"
 #include "input_mesh.h"
+#include "gmsh_attempts.h"
+#include "gmsh_sizes.h"
 #include "isolated.h"
 
 namespace hbcli {
@@ -56,47 +58,6 @@ void gmsh_call(const std::string &what, F &&f) {
   }
 }
 
-int64_t count_tets() {
-  std::vector<int> types;
-  gmsh::model::mesh::getElementTypes(types, 3);
-  int64_t n = 0;
-  for (int t : types) {
-    std::vector<std::size_t> tags, nodes;
-    gmsh::model::mesh::getElementsByType(t, tags, nodes);
-    n += int64_t(tags.size());
-  }
-  return n;
-}
-
-double model_volume() {
-  gmsh::vectorpair vols;
-  gmsh::model::getEntities(vols, 3);
-  double v = 0;
-  try {
-    gmsh::vectorpair occ_vols;
-    gmsh::model::occ::getEntities(occ_vols, 3);
-    for (const auto &dt : occ_vols) {
-      double m = 0;
-      gmsh::model::occ::getMass(3, dt.second, m);
-      v += std::fabs(m);
-    }
-  } catch (...) {
-    v = 0;
-  }
-  if (v > 0) return v;
-  for (const auto &dt : vols) {  // built-in kernel: the bounding boxes
-    double x0, y0, z0, x1, y1, z1;
-    gmsh::model::getBoundingBox(dt.first, dt.second, x0, y0, z0, x1, y1, z1);
-    v += std::max(0.0, (x1 - x0) * (y1 - y0) * (z1 - z0));
-  }
-  return v;
-}
-
-void set_size(double h) {
-  gmsh::option::setNumber("Mesh.MeshSizeMax", h);
-  gmsh::option::setNumber("Mesh.MeshSizeMin", h);
-}
-
 // Element types of dimension `dim` whose first nodes are those of a linear simplex of
 // `corners` nodes (tets 4, triangles 3, lines 2); also reports other types of that dim.
 void linear_elements(int dim, int tag, int corners, std::vector<std::size_t> &conn, int64_t &others) {
@@ -129,7 +90,7 @@ struct Block {
 // What the child sends back: the whole mesh and its entities, unchecked.
 struct GmshDump {
   double mesh_size = 0;
-  int64_t coarse_tets = 0;  // > 0: the file's own sizes gave this few tets, remeshed finer
+  std::string sizes, warning;  // CAD: how the sizes were chosen (CadSizes)
   std::vector<std::size_t> node_tags;
   std::vector<double> coord;
   std::vector<Block> blocks;                       // volumes, then surfaces, then curves
@@ -140,7 +101,8 @@ struct GmshDump {
 void pack(std::string &out, const GmshDump &d) {
   Packer p(out);
   p.put(d.mesh_size);
-  p.put(d.coarse_tets);
+  p.put(d.sizes);
+  p.put(d.warning);
   p.put(d.node_tags);
   p.put(d.coord);
   p.put(uint64_t(d.blocks.size()));
@@ -159,7 +121,8 @@ GmshDump unpack(std::string in) {
   GmshDump d;
   Unpacker u(std::move(in));
   u.get(d.mesh_size);
-  u.get(d.coarse_tets);
+  u.get(d.sizes);
+  u.get(d.warning);
   u.get(d.node_tags);
   u.get(d.coord);
   uint64_t nb = 0;
@@ -182,54 +145,24 @@ GmshDump unpack(std::string in) {
 
 // In the child: opens the file, meshes a CAD model, and dumps the mesh. Only Gmsh calls here;
 // everything that checks the data runs in the caller.
-GmshDump read_in_gmsh(const std::string &path, bool is_cad, const MeshingOptions &mo) {
-  GmshSession session(mo.verbose);
+// attempt, log_fd: CAD only (gmsh_attempts.h).
+GmshDump read_in_gmsh(const std::string &path, bool is_cad, const MeshingOptions &mo, const MeshAttempt &attempt,
+                      int log_fd) {
+  const GmshLog log(log_fd, is_cad && !mo.verbose);
+  GmshSession session(mo.verbose || log.captures());
   GmshDump d;
   gmsh_call("cannot read '" + path + "'", [&] { gmsh::open(path); });
   if (is_cad) {
     gmsh::vectorpair vols;
     gmsh::model::getEntities(vols, 3);
     if (vols.empty()) throw InputError("'" + path + "' holds no volume to mesh");
-    gmsh_call("meshing '" + path + "' failed", [&] {
-      const bool already = count_tets() > 0;
-      if (mo.size > 0) {
-        set_size(mo.size);
-        d.mesh_size = mo.size;
-      } else if (mo.tets > 0) {
-        const double v = model_volume();
-        if (!(v > 0)) throw InputError("'" + path + "': cannot estimate its volume for --tets");
-        d.mesh_size = std::cbrt(6.0 * std::sqrt(2.0) * v / double(mo.tets));
-        set_size(d.mesh_size);
-      }
-      if (!already || mo.size > 0 || mo.tets > 0) {
-        gmsh::model::mesh::clear();
-        gmsh::model::mesh::generate(3);
-      }
-      // Too few tets cannot carry a frame field (HexMe's files ask for size 1 on unit shapes:
-      // 10 tets for a prism): the file's own sizes give way to about kDefaultTets tets, once.
-      double target = double(mo.tets);
-      if (mo.size <= 0 && mo.tets <= 0 && double(count_tets()) < kMinTets) {
-        const double v = model_volume();
-        if (v > 0) {
-          d.coarse_tets = count_tets();
-          target = kDefaultTets;
-          d.mesh_size = std::cbrt(6.0 * std::sqrt(2.0) * v / target);
-          set_size(d.mesh_size);
-          gmsh::model::mesh::clear();
-          gmsh::model::mesh::generate(3);
-        }
-      }
-      if (target > 0) {  // one correction at most
-        const double got = double(count_tets());
-        const double ratio = got / target;
-        if (got > 0 && (ratio > 1.3 || ratio < 1 / 1.3)) {
-          d.mesh_size *= std::cbrt(ratio);
-          set_size(d.mesh_size);
-          gmsh::model::mesh::clear();
-          gmsh::model::mesh::generate(3);
-        }
-      }
-    });
+    const bool own_sizes = file_extension(path) == ".geo";
+    CadSizes sizes;
+    log.meshing_starts();
+    gmsh_call("'" + path + "': " + kMeshingFailed, [&] { sizes = mesh_cad_model(mo, attempt, own_sizes); });
+    d.mesh_size = sizes.mesh_size;
+    d.sizes = sizes.how;
+    d.warning = sizes.warning;
   }
   gmsh_call("cannot extract the mesh of '" + path + "'", [&] {
     std::vector<double> param;
@@ -266,13 +199,20 @@ TetInput read_with_gmsh(const std::string &path, bool is_cad, const MeshingOptio
   m.kind = is_cad ? "cad" : "tet mesh";
   m.mesher = is_cad ? "gmsh" : "none";
   if (!is_cad) check_msh2_node_references(path);
-  const GmshDump d = unpack(run_isolated("cannot read '" + path + "'", "Gmsh", !mo.verbose,
-                                         [&](std::string &out) { pack(out, read_in_gmsh(path, is_cad, mo)); }));
+  const std::string what = "cannot read '" + path + "'";
+  GmshDump d;
+  if (is_cad) {
+    const AttemptsResult r = run_mesh_attempts(what, !mo.verbose, [&](const MeshAttempt &a, int fd, std::string &out) {
+      pack(out, read_in_gmsh(path, true, mo, a, fd));
+    });
+    d = unpack(r.answer);
+    m.meshing = d.sizes + " (" + describe(r.attempt) + (r.index > 1 ? ", attempt " + std::to_string(r.index) + ": " + r.failures : "") + ")";
+  } else {
+    d = unpack(run_isolated(what, "Gmsh", !mo.verbose,
+                            [&](std::string &out) { pack(out, read_in_gmsh(path, false, mo, MeshAttempt{}, -1)); }));
+  }
   m.mesh_size = d.mesh_size;
-  if (d.coarse_tets > 0)
-    m.warnings.push_back("the file's own mesh sizes give " + std::to_string(d.coarse_tets) +
-                         " tets, too few for a frame field; meshed at size " + std::to_string(d.mesh_size) +
-                         " instead (choose with --size or --tets)");
+  if (!d.warning.empty()) m.warnings.push_back(d.warning);
 
   if (d.coord.size() != 3 * d.node_tags.size())
     throw InputError("'" + path + "': Gmsh gave " + std::to_string(d.coord.size()) + " coordinates for " +

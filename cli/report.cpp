@@ -47,6 +47,7 @@ std::string report_json(const Engine &e, const Options &o, const RunSummary &r) 
   if (m.kind == "surface") j.field("num_surface_triangles", m.num_surface_triangles);
   j.key("mesh_size");
   if (m.mesh_size > 0) j.value(m.mesh_size); else j.null();
+  if (!m.meshing.empty()) j.field("meshing", m.meshing);
   j.field("classification", log.classification_used);
   j.field("seconds", m.seconds);
   j.field("peak_rss_mb", log.peak_rss_mb_input);
@@ -166,6 +167,7 @@ std::string summary_text(const Engine &e, const RunSummary &r) {
                 (long long)m.num_nodes(), (long long)m.num_tets(), m.kind.c_str(),
                 m.mesher != "none" ? ", meshed by " : "", m.mesher != "none" ? m.mesher.c_str() : "");
   s += buf;
+  if (!m.meshing.empty()) s += "meshing " + m.meshing + "\n";
   for (const StageRecord &st : log.stages) {
     std::snprintf(buf, sizeof buf, "%-7s %-31s %8.3f s  %7.1f MB\n", stage_label(st.stage), st.status.c_str(),
                   st.seconds_engine ? *st.seconds_engine : st.seconds, st.peak_rss_mb);

@@ -1,7 +1,8 @@
 """Checks a report of the hexblocks tool: it parses, and names tets (num_tets > 0).
 Usage: check_json.py REPORT.json [field|hexes|ball|remeshed ...]   ('field': the field stage ran, or
 was reported as not implemented; 'hexes': the whole pipeline ran and wrote a valid hex mesh;
-'remeshed': a CAD file too coarse for a frame field was meshed at about 5000 tets, with a
+'remeshed': a CAD file too coarse for a frame field was meshed at the part's default sizes
+(3000-30000 tets), with a
 warning; 'ball': the input is a ball, so its block complex has V - E + F - B = 1)."""
 import json
 import sys
@@ -21,8 +22,9 @@ if "field" in modes:
     else:
         assert names.get("field") == "ok", names
 if "remeshed" in modes:
-    assert 5000 / 1.3 <= report["num_tets"] <= 5000 * 1.3, report["num_tets"]
-    assert any("too few for a frame field" in w for w in report["warnings"]), report["warnings"]
+    assert 3000 <= report["num_tets"] <= 30000, report["num_tets"]
+    assert any("too few for a good frame field" in w for w in report["warnings"]), report["warnings"]
+    assert report["input"]["meshing"].startswith("default sizes"), report["input"]
     assert report["input"]["mesh_size"] > 0, report["input"]
 if "hexes" in modes:
     blocks = report["blocks"]

@@ -47,10 +47,15 @@ foreach(_fmt poly smesh)
   # TetGen is loaded with RTLD_DEEPBIND, which AddressSanitizer refuses: not in the ASan run.
   set_tests_properties(cli_${_fmt}_cube_hexes PROPERTIES LABELS no_asan)
 endforeach()
-# A CAD file whose own sizes give 10 tets is meshed at about 5000 instead, says so, and meshes.
+# A CAD file whose own sizes give 10 tets is meshed at the part's default sizes instead, says so,
+# and meshes.
 hb_cli_test(cli_coarse_cad_remeshed ARGS "${_cli_data}/coarse_prism.geo@@--json@@--quiet@@-o@@coarse" RC 0
   DEFS "-DEXPECT_FILES=coarse.json@@coarse.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py"
        "-DPY_ARGS=coarse.json@@remeshed@@hexes@@ball")
+# Gmsh fails on this tube with the first algorithms (a PLC error): the third attempt meshes it
+# and the summary says so.
+hb_cli_test(cli_gmsh_retry ARGS "${_cli_data}/thin_tube.geo@@--size@@1@@--stage@@field@@--iterations@@1" RC "0@@3"
+  DEFS "-DSTDOUT_MATCH=meshing +uniform size 1: [0-9]+ tets .Delaunay 2D, Delaunay 3D, attempt 3: Frontal-Delaunay 2D, Delaunay 3D failed; Frontal-Delaunay 2D, HXT 3D failed.\nmesh +ok")
 # Inputs found by the reader fuzz targets (tests/fuzz/, docs/reliability.md): each must end in
 # one line and exit status 1, never a crash.
 hb_cli_test(cli_fuzz_poly_index_overflow ARGS "${_cli_data}/fuzz_poly_index_overflow.poly" RC 1
