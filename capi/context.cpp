@@ -24,6 +24,7 @@ void hb_context::invalidate_from(hb_stage from) {
     mesh.reset();
     node_kind.clear();
     node_normal.clear();
+    removed_tets.clear();
     seconds_mesh = 0.0;
   }
   if (from <= HB_STAGE_FIELD) {

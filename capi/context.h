@@ -34,6 +34,7 @@ struct hb_context {
   // Stage results, flattened in the ABI's layout.
   std::vector<int32_t> node_kind;
   std::vector<double> node_normal;
+  std::vector<int64_t> removed_tets;  // HB_ARRAY_REMOVED_TETS
   hb::FrameField field_init;
   double energy_init = 0.0, seconds_field = 0.0;
   hb::SmoothResult smooth;

@@ -10,6 +10,7 @@ void refresh_node_arrays(hb_context *ctx) {
   const hb::TetMesh &m = *ctx->mesh;
   ctx->node_kind.assign(m.node_kind.size(), 0);
   ctx->node_normal.assign(3 * m.node_kind.size(), 0.0);
+  ctx->removed_tets.assign(m.removed_tets.begin(), m.removed_tets.end());
   for (size_t i = 0; i < m.node_kind.size(); ++i) {
     ctx->node_kind[i] = int32_t(m.node_kind[i]);
     if (i < m.node_normal.size())

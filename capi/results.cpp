@@ -38,6 +38,8 @@ Scalar scalar(const hb_context *ctx, hb_result key) {
     case HB_RESULT_NUM_CURVES: return {need(ctx, HB_STAGE_MESH), true, m ? double(m->num_curves) : 0};
     case HB_RESULT_NUM_CORNERS: return {need(ctx, HB_STAGE_MESH), true, m ? double(m->num_corners) : 0};
     case HB_RESULT_NUM_REORIENTED_TETS: return {need(ctx, HB_STAGE_MESH), true, m ? double(m->num_reoriented) : 0};
+    case HB_RESULT_NUM_REMOVED_SLIVERS:
+      return {need(ctx, HB_STAGE_MESH), true, m ? double(m->removed_tets.size()) : 0};
     case HB_RESULT_NUM_COMPONENTS: return {need(ctx, HB_STAGE_MESH), true, m ? double(m->num_components) : 0};
     case HB_RESULT_MEAN_EDGE_LENGTH: return {need(ctx, HB_STAGE_MESH), false, m ? m->mean_edge_length : 0};
     case HB_RESULT_SECONDS_MESH: return {need(ctx, HB_STAGE_MESH), false, ctx->seconds_mesh};
@@ -134,6 +136,7 @@ ArrayRef array(const hb_context *ctx, hb_array key) {
     case HB_ARRAY_BLOCK_EDGE_NODES: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int64, h.edge_nodes);
     case HB_ARRAY_BLOCK_VERTICES: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int64, h.vertices);
     case HB_ARRAY_TET_BLOCK: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int32, h.tet_block);
+    case HB_ARRAY_REMOVED_TETS: return ref(need(ctx, HB_STAGE_MESH), Type::Int64, ctx->removed_tets);
     case HB_ARRAY_REJECTED_HEX_NODE_XYZ: return ref(rejected(ctx), Type::Double, ctx->rejected.node_xyz);
     case HB_ARRAY_REJECTED_HEXES: return ref(rejected(ctx), Type::Int64, ctx->rejected.hexes);
     case HB_ARRAY_REJECTED_HEX_BLOCK: return ref(rejected(ctx), Type::Int32, ctx->rejected.hex_block);

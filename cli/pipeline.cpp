@@ -135,6 +135,9 @@ RunLog run_pipeline(Engine &e, TetInput &m, const Options &o, ProgressBar &bar) 
   };
 
   if (!run(HB_STAGE_MESH, [&] { return set_mesh(e, m); })) return log;
+  if (const auto slivers = e.result_int(HB_RESULT_NUM_REMOVED_SLIVERS); slivers && *slivers > 0)
+    log.warnings.push_back(std::to_string(*slivers) +
+                           " zero-volume tets between boundary faces (flat slivers from the mesher) were removed");
   log.classification_used = set_classification(e, m, log);
 
   const hb_stage last = hb_stage(int(o.stage));

@@ -132,6 +132,7 @@ module hexblocks
   integer(c_int), parameter :: HB_RESULT_NUM_BLOCK_VERTICES = 38
   integer(c_int), parameter :: HB_RESULT_NUM_REJECTED_BLOCKS = 39
   integer(c_int), parameter :: HB_RESULT_BLOCK_METHOD = 40
+  integer(c_int), parameter :: HB_RESULT_NUM_REMOVED_SLIVERS = 50
 
   ! ------------------------------------------------------------------ hb_array
   integer(c_int), parameter :: HB_ARRAY_NODE_KIND = 1
@@ -165,6 +166,7 @@ module hexblocks
   integer(c_int), parameter :: HB_ARRAY_REJECTED_HEXES = 29
   integer(c_int), parameter :: HB_ARRAY_REJECTED_HEX_BLOCK = 30
   integer(c_int), parameter :: HB_ARRAY_REJECTED_BLOCK_CORNERS = 31
+  integer(c_int), parameter :: HB_ARRAY_REMOVED_TETS = 40
 
   ! ------------------------------------------------------------------ hb_point_kind
   integer(c_int), parameter :: HB_POINT_INNER = 0

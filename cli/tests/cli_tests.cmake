@@ -56,6 +56,11 @@ hb_cli_test(cli_coarse_cad_remeshed ARGS "${_cli_data}/coarse_prism.geo@@--json@
 # and the summary says so.
 hb_cli_test(cli_gmsh_retry ARGS "${_cli_data}/thin_tube.geo@@--size@@1@@--stage@@field@@--iterations@@1" RC "0@@3"
   DEFS "-DSTDOUT_MATCH=meshing +uniform size 1: [0-9]+ tets .Delaunay 2D, Delaunay 3D, attempt 3: Frontal-Delaunay 2D, Delaunay 3D failed; Frontal-Delaunay 2D, HXT 3D failed.\nmesh +ok")
+# A Gmsh mesh with a zero-volume sliver on a face: removed with a warning, then hexes.
+hb_cli_test(cli_sliver_hexes ARGS "${_cli_data}/box_sliver.msh@@--json@@-o@@sliver" RC 0
+  DEFS "-DSTDERR_MATCH=warning: 1 zero-volume tets between boundary faces .flat slivers from the mesher. were removed"
+       "-DEXPECT_FILES=sliver.json@@sliver.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py"
+       "-DPY_ARGS=sliver.json@@hexes@@ball")
 # Inputs found by the reader fuzz targets (tests/fuzz/, docs/reliability.md): each must end in
 # one line and exit status 1, never a crash.
 hb_cli_test(cli_fuzz_poly_index_overflow ARGS "${_cli_data}/fuzz_poly_index_overflow.poly" RC 1

@@ -117,7 +117,12 @@ HB_API const char *hb_stage_name(hb_stage stage); /* "field", "smooth", ...; nev
 
 /* ------------------------------------------------------------- mesh input */
 /* Nodes: xyz[3*num_nodes]. Tetrahedra: tets[4*num_tets], 0-based node indices.
- * Inverted tetrahedra are reoriented (counted in HB_RESULT_NUM_REORIENTED_TETS).
+ * Inverted tetrahedra are reoriented (counted in HB_RESULT_NUM_REORIENTED_TETS). A zero-volume
+ * tetrahedron between two boundary faces (a flat sliver on a planar patch, common in Gmsh's
+ * meshes) is removed when the boundary stays a manifold (HB_RESULT_NUM_REMOVED_SLIVERS,
+ * HB_ARRAY_REMOVED_TETS): per-tet results then count the other tets, in input order, and a
+ * classification given for the input boundary passes to the faces the sliver exposed. Any
+ * other zero-volume tetrahedron is refused (HB_ERR_MESH_DEGENERATE).
  * Discards any previous mesh, classification and result, even when the new mesh is rejected;
  * only a call refused before reading its arrays (NULL pointer, negative count) changes nothing. */
 HB_API hb_status hb_set_mesh(hb_context *ctx, int64_t num_nodes, const double *xyz,
@@ -241,6 +246,7 @@ typedef enum hb_result {
   HB_RESULT_NUM_REJECTED_BLOCKS = 39, /* int   the blocks of the rejected structure (see
                                          HB_ARRAY_REJECTED_HEXES); HB_ERR_NO_RESULT when there is none */
   HB_RESULT_BLOCK_METHOD = 40,        /* int   blocks: the hb_block_method that built the structure */
+  HB_RESULT_NUM_REMOVED_SLIVERS = 50, /* int   mesh: zero-volume input tets removed (hb_set_mesh) */
   HB_RESULT_ENUM_MIN_ = INT32_MIN,    /* not keys: see HB_STATUS_ENUM_MIN_ */
   HB_RESULT_ENUM_MAX_ = INT32_MAX
 } hb_result;
@@ -312,6 +318,8 @@ typedef enum hb_array {
   HB_ARRAY_REJECTED_HEXES = 29,    /* int64 [8h]: Gmsh node order (may hold inverted hexes) */
   HB_ARRAY_REJECTED_HEX_BLOCK = 30,/* int32 [h]: block id of each hex */
   HB_ARRAY_REJECTED_BLOCK_CORNERS = 31, /* int64 [8b]: as HB_ARRAY_BLOCK_CORNERS */
+  HB_ARRAY_REMOVED_TETS = 40,     /* int64 [k]: input numbers of the removed zero-volume tets,
+                                     ascending (see hb_set_mesh) (mesh) */
   HB_ARRAY_ENUM_MIN_ = INT32_MIN, /* not keys: see HB_STATUS_ENUM_MIN_ */
   HB_ARRAY_ENUM_MAX_ = INT32_MAX
 } hb_array;

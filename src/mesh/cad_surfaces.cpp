@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <map>
 
 #include "core/error.h"
 #include "mesh/mesh_internal.h"
@@ -66,10 +67,16 @@ bool cad_surfaces(TetMesh &m, const MeshInput &in, double feature_angle_deg) {
   if (!in.tri.empty()) {
     // Every boundary face listed exactly once; remember which input triangle claimed it.
     std::vector<int64_t> claimed_by(nb, -1);
+    std::map<Index, int32_t> sliver_tag;  // per removed sliver (boundary_slivers.cpp)
     const size_t ntri = in.tri_tag.size();
     for (size_t i = 0; i < ntri; ++i) {
       const Index a = Index(in.tri[3 * i]), b = Index(in.tri[3 * i + 1]), c = Index(in.tri[3 * i + 2]);
       const Index f = m.find_face(a, b, c);
+      const Index sliver = f < 0 ? sliver_with_face(m, a, b, c, true) : -1;
+      if (sliver >= 0) {  // its tag goes to the faces the removed sliver exposed
+        sliver_tag.emplace(sliver, in.tri_tag[i]);
+        continue;
+      }
       if (f < 0)
         fail(Status::Classification, "classified triangle " + std::to_string(i) + " " +
                                          node_list({a, b, c}) + " is not a face of the mesh");
@@ -89,6 +96,11 @@ bool cad_surfaces(TetMesh &m, const MeshInput &in, double feature_angle_deg) {
     for (size_t bt = 0; bt < nb; ++bt)
       if (claimed_by[bt] < 0) {
         const auto &t = m.faces[size_t(m.boundary_faces[bt])];
+        const auto from = sliver_tag.find(sliver_with_face(m, t[0], t[1], t[2], false));
+        if (from != sliver_tag.end()) {
+          tag[bt] = from->second;
+          continue;
+        }
         fail(Status::Classification, "boundary face " + node_list({t[0], t[1], t[2]}) +
                                          " is in no classified triangle (" + std::to_string(ntri) +
                                          " triangles for " + std::to_string(nb) + " boundary faces)");

@@ -1,7 +1,9 @@
 // Private to src/mesh/: the steps build_tet_mesh() is made of, each in its own file, and the
 // small geometric helpers they share. Nothing outside src/mesh/ should include this.
 #pragma once
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "mesh/tet_mesh.h"
 
@@ -19,6 +21,16 @@ struct ProgressSpan {
 // validate_input.cpp: sizes, finiteness, indices, repeated nodes, zero volume; copies points
 // and tets, reorients inverted tets (counted in num_reoriented).
 void validate_and_copy(const MeshInput &input, TetMesh &mesh, int threads);
+
+// boundary_slivers.cpp: removes the flat tets (input numbers, ascending) that lie between two
+// boundary faces and whose removal keeps the boundary manifold, also those that become such as
+// others go; fills removed_tets and sliver_faces. Any other flat tet fails with MeshDegenerate
+// and why_flat(tet) (its nodes and relative volume).
+void remove_boundary_slivers(TetMesh &mesh, const std::vector<Index> &flat,
+                             const std::function<std::string(Index)> &why_flat);
+// The removed sliver (index into sliver_faces) that had the face {a, b, c} on the boundary
+// (former) or exposed it (!former); -1 if none.
+Index sliver_with_face(const TetMesh &mesh, Index a, Index b, Index c, bool former);
 
 // build_edges.cpp: edges, node_edge_offsets, node_edges.
 void build_edges(TetMesh &mesh, int threads);

@@ -24,6 +24,11 @@ struct TetMesh {
   std::vector<std::array<Index, 4>> tets;  // all positively oriented after build
   Index num_reoriented = 0;                // input tets that had negative volume
   Index num_unused_nodes = 0;              // input nodes referenced by no tet (kept, Inner)
+  // Zero-volume input tets between two boundary faces, removed (boundary_slivers.cpp): their
+  // input numbers, ascending (tets keeps the input order of the others), and per removed tet
+  // its two former boundary faces then the two faces it exposed (sorted node triples).
+  std::vector<Index> removed_tets;
+  std::vector<std::array<std::array<Index, 3>, 4>> sliver_faces;
   int num_components = 0;                  // connected components (through faces)
   double mean_edge_length = 0.0;
   double bbox_diagonal = 0.0;

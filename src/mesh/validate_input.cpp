@@ -109,20 +109,24 @@ void validate_and_copy(const MeshInput &in, TetMesh &m, int threads) {
     sign[size_t(t)] = orientation(P[q[0]], P[q[1]], P[q[2]], P[q[3]], &rel[size_t(t)]);
   }
   Index reoriented = 0;
+  std::vector<Index> flat;
   for (int64_t t = 0; t < nt; ++t) {
     auto &q = m.tets[size_t(t)];
-    if (sign[size_t(t)] == kFlat) {
-      std::ostringstream s;
-      s << "tetrahedron " << t << " " << node_list({q[0], q[1], q[2], q[3]})
-        << " has zero volume (|6V| / longest edge^3 = " << rel[size_t(t)] << ")";
-      fail(Status::MeshDegenerate, s.str());
-    }
+    if (sign[size_t(t)] == kFlat) flat.push_back(Index(t));
     if (sign[size_t(t)] == kNegative) {
       std::swap(q[0], q[1]);  // an odd permutation flips the sign of the volume
       ++reoriented;
     }
   }
   m.num_reoriented = reoriented;
+  if (!flat.empty())
+    remove_boundary_slivers(m, flat, [&](Index t) {
+      const auto &q = m.tets[size_t(t)];
+      std::ostringstream s;
+      s << "tetrahedron " << t << " " << node_list({q[0], q[1], q[2], q[3]})
+        << " has zero volume (|6V| / longest edge^3 = " << rel[size_t(t)] << ")";
+      return s.str();
+    });
 }
 
 }  // namespace detail
