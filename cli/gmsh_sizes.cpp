@@ -91,6 +91,12 @@ double tets_from_surface(double volume) {
   return uniform_count(volume, h);
 }
 
+double box_diagonal(int dim, int tag) {
+  double x0, y0, z0, x1, y1, z1;
+  gmsh::model::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
+  return std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0) + (z1 - z0) * (z1 - z0));
+}
+
 // The default's sizes: curvature-based between floor and ceiling, every CAD point no coarser
 // than half of its shortest curve (two elements across a short edge: a plate's thickness, a
 // step, a fillet's end); every size times `scale` (the curvature's too).
@@ -104,10 +110,12 @@ void set_part_sizes(double ceiling, double scale, int &bounded_points) {
   gmsh::model::getEntities(curves, 1);
   std::map<int, double> size;
   for (const auto &p : points) size[p.second] = hi;
+  const double model_extent = box_diagonal(-1, -1);
   for (const auto &c : curves) {
-    double x0, y0, z0, x1, y1, z1;
-    gmsh::model::getBoundingBox(1, c.second, x0, y0, z0, x1, y1, z1);
-    const double extent = std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0) + (z1 - z0) * (z1 - z0));
+    // A degenerate curve (a sphere's or a cone's pole) is no feature: it would make its point,
+    // and through the seam a whole meridian, as fine as the floor.
+    const double extent = box_diagonal(1, c.second);
+    if (!(extent > 1e-6 * model_extent)) continue;
     gmsh::vectorpair ends;
     gmsh::model::getBoundary({c}, ends, false, false, false);
     for (const auto &e : ends)
