@@ -29,18 +29,7 @@ std::string fmt(const char *f, double v) {
 }
 
 double model_volume() {
-  double v = 0;
-  try {
-    gmsh::vectorpair occ_vols;
-    gmsh::model::occ::getEntities(occ_vols, 3);
-    for (const auto &dt : occ_vols) {
-      double m = 0;
-      gmsh::model::occ::getMass(3, dt.second, m);
-      v += std::fabs(m);
-    }
-  } catch (...) {
-    v = 0;
-  }
+  double v = gmsh_occ_volume();
   if (v > 0) return v;
   gmsh::vectorpair vols;
   gmsh::model::getEntities(vols, 3);
@@ -195,6 +184,22 @@ bool mesh_own_sizes(const MeshAttempt &a, CadSizes &out) {
 }
 
 }  // namespace
+
+double gmsh_occ_volume() {
+  double v = 0;
+  try {
+    gmsh::vectorpair occ_vols;
+    gmsh::model::occ::getEntities(occ_vols, 3);
+    for (const auto &dt : occ_vols) {
+      double m = 0;
+      gmsh::model::occ::getMass(3, dt.second, m);
+      v += std::fabs(m);
+    }
+  } catch (...) {
+    v = 0;
+  }
+  return v;
+}
 
 int64_t gmsh_tet_count() {
   std::vector<int> types;

@@ -30,6 +30,9 @@ struct CadSizes {
 // Throws InputError for a size that would not fit in memory; Gmsh's exceptions pass through.
 CadSizes mesh_cad_model(const MeshingOptions &mo, const MeshAttempt &a, bool own_sizes);
 
+// Volume of the current model's OpenCASCADE solids; 0 when it has none (built-in kernel).
+double gmsh_occ_volume();
+
 // Tets of the current Gmsh mesh.
 int64_t gmsh_tet_count();
 

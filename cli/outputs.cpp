@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "cad_fit.h"
 #include "hex_quality.h"
 #include "write_msh.h"
 #include "write_vtk.h"
@@ -120,19 +121,24 @@ Written write_outputs(const Engine &e, const TetInput &m, const Options &o, cons
     HexStats st;
     st.num_hexes = nh;
     st.num_hex_nodes = nn;
+    std::vector<double> xyz(hx.data, hx.data + hx.count);
+    const auto ent = e.array_int32(HB_ARRAY_HEX_NODE_ENTITY);
+    if (m.kind == "cad" && m.classified() && ncl.count == nn && ent.count == nn)  // CAD tags: the file's
+      st.cad = fit_on_cad(o.input, xyz, hexes.data, nh, ncl.data, ent.data);
     std::vector<double> sj(static_cast<size_t>(nh));
     double sum = 0, mn = 1;
     for (int64_t h = 0; h < nh; ++h) {
-      sj[size_t(h)] = hex_scaled_jacobian(hx.data, hexes.data + 8 * h);
+      sj[size_t(h)] = hex_scaled_jacobian(xyz.data(), hexes.data + 8 * h);
       sum += sj[size_t(h)];
       mn = std::min(mn, sj[size_t(h)]);
       st.num_inverted += sj[size_t(h)] <= 0;
-      st.hex_volume += hex_volume(hx.data, hexes.data + 8 * h);
+      st.hex_volume += hex_volume(xyz.data(), hexes.data + 8 * h);
     }
     st.min_sj = mn;
     st.mean_sj = nh ? sum / double(nh) : 0;
     for (int64_t t = 0; t < m.num_tets(); ++t) st.tet_volume += std::fabs(tet_volume(m.xyz.data(), &m.tets[size_t(4 * t)]));
-    st.volume_error = st.tet_volume > 0 ? std::fabs(st.hex_volume - st.tet_volume) / st.tet_volume : 0;
+    const double reference = st.cad && st.cad->cad_volume > 0 ? st.cad->cad_volume : st.tet_volume;
+    st.volume_error = reference > 0 ? std::fabs(st.hex_volume - reference) / reference : 0;
     if (block) {
       std::vector<int32_t> ids(block, block + nh);
       std::sort(ids.begin(), ids.end());
@@ -140,7 +146,6 @@ Written write_outputs(const Engine &e, const TetInput &m, const Options &o, cons
     }
     w.hex = st;
 
-    std::vector<double> xyz(hx.data, hx.data + hx.count);
     MshVolumeMesh mesh;
     mesh.xyz = &xyz;
     mesh.conn = hexes.data;
@@ -152,14 +157,14 @@ Written write_outputs(const Engine &e, const TetInput &m, const Options &o, cons
       for (int64_t h = 0; h < nh; ++h) mesh.group[size_t(h)] = block[h] + 1;  // physical tags > 0
       mesh.group_prefix = "block";
     } else if (m.num_input_volumes > 1) {
-      mesh.group = block_volumes(m, hx.data, hexes.data, nh, block);
+      mesh.group = block_volumes(m, xyz.data(), hexes.data, nh, block);
     }
     w.msh_file = prefix + ".msh";
     write_msh41(w.msh_file, mesh);
     w.files.push_back(w.msh_file);
     if (o.vtk) {
       w.hex_vtk = prefix + "_hex.vtk";
-      write_vtk_hex(w.hex_vtk, hx.data, nn, hexes.data, nh, sj, block, ncl.count == nn ? ncl.data : nullptr);
+      write_vtk_hex(w.hex_vtk, xyz.data(), nn, hexes.data, nh, sj, block, ncl.count == nn ? ncl.data : nullptr);
       w.files.push_back(w.hex_vtk);
       write_blocks(e, hx, prefix, w);
     }

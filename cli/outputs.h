@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "cad_fit.h"
 #include "engine.h"
 #include "input_mesh.h"
 #include "options.h"
@@ -16,7 +17,8 @@ namespace hbcli {
 struct HexStats {
   int64_t num_hexes = 0, num_hex_nodes = 0, num_blocks = 0, num_inverted = 0;
   double min_sj = 0, mean_sj = 0;
-  double tet_volume = 0, hex_volume = 0, volume_error = 0;  // |Vhex - Vtet| / Vtet
+  double tet_volume = 0, hex_volume = 0, volume_error = 0;  // |Vhex - V| / V, V: CAD's or tets'
+  std::optional<CadFit> cad;  // CAD input: the boundary nodes moved onto the CAD (cad_fit.h)
 };
 
 struct Written {

@@ -135,6 +135,13 @@ std::string report_json(const Engine &e, const Options &o, const RunSummary &r) 
     j.field("inverted_hexes", h.num_inverted);
     j.field("tet_volume", h.tet_volume).field("hex_volume", h.hex_volume);
     j.field("volume_error", h.volume_error);
+    if (h.cad) {
+      j.key("cad").begin_object();
+      j.field("volume", h.cad->cad_volume).field("boundary_nodes", h.cad->candidates);
+      j.field("projected", h.cad->projected).field("refused", h.cad->refused);
+      j.field("too_far", h.cad->too_far).field("max_move", h.cad->max_move);
+      j.end_object();
+    }
     j.field("valid", h.num_inverted == 0);
   } else {
     j.key("min_scaled_jacobian").null().key("mean_scaled_jacobian").null();
@@ -195,10 +202,17 @@ std::string summary_text(const Engine &e, const RunSummary &r) {
   }
   if (r.written && r.written->hex) {
     const HexStats &h = *r.written->hex;
-    std::snprintf(buf, sizeof buf, "hexes   %lld hexes in %lld blocks, scaled Jacobian min %.3f mean %.3f, volume error %.2e%s\n",
+    const bool cad = h.cad && h.cad->cad_volume > 0;
+    std::snprintf(buf, sizeof buf, "hexes   %lld hexes in %lld blocks, scaled Jacobian min %.3f mean %.3f, volume error %.2e%s%s\n",
                   (long long)h.num_hexes, (long long)h.num_blocks, h.min_sj, h.mean_sj, h.volume_error,
-                  h.num_inverted ? " (INVERTED hexes)" : "");
+                  cad ? " against the CAD" : "", h.num_inverted ? " (INVERTED hexes)" : "");
     s += buf;
+    if (h.cad) {
+      std::snprintf(buf, sizeof buf, "cad     %lld of %lld boundary nodes moved onto the CAD (at most %.3g), %lld left (%lld too far)\n",
+                    (long long)h.cad->projected, (long long)h.cad->candidates, h.cad->max_move, (long long)h.cad->refused,
+                    (long long)h.cad->too_far);
+      s += buf;
+    }
   }
   if (auto m = e.result_int(HB_RESULT_BLOCK_METHOD)) {
     s += "method  " + std::string(hb_block_method_name(int(*m)));

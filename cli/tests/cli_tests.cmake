@@ -61,6 +61,17 @@ hb_cli_test(cli_sliver_hexes ARGS "${_cli_data}/box_sliver.msh@@--json@@-o@@sliv
   DEFS "-DSTDERR_MATCH=warning: 1 zero-volume tets between boundary faces .flat slivers from the mesher. were removed"
        "-DEXPECT_FILES=sliver.json@@sliver.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py"
        "-DPY_ARGS=sliver.json@@hexes@@ball")
+# The hexes' boundary nodes on the CAD (Gmsh's closest points) and their volume the CAD's, at
+# the default size.
+find_program(HB_CLI_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)  # python3-gmsh's
+if(HB_CLI_SYSTEM_PYTHON)
+  foreach(_shape cylinder torus sphere)
+    hb_cli_test(cli_cad_fit_${_shape} ARGS "${_cli_data}/${_shape}.geo@@--json@@--threads@@2@@-o@@${_shape}" RC 0
+      DEFS "-DSTDOUT_MATCH=volume error [0-9.e-]+ against the CAD" "-DEXPECT_FILES=${_shape}.json@@${_shape}.msh"
+           "-DPY_EXE=${HB_CLI_SYSTEM_PYTHON}" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_cad_fit.py"
+           "-DPY_ARGS=${_cli_data}/${_shape}.geo@@${_shape}.json@@${_shape}.msh")
+  endforeach()
+endif()
 # Inputs found by the reader fuzz targets (tests/fuzz/, docs/reliability.md): each must end in
 # one line and exit status 1, never a crash.
 hb_cli_test(cli_fuzz_poly_index_overflow ARGS "${_cli_data}/fuzz_poly_index_overflow.poly" RC 1
