@@ -370,7 +370,15 @@ Surface read_tetgen_plc(const std::string &path) {
       }
     }
   }
-  return s;  // holes and regions after the facets are ignored
+  // The hole list (points inside cavities TetGen must leave empty); region attributes after it
+  // are not needed.
+  const long long nholes = tk.done() ? 0 : tk.integer("the number of holes");
+  check_count(nholes, "holes", path);
+  for (long long h = 0; h < nholes; ++h) {
+    tk.integer("a hole number");
+    for (int k = 0; k < 3; ++k) s.holes.push_back(tk.real("a hole coordinate"));
+  }
+  return s;
 }
 
 void clean_and_validate(Surface &s, const std::string &path) {

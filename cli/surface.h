@@ -9,6 +9,7 @@ namespace hbcli {
 struct Surface {
   std::vector<double> xyz;    // 3 per vertex
   std::vector<int64_t> tris;  // 3 per triangle, 0-based
+  std::vector<double> holes;  // 3 per point inside a cavity (TetGen's hole list)
   int64_t num_vertices() const { return int64_t(xyz.size() / 3); }
   int64_t num_triangles() const { return int64_t(tris.size() / 3); }
 };
@@ -23,6 +24,11 @@ Surface read_tetgen_plc(const std::string &path);  // .poly or .smesh (nodes inl
 // surface can be given to TetGen: finite coordinates, no degenerate triangle, every edge
 // shared by exactly two triangles. Throws InputError naming the first problem.
 void clean_and_validate(Surface &s, const std::string &path);
+
+// Without hole points from the file: the shells (edge-connected triangle sets) nested at an odd
+// depth inside others bound cavities; a point inside each becomes a hole (surface_shells.cpp).
+// Returns the number of cavities found.
+int find_cavities(Surface &s);
 
 // Volume enclosed (absolute value of the divergence-theorem sum) and mean edge length.
 double enclosed_volume(const Surface &s);

@@ -93,6 +93,11 @@ void run_tetgen(const Surface &s, double max_volume, bool verbose, Tetrahedraliz
     fc.polygonlist[0].vertexlist = new int[3];
     for (int k = 0; k < 3; ++k) fc.polygonlist[0].vertexlist[k] = int(s.tris[size_t(3 * f + k)]);
   }
+  in.numberofholes = int(s.holes.size() / 3);
+  if (in.numberofholes > 0) {
+    in.holelist = new REAL[s.holes.size()];
+    std::copy(s.holes.begin(), s.holes.end(), in.holelist);
+  }
   char sw[64];
   std::snprintf(sw, sizeof sw, "pq1.414a%.6g%s", max_volume, verbose ? "" : "Q");
   try {
@@ -137,6 +142,8 @@ TetInput read_surface_and_tetrahedralize(const std::string &path, const MeshingO
             : ext == ".ply" ? read_ply(path)
                             : read_tetgen_plc(path);
   clean_and_validate(s, path);
+  const bool holes_from_file = !s.holes.empty();
+  const int cavities = holes_from_file ? int(s.holes.size() / 3) : find_cavities(s);
   TetInput m;
   m.kind = "surface";
   m.mesher = "tetgen";
@@ -157,6 +164,10 @@ TetInput read_surface_and_tetrahedralize(const std::string &path, const MeshingO
     }
   }
   compact_nodes(m);
+  if (cavities > 0)
+    m.meshing = "TetGen at size " + std::to_string(m.mesh_size) + ", " + std::to_string(cavities) +
+                (cavities > 1 ? " cavities" : " cavity") + " left empty (hole points " +
+                (holes_from_file ? "from the file)" : "from the nesting of its shells)");
   return m;
 }
 

@@ -71,6 +71,15 @@ if(HB_CLI_SYSTEM_PYTHON)
            "-DPY_EXE=${HB_CLI_SYSTEM_PYTHON}" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_cad_fit.py"
            "-DPY_ARGS=${_cli_data}/${_shape}.geo@@${_shape}.json@@${_shape}.msh")
   endforeach()
+  # A box with a cubic cavity (volume 0.875) stays hollow: from the nesting of the STL's shells,
+  # from the hole list of the .poly. Not in the ASan run (TetGen: RTLD_DEEPBIND).
+  foreach(_fmt stl poly)
+    hb_cli_test(cli_cavity_${_fmt} ARGS "${_cli_data}/box_cavity.${_fmt}@@--json@@--threads@@2@@-o@@cavity" RC 0
+      DEFS "-DSTDOUT_MATCH=1 cavity left empty" "-DEXPECT_FILES=cavity.json@@cavity.msh"
+           "-DPY_EXE=${HB_CLI_SYSTEM_PYTHON}" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_cavity.py"
+           "-DPY_ARGS=cavity.json@@cavity.msh@@0.875@@2")
+    set_tests_properties(cli_cavity_${_fmt} PROPERTIES LABELS no_asan)
+  endforeach()
 endif()
 # Inputs found by the reader fuzz targets (tests/fuzz/, docs/reliability.md): each must end in
 # one line and exit status 1, never a crash.

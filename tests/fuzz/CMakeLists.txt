@@ -15,7 +15,8 @@ set(_fuzz_flags -fsanitize=fuzzer-no-link)
 
 # Gmsh's family.
 add_library(hb_fuzz_gmsh_reader STATIC ${_cli}/read_gmsh.cpp ${_cli}/msh2_check.cpp
-  ${_cli}/classification.cpp ${_cli}/input_mesh.cpp ${_cli}/isolated.cpp)
+  ${_cli}/classification.cpp ${_cli}/input_mesh.cpp ${_cli}/isolated.cpp
+  ${_cli}/gmsh_attempts.cpp ${_cli}/gmsh_sizes.cpp)
 target_include_directories(hb_fuzz_gmsh_reader PUBLIC ${_cli})
 target_compile_options(hb_fuzz_gmsh_reader PRIVATE ${_fuzz_flags} -Wall -Wextra)
 target_link_libraries(hb_fuzz_gmsh_reader PUBLIC HB::gmsh)
@@ -24,7 +25,7 @@ target_link_libraries(hb_fuzz_gmsh_reader PUBLIC HB::gmsh)
 # RTLD_DEEPBIND (which the sanitizer runtime refuses); see cli/tetgen_mesh.cpp.
 get_filename_component(_tetgen_real ${HB_TETGEN_LIB} REALPATH)
 add_library(hb_fuzz_surface_reader STATIC ${_cli}/read_surface.cpp ${_cli}/tetgen_mesh.cpp
-  ${_cli}/input_mesh.cpp ${_cli}/isolated.cpp)
+  ${_cli}/surface_shells.cpp ${_cli}/input_mesh.cpp ${_cli}/isolated.cpp)
 target_include_directories(hb_fuzz_surface_reader PUBLIC ${_cli}
   PRIVATE $<TARGET_PROPERTY:HB::tetgen,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_definitions(hb_fuzz_surface_reader PRIVATE TETLIBRARY HB_CLI_TETGEN_NO_DEEPBIND
