@@ -161,7 +161,7 @@ AttemptsResult run_mesh_attempts(const std::string &what, bool quiet,
         plan.insert(plan.end(), full.begin() + 1, full.end());
       }
       last_error = msg;
-      r.failures += (r.failures.empty() ? "" : "; ") + describe(plan[i]) + " failed";
+      if (i == 0) r.first_failure = last_gmsh_error(text).empty() ? msg : last_gmsh_error(text);
     }
   }
   throw InputError(first_error + " (and with every other of the " + std::to_string(plan.size()) +

@@ -52,7 +52,7 @@ struct AttemptsResult {
   std::string answer;     // the successful child's answer
   MeshAttempt attempt;
   std::size_t index = 0;  // 1-based
-  std::string failures;   // what the earlier attempts said, one "; "-separated entry each
+  std::string first_failure;  // what the first attempt's failure said, when index > 1
 };
 
 // Runs work(attempt, log_fd, answer) in a child process (run_isolated) for each attempt of the

@@ -18,9 +18,9 @@ double uniform_size(double volume, double tets) { return std::cbrt(6.0 * std::sq
 double uniform_count(double volume, double size) { return 6.0 * std::sqrt(2.0) * volume / (size * size * size); }
 constexpr double kDelaunayExcess = 1.6;
 
-// Peak memory of the whole run per input tet, measured on the CLI (HexMe parts, 20k-200k tets,
-// through the blocks stage), with a margin.
-constexpr double kBytesPerTet = 40e3;
+// Peak memory of the whole run per input tet, with a margin of three: the CLI through the blocks
+// stage measured 1.3 kB per tet (HexMe s07 at 50k tets: 65 MB), and Gmsh's child about as much.
+constexpr double kBytesPerTet = 4e3;
 
 std::string fmt(const char *f, double v) {
   char buf[64];

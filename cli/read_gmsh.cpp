@@ -206,7 +206,8 @@ TetInput read_with_gmsh(const std::string &path, bool is_cad, const MeshingOptio
       pack(out, read_in_gmsh(path, true, mo, a, fd));
     });
     d = unpack(r.answer);
-    m.meshing = d.sizes + " (" + describe(r.attempt) + (r.index > 1 ? ", attempt " + std::to_string(r.index) + ": " + r.failures : "") + ")";
+    m.meshing = d.sizes + " (" + describe(r.attempt) +
+                (r.index > 1 ? ", attempt " + std::to_string(r.index) + "; the first failed: " + r.first_failure : "") + ")";
   } else {
     d = unpack(run_isolated(what, "Gmsh", !mo.verbose,
                             [&](std::string &out) { pack(out, read_in_gmsh(path, false, mo, MeshAttempt{}, -1)); }));

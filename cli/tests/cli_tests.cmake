@@ -55,7 +55,10 @@ hb_cli_test(cli_coarse_cad_remeshed ARGS "${_cli_data}/coarse_prism.geo@@--json@
 # Gmsh fails on this tube with the first algorithms (a PLC error): the third attempt meshes it
 # and the summary says so.
 hb_cli_test(cli_gmsh_retry ARGS "${_cli_data}/thin_tube.geo@@--size@@1@@--stage@@field@@--iterations@@1" RC "0@@3"
-  DEFS "-DSTDOUT_MATCH=meshing +uniform size 1: [0-9]+ tets .Delaunay 2D, Delaunay 3D, attempt 3: Frontal-Delaunay 2D, Delaunay 3D failed; Frontal-Delaunay 2D, HXT 3D failed.\nmesh +ok")
+  DEFS "-DSTDOUT_MATCH=meshing +uniform size 1: [0-9]+ tets .Delaunay 2D, Delaunay 3D, attempt 3; the first failed: PLC Error: +A segment and a facet intersect at point.\nmesh +ok")
+# A size whose tets this machine cannot hold is refused before Gmsh meshes, with the limit.
+hb_cli_test(cli_size_beyond_memory ARGS "${_cli_data}/cylinder.geo@@--size@@1e-4" RC 1
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--size 0.0001 would give about 1.07e.13 tets, more than this machine's .* GB of memory holds")
 # A Gmsh mesh with a zero-volume sliver on a face: removed with a warning, then hexes.
 hb_cli_test(cli_sliver_hexes ARGS "${_cli_data}/box_sliver.msh@@--json@@-o@@sliver" RC 0
   DEFS "-DSTDERR_MATCH=warning: 1 zero-volume tets between boundary faces .flat slivers from the mesher. were removed"
