@@ -3,7 +3,9 @@
 #include <gmsh.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 
 #include "isolated.h"
 
@@ -79,6 +81,12 @@ std::string last_gmsh_error(const std::string &log) {
   if (at == std::string::npos) return "";
   const size_t from = at + tag.size();
   return log.substr(from, log.find('\n', from) - from);
+}
+
+// What Gmsh said, without the "'file': Gmsh could not tet-mesh it: " before it.
+std::string own_words(const std::string &msg) {
+  const size_t at = msg.find(kMeshingFailed);
+  return at == std::string::npos ? msg : msg.substr(std::min(msg.size(), at + std::strlen(kMeshingFailed) + 2));
 }
 
 std::string build_options() {
@@ -164,9 +172,10 @@ AttemptsResult run_mesh_attempts(const std::string &what, bool quiet,
       if (i == 0) r.first_failure = last_gmsh_error(text).empty() ? msg : last_gmsh_error(text);
     }
   }
-  throw InputError(first_error + " (and with every other of the " + std::to_string(plan.size()) +
-                   " Gmsh algorithms and sizes tried" +
-                   (last_error != first_error ? "; the last said: " + last_error : std::string()) + ")");
+  const std::string last = own_words(last_error);
+  throw InputError(first_error + " (nor with the other " + std::to_string(plan.size() - 1) +
+                   " choices of Gmsh's algorithms and sizes tried" +
+                   (last != own_words(first_error) ? "; the last said: " + last : std::string()) + ")");
 }
 
 }  // namespace hbcli

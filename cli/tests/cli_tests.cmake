@@ -56,6 +56,9 @@ hb_cli_test(cli_coarse_cad_remeshed ARGS "${_cli_data}/coarse_prism.geo@@--json@
 # and the summary says so.
 hb_cli_test(cli_gmsh_retry ARGS "${_cli_data}/thin_tube.geo@@--size@@1@@--stage@@field@@--iterations@@1" RC "0@@3"
   DEFS "-DSTDOUT_MATCH=meshing +uniform size 1: [0-9]+ tets .Delaunay 2D, Delaunay 3D, attempt 3; the first failed: PLC Error: +A segment and a facet intersect at point.\nmesh +ok")
+# When every attempt fails, the error is Gmsh's own message (one line, exit status 1).
+hb_cli_test(cli_gmsh_all_attempts_fail ARGS "${_cli_data}/thinner_tube.geo@@--size@@0.5" RC 1
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=Gmsh could not tet-mesh it: PLC Error: +A segment and a facet intersect at point .nor with the other 25 choices of Gmsh's algorithms and sizes tried; the last said: HXT 3D mesh failed.")
 # A size whose tets this machine cannot hold is refused before Gmsh meshes, with the limit.
 hb_cli_test(cli_size_beyond_memory ARGS "${_cli_data}/cylinder.geo@@--size@@1e-4" RC 1
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--size 0.0001 would give about 1.07e.13 tets, more than this machine's .* GB of memory holds")
