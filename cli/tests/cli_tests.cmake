@@ -52,10 +52,46 @@ foreach(_fmt poly smesh)
   # TetGen is loaded with RTLD_DEEPBIND, which AddressSanitizer refuses: not in the ASan run.
   set_tests_properties(cli_${_fmt}_cube_hexes PROPERTIES LABELS no_asan)
 endforeach()
-# A CAD file whose own sizes give 10 tets is meshed at about 5000 instead, says so, and meshes.
+# A CAD file whose own sizes give 10 tets is meshed at the part's default sizes instead, says so,
+# and meshes.
 hb_cli_test(cli_coarse_cad_remeshed ARGS "${_cli_data}/coarse_prism.geo@@--json@@--quiet@@-o@@coarse" RC 0
   DEFS "-DEXPECT_FILES=coarse.json@@coarse.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py"
        "-DPY_ARGS=coarse.json@@remeshed@@hexes@@ball")
+# Gmsh fails on this tube with the first algorithms (a PLC error): the third attempt meshes it
+# and the summary says so.
+hb_cli_test(cli_gmsh_retry ARGS "${_cli_data}/thin_tube.geo@@--size@@1@@--stage@@field@@--iterations@@1" RC "0@@3"
+  DEFS "-DSTDOUT_MATCH=meshing +uniform size 1: [0-9]+ tets .Delaunay 2D, Delaunay 3D, attempt 3; the first failed: PLC Error: +A segment and a facet intersect at point.\nmesh +ok")
+# When every attempt fails, the error is Gmsh's own message (one line, exit status 1).
+hb_cli_test(cli_gmsh_all_attempts_fail ARGS "${_cli_data}/thinner_tube.geo@@--size@@0.5@@--quiet" RC 1
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=Gmsh could not tet-mesh it: PLC Error: +A segment and a facet intersect at point .nor with the other 25 choices of Gmsh's algorithms and sizes tried; the last said: HXT 3D mesh failed.")
+# A size whose tets this machine cannot hold is refused before Gmsh meshes, with the limit.
+hb_cli_test(cli_size_beyond_memory ARGS "${_cli_data}/cylinder.geo@@--size@@1e-4@@--quiet" RC 1
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--size 0.0001 would give about 1.07e.13 tets, more than this machine's .* GB of memory holds")
+# A Gmsh mesh with a zero-volume sliver on a face: removed with a warning, then hexes.
+hb_cli_test(cli_sliver_hexes ARGS "${_cli_data}/box_sliver.msh@@--json@@-o@@sliver" RC 0
+  DEFS "-DSTDERR_MATCH=warning: 1 zero-volume tets between boundary faces .flat slivers from the mesher. were removed"
+       "-DEXPECT_FILES=sliver.json@@sliver.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py"
+       "-DPY_ARGS=sliver.json@@hexes@@ball")
+# The hexes' boundary nodes on the CAD (Gmsh's closest points) and their volume the CAD's, at
+# the default size.
+find_program(HB_CLI_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)  # python3-gmsh's
+if(HB_CLI_SYSTEM_PYTHON)
+  foreach(_shape cylinder torus sphere)
+    hb_cli_test(cli_cad_fit_${_shape} ARGS "${_cli_data}/${_shape}.geo@@--json@@--threads@@2@@-o@@${_shape}" RC 0
+      DEFS "-DSTDOUT_MATCH=volume error [0-9.e-]+ against the CAD" "-DEXPECT_FILES=${_shape}.json@@${_shape}.msh"
+           "-DPY_EXE=${HB_CLI_SYSTEM_PYTHON}" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_cad_fit.py"
+           "-DPY_ARGS=${_cli_data}/${_shape}.geo@@${_shape}.json@@${_shape}.msh")
+  endforeach()
+  # A box with a cubic cavity (volume 0.875) stays hollow: from the nesting of the STL's shells,
+  # from the hole list of the .poly. Not in the ASan run (TetGen: RTLD_DEEPBIND).
+  foreach(_fmt stl poly)
+    hb_cli_test(cli_cavity_${_fmt} ARGS "${_cli_data}/box_cavity.${_fmt}@@--json@@--threads@@2@@-o@@cavity" RC 0
+      DEFS "-DSTDOUT_MATCH=1 cavity left empty" "-DEXPECT_FILES=cavity.json@@cavity.msh"
+           "-DPY_EXE=${HB_CLI_SYSTEM_PYTHON}" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_cavity.py"
+           "-DPY_ARGS=cavity.json@@cavity.msh@@0.875@@2")
+    set_tests_properties(cli_cavity_${_fmt} PROPERTIES LABELS no_asan)
+  endforeach()
+endif()
 # Inputs found by the reader fuzz targets (tests/fuzz/, docs/reliability.md): each must end in
 # one line and exit status 1, never a crash.
 hb_cli_test(cli_fuzz_poly_index_overflow ARGS "${_cli_data}/fuzz_poly_index_overflow.poly" RC 1
@@ -138,7 +174,7 @@ hb_cli_test(cli_geo_is_trusted_code ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@
 hb_cli_test(cli_tets_over_limit ARGS "${_cli_data}/cube.stl@@--tets@@9223372036854775807@@--quiet" RC 2
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--tets asks for about 9.22e\\+18 tetrahedra.*--no-work-limit")
 hb_cli_test(cli_size_over_limit ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--size@@1e-4@@--quiet" RC 1
-  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--size asks for about 4.07e\\+12 tetrahedra.*--no-work-limit")
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--size 0.0001 would give about .* tets, more than this machine.s .* memory holds.*--no-work-limit")
 hb_cli_test(cli_hex_size_over_limit ARGS "${_cli_data}/cube.stl@@--hex-size@@0.001@@--quiet" RC 2
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--hex-size asks for about 1e\\+09 hexahedra.*--no-work-limit")
 hb_cli_test(cli_hex_size_subnormal ARGS "${_cli_data}/cube.stl@@--hex-size@@1e-320@@--no-work-limit@@--quiet" RC 1
