@@ -35,7 +35,7 @@ set(HB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-convers
 file(GLOB_RECURSE HB_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(hexblocks_engine STATIC ${HB_ENGINE_SOURCES})
 target_include_directories(hexblocks_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(hexblocks_engine PUBLIC Eigen3::Eigen HB::lbfgspp OpenMP::OpenMP_CXX)
+target_link_libraries(hexblocks_engine PUBLIC Eigen3::Eigen HB::lbfgspp HB::boost_graph OpenMP::OpenMP_CXX)
 target_compile_options(hexblocks_engine PRIVATE ${HB_WARNINGS})
 set_target_properties(hexblocks_engine PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 

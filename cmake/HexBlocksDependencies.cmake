@@ -17,6 +17,14 @@ endif()
 add_library(HB::lbfgspp INTERFACE IMPORTED)
 target_include_directories(HB::lbfgspp SYSTEM INTERFACE ${HB_LBFGSPP_INCLUDE})
 
+# Boost.Graph's Boykov-Kolmogorov max-flow (header-only) for the polycube labelling's graph cut.
+find_path(HB_BOOST_GRAPH_INCLUDE boost/graph/boykov_kolmogorov_max_flow.hpp PATHS /usr/include /usr/local/include)
+if(NOT HB_BOOST_GRAPH_INCLUDE)
+  hb_missing("Boost.Graph (boost/graph/boykov_kolmogorov_max_flow.hpp)" "libboost-graph-dev")
+endif()
+add_library(HB::boost_graph INTERFACE IMPORTED)
+target_include_directories(HB::boost_graph SYSTEM INTERFACE ${HB_BOOST_GRAPH_INCLUDE})
+
 find_package(OpenMP QUIET COMPONENTS CXX)
 if(NOT OpenMP_CXX_FOUND)
   hb_missing("OpenMP for C++" "g++")

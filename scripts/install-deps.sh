@@ -8,7 +8,7 @@ packages=(
   # build
   cmake make g++ gfortran binutils pkg-config
   # engine dependencies
-  libeigen3-dev liblbfgspp-dev libtet1.5-dev
+  libeigen3-dev liblbfgspp-dev libtet1.5-dev libboost-graph-dev
   # Gmsh: the program (plugin tests), the SDK (CLI, tests), the private headers (plugin), Python API
   gmsh libgmsh-dev libgmsh-private-headers-dev python3-gmsh
   # tests

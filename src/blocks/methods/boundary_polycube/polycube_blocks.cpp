@@ -1,7 +1,5 @@
 #include "blocks/methods/boundary_polycube/polycube_blocks.h"
 
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -70,40 +68,22 @@ void mesh_polycube_map(const TetMesh &mesh, const PolycubeMap &map, double paddi
   progress.report(1.0, "hex mesh");
 }
 
-BlockMeshResult mesh_polycube_fallback(const TetMesh &mesh, const FrameField &field, const Params &params,
-                                       const Progress &progress) {
-  if (mesh.num_components != 1)
-    fail(Status::NotImplemented, "polycube fallback: the mesh has " + std::to_string(mesh.num_components) +
-                                     " connected components");
-  BlockMeshResult out;
-  out.hex_size = effective_hex_size(mesh, params);
-  if (!(out.hex_size > 0)) fail(Status::InvalidArgument, "mesh_blocks: the hex size must be positive");
+namespace {
+
+// The fallback with one labelling: charts -> refinement -> map -> hexes. The map is the plain
+// least squares, untangled where it folds. Where that fails, two repairs, each meshed, and the
+// mesh with the better worst hex kept: 3 rounds as rigid as possible (which spread a large
+// bending but move the planes) and the plain map untangled by the foldover-free map
+// (foldover_free_map.h, which keeps every plane); neither is better on every shape.
+void mesh_with_labelling(const TetMesh &mesh, const FrameField &field, ChartLabelling how, const Progress &progress,
+                         BlockMeshResult &out) {
   progress.report(0.0, "polycube labelling");
-  const PolycubeCharts charts = label_polycube_charts(mesh, field, out.hex_size);
+  const PolycubeCharts charts = label_polycube_charts(mesh, field, out.hex_size, how);
   progress.report(0.1, "polycube parametrization");
   // The map and the hexes are made on the refined mesh (polycube_refine.h); the tets each block
   // covers (tet_blocks) are still found on the caller's mesh.
   const PolycubeRefinement split = refine_for_polycube(mesh, charts.tri_chart, charts.chart_axis);
   const std::vector<Mat3> frames(size_t(split.mesh.num_nodes()), charts.frame);
-  // The plain least squares first; where it folds, 3 rounds as rigid as possible (which
-  // spread a large bending, but move the planes and may fold what the plain map did not).
-  PolycubeMap map;
-  PolycubeRelaxation relax;
-  relax.untangle = true;
-  try {
-    map = compute_polycube_map(split.mesh, frames, split.tri_chart, charts.chart_axis, out.hex_size / 3.0, relax);
-  } catch (const Error &plain) {
-    if (plain.status() != Status::NotImplemented) throw;
-    if (std::getenv("HB_DEBUG")) std::fprintf(stderr, "polycube fallback: %s; as rigid as possible\n", plain.what());
-    relax.rigid_iterations = 3;
-    try {
-      map = compute_polycube_map(split.mesh, frames, split.tri_chart, charts.chart_axis, out.hex_size / 3.0, relax);
-    } catch (const Error &rigid) {
-      if (rigid.status() != Status::NotImplemented) throw;
-      fail(Status::NotImplemented, "polycube fallback (" + std::to_string(charts.chart_axis.size()) + " charts): " +
-                                       plain.what() + "; as rigid as possible: " + rigid.what());
-    }
-  }
   // The boundary quads come from a least-squares map, uneven where charts meet on a smooth
   // surface: the Surface nodes slide on the boundary while the smoothing evens them. The
   // block edges on smooth parts of the boundary may need the padding layer
@@ -112,13 +92,63 @@ BlockMeshResult mesh_polycube_fallback(const TetMesh &mesh, const FrameField &fi
   std::vector<Index> all_tris(mesh.boundary_tris.size());
   for (size_t b = 0; b < all_tris.size(); ++b) all_tris[b] = Index(b);
   const SideProjector surface(mesh, all_tris);
-  mesh_polycube_map(split.mesh, map, 0.5 * out.hex_size,
-                    [&](size_t, Vec3 &p) {
-                      p = surface.onto_surface(p);
-                      return true;
-                    },
-                    progress, out);
-  return out;
+  const BlockMeshResult empty = out;
+  std::string folds;
+  bool found = false;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    PolycubeRelaxation relax;
+    relax.untangle = true;
+    relax.rigid_iterations = attempt == 1 ? 3 : 0;
+    relax.foldover_free = attempt == 2;
+    static const char *const kAttempt[3] = {"", "; as rigid as possible: ", "; foldover-free: "};
+    try {
+      const PolycubeMap map =
+          compute_polycube_map(split.mesh, frames, split.tri_chart, charts.chart_axis, out.hex_size / 3.0, relax);
+      BlockMeshResult hexes = empty;
+      mesh_polycube_map(split.mesh, map, 0.5 * out.hex_size,
+                        [&](size_t, Vec3 &p) {
+                          p = surface.onto_surface(p);
+                          return true;
+                        },
+                        progress, hexes);
+      if (!found || hexes.min_scaled_jacobian > out.min_scaled_jacobian) out = std::move(hexes);
+      found = true;
+      if (attempt == 0) return;
+    } catch (const Error &e) {
+      if (e.status() != Status::NotImplemented && e.status() != Status::Blocks) throw;
+      folds += kAttempt[attempt] + std::string(e.what());
+    }
+  }
+  if (!found) fail(Status::NotImplemented, std::to_string(charts.chart_axis.size()) + " charts: " + folds);
+}
+
+}  // namespace
+
+BlockMeshResult mesh_polycube_fallback(const TetMesh &mesh, const FrameField &field, const Params &params,
+                                       const Progress &progress) {
+  if (mesh.num_components != 1)
+    fail(Status::NotImplemented, "polycube fallback: the mesh has " + std::to_string(mesh.num_components) +
+                                     " connected components");
+  BlockMeshResult base;
+  base.hex_size = effective_hex_size(mesh, params);
+  if (!(base.hex_size > 0)) fail(Status::InvalidArgument, "mesh_blocks: the hex size must be positive");
+  // The nearest-direction labelling first (where it settles, its charts keep the small
+  // features); where it does not, or its map cannot be meshed, the graph cut's (compact charts
+  // with borders on the features, repaired until valid).
+  std::string why;
+  Status last = Status::NotImplemented;
+  for (const ChartLabelling how : {ChartLabelling::Nearest, ChartLabelling::GraphCut}) {
+    BlockMeshResult out = base;
+    try {
+      mesh_with_labelling(mesh, field, how, progress, out);
+      return out;
+    } catch (const Error &e) {
+      if (e.status() != Status::NotImplemented && e.status() != Status::Blocks) throw;
+      last = e.status();
+      why += std::string(why.empty() ? "" : "; ") + (how == ChartLabelling::GraphCut ? "graph cut: " : "nearest: ") + e.what();
+    }
+  }
+  fail(last, "polycube fallback: " + why);
 }
 
 }  // namespace hb

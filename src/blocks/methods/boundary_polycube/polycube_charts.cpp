@@ -5,7 +5,11 @@
 #include <cmath>
 #include <string>
 
+#include "blocks/methods/boundary_polycube/boundary_triangles.h"
 #include "blocks/methods/boundary_polycube/chart_axes.h"
+#include "blocks/methods/boundary_polycube/polycube_graphcut.h"
+#include "blocks/methods/boundary_polycube/polycube_repair.h"
+#include "blocks/methods/boundary_polycube/polycube_validity.h"
 #include "core/error.h"
 
 namespace hb {
@@ -15,42 +19,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kNoLabel = -1;
 
-// Direction of label L (2k: +a_k, 2k+1: -a_k).
-Vec3 direction(const Mat3 &frame, int label) {
-  const Vec3 a = frame.col(label / 2);
-  return label % 2 == 0 ? a : Vec3(-a);
-}
+using Boundary = BoundaryTriangles;
 
-struct Boundary {
-  std::vector<Vec3> normal;                        // unit outward normal per triangle
-  std::vector<double> area;                        // per triangle
-  std::vector<std::array<Index, 3>> neighbour;     // across each edge, -1 at none
-  std::vector<std::array<double, 3>> edge_length;  // of those edges
-};
-
-Boundary boundary_of(const TetMesh &mesh) {
-  const size_t nb = mesh.boundary_tris.size();
-  Boundary b;
-  b.normal.resize(nb);
-  b.area.resize(nb);
-  b.neighbour.resize(nb);
-  b.edge_length.resize(nb);
-  for (size_t t = 0; t < nb; ++t) {
-    const auto &v = mesh.boundary_tris[t];
-    const Vec3 c = (mesh.points[v[1]] - mesh.points[v[0]]).cross(mesh.points[v[2]] - mesh.points[v[0]]);
-    b.area[t] = 0.5 * c.norm();
-    b.normal[t] = b.area[t] > 0 ? Vec3(c.normalized()) : Vec3::Zero();
-    const auto &fe = mesh.face_edges[size_t(mesh.boundary_faces[t])];
-    for (int i = 0; i < 3; ++i) {
-      const Index e = fe[size_t(i)];
-      const auto &pair = mesh.edge_boundary_tris[size_t(e)];
-      b.neighbour[t][size_t(i)] = pair[0] == Index(t) ? pair[1] : pair[0];
-      const auto &ev = mesh.edges[size_t(e)];
-      b.edge_length[t][size_t(i)] = (mesh.points[ev[1]] - mesh.points[ev[0]]).norm();
-    }
-  }
-  return b;
-}
+Vec3 direction(const Mat3 &frame, int label) { return label_direction(frame, label); }
 
 // How well the boundary follows a frame: the area-weighted cubic harmonic sum_k (n . a_k)^4,
 // 1 where a face is aligned with an axis and 1/3 at the worst orientation.
@@ -111,34 +82,12 @@ void smooth_labels(const Boundary &b, const Mat3 &frame, std::vector<int> &label
   }
 }
 
-// Connected regions of one label across triangle edges; returns the chart count.
-Index find_charts(const Boundary &b, const std::vector<int> &label, std::vector<Index> &chart) {
-  chart.assign(label.size(), -1);
-  Index n = 0;
-  std::vector<Index> stack;
-  for (size_t s = 0; s < label.size(); ++s) {
-    if (chart[s] >= 0) continue;
-    chart[s] = n;
-    stack.assign(1, Index(s));
-    while (!stack.empty()) {
-      const Index t = stack.back();
-      stack.pop_back();
-      for (Index o : b.neighbour[size_t(t)])
-        if (o >= 0 && chart[size_t(o)] < 0 && label[size_t(o)] == label[s]) {
-          chart[size_t(o)] = n;
-          stack.push_back(o);
-        }
-    }
-    ++n;
-  }
-  return n;
-}
-
 // Charts smaller than min_area take the neighbouring label they share the longest border with
 // (among labels the chart faces on average). Returns whether a label changed.
-bool absorb_small_charts(const Boundary &b, const Mat3 &frame, double min_area, std::vector<int> &label) {
+bool absorb_small_charts(const TetMesh &mesh, const Boundary &b, const Mat3 &frame, double min_area,
+                         std::vector<int> &label) {
   std::vector<Index> chart;
-  const Index n = find_charts(b, label, chart);
+  const Index n = label_charts(mesh, label, chart);
   std::vector<double> area(size_t(n), 0.0);
   std::vector<std::array<double, 6>> border(size_t(n), std::array<double, 6>{});
   std::vector<std::array<double, 6>> facing(size_t(n), std::array<double, 6>{});
@@ -226,37 +175,52 @@ bool absorb_pinched_triangles(const TetMesh &mesh, std::vector<int> &label) {
 
 }  // namespace
 
-PolycubeCharts label_polycube_charts(const TetMesh &mesh, const FrameField &field, double hex_size) {
+PolycubeCharts label_polycube_charts(const TetMesh &mesh, const FrameField &field, double hex_size,
+                                     ChartLabelling how) {
   if (mesh.boundary_tris.empty()) fail(Status::InvalidArgument, "mesh_blocks: the mesh has no boundary");
-  const Boundary b = boundary_of(mesh);
+  const Boundary b = boundary_triangles(mesh);
   PolycubeCharts out;
   out.frame = choose_frame(mesh, field, b);
 
   std::vector<int> &label = out.tri_label;
-  label.assign(b.normal.size(), 0);
-  for (size_t t = 0; t < label.size(); ++t) {
-    double best = -2;
-    for (int l = 0; l < 6; ++l) {
-      const double nd = b.normal[t].dot(direction(out.frame, l));
-      if (nd > best) best = nd, label[t] = l;
+  if (how == ChartLabelling::GraphCut) {
+    label = graphcut_labels(mesh, out.frame, hex_size);
+  } else {
+    label.assign(b.normal.size(), 0);
+    for (size_t t = 0; t < label.size(); ++t) {
+      double best = -2;
+      for (int l = 0; l < 6; ++l) {
+        const double nd = b.normal[t].dot(direction(out.frame, l));
+        if (nd > best) best = nd, label[t] = l;
+      }
     }
+    smooth_labels(b, out.frame, label);
   }
-  smooth_labels(b, out.frame, label);
 
   // Cleaning rounds: each pass can undo the other's work at a few triangles, so they alternate
-  // until neither changes anything.
+  // until neither changes anything; then (GraphCut) one round of repair, and the cleaning again.
+  const double min_area = hex_size * hex_size;
+  const int rounds = how == ChartLabelling::GraphCut ? 60 : 30;
   bool clean = false;
-  for (int round = 0; round < 30 && !clean; ++round) {
-    const bool absorbed = absorb_small_charts(b, out.frame, hex_size * hex_size, label);
+  for (int round = 0; round < rounds && !clean; ++round) {
+    const bool absorbed = absorb_small_charts(mesh, b, out.frame, min_area, label);
     const bool separated = separate_opposites(mesh, b, out.frame, label);
     const bool unpinched = !absorbed && !separated && absorb_pinched_triangles(mesh, label);
     clean = !absorbed && !separated && !unpinched;
+    if (clean && how == ChartLabelling::GraphCut) clean = !repair_round(mesh, out.frame, min_area, label);
+  }
+  if (how == ChartLabelling::GraphCut) {
+    const std::vector<LabellingFault> faults = faults_to_repair(mesh, label, min_area);
+    if (!faults.empty())
+      fail(Status::NotImplemented, "polycube fallback: the graph-cut labelling is still invalid after " +
+                                       std::to_string(rounds) + " rounds of repair (" + std::to_string(faults.size()) +
+                                       " faults, the first: " + faults.front().message + ")");
   }
   if (!clean)
     fail(Status::NotImplemented, "polycube fallback: the boundary labelling did not settle (small or opposite "
                                  "charts keep reappearing)");
 
-  const Index n = find_charts(b, label, out.tri_chart);
+  const Index n = label_charts(mesh, label, out.tri_chart);
   out.chart_axis.assign(size_t(n), -1);
   double aligned = 0, total = 0;
   const double cos20 = std::cos(20.0 * kPi / 180.0);

@@ -27,7 +27,16 @@ struct PolycubeCharts {
   double aligned_fraction = 0.0;   // boundary area whose normal is within 20 degrees of its label
 };
 
-// Throws Error(NotImplemented) when the cleaning does not converge to a valid labelling.
-PolycubeCharts label_polycube_charts(const TetMesh &mesh, const FrameField &field, double hex_size);
+// How the labels are found before the cleaning:
+//  - Nearest: each triangle's nearest direction, smoothed by iterated conditional modes;
+//  - GraphCut: the graph cut of polycube_graphcut.h (compact charts, borders on features),
+//    and after the cleaning the local repair of polycube_repair.h until the validity criteria
+//    of polycube_validity.h hold (charts with holes through the part allowed).
+enum class ChartLabelling { Nearest, GraphCut };
+
+// Throws Error(NotImplemented) when the cleaning (and, for GraphCut, the repair) does not
+// converge to a valid labelling; the message names the criterion that still fails.
+PolycubeCharts label_polycube_charts(const TetMesh &mesh, const FrameField &field, double hex_size,
+                                     ChartLabelling how = ChartLabelling::Nearest);
 
 }  // namespace hb

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "blocks/methods/polycube/foldover_free_map.h"
+
 namespace hb {
 
 namespace {
@@ -29,12 +31,7 @@ Index untangle_param_map(const TetMesh &mesh, const std::vector<int> &tri_axis, 
   auto folded = [&](size_t t) { return !(param_volume(uvw, mesh.tets[t]) > 1e-8 * volume[t]); };
 
   // free[v][d]: v may move along axis d, which no chart at v is flattened along.
-  std::vector<std::array<char, 3>> free(n, std::array<char, 3>{{1, 1, 1}});
-  for (size_t b = 0; b < mesh.boundary_tris.size(); ++b)
-    for (Index v : mesh.boundary_tris[b]) {
-      if (tri_axis[b] >= 0) free[size_t(v)][size_t(tri_axis[b])] = 0;
-      else free[size_t(v)] = {{0, 0, 0}};
-    }
+  const std::vector<std::array<char, 3>> free = polycube_free_coordinates(mesh, tri_axis);
   std::vector<std::vector<Index>> node_tets(n);
   for (size_t t = 0; t < nt; ++t)
     for (Index v : mesh.tets[t]) node_tets[size_t(v)].push_back(Index(t));

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <string>
 
+#include "blocks/methods/polycube/foldover_free_map.h"
 #include "blocks/methods/polycube/param_untangle.h"
 #include "core/error.h"
 #include "core/disjoint_sets.h"
@@ -134,11 +135,25 @@ std::vector<double> solve_coordinate(const TetMesh &mesh, const std::vector<Elem
   return u;
 }
 
+// Tets whose parametric volume is not above 1e-8 of their physical one.
+Index count_folded(const TetMesh &mesh, const std::vector<Element> &elems, const std::vector<Vec3> &uvw) {
+  Index folded = 0;
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    const auto &tet = mesh.tets[t];
+    Mat3 j;
+    for (int c = 0; c < 3; ++c) j.col(c) = uvw[size_t(tet[size_t(c + 1)])] - uvw[size_t(tet[0])];
+    folded += !(j.determinant() / 6.0 / elems[t].volume > 1e-8);
+  }
+  return folded;
+}
+
 }  // namespace
 
 PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &frames, double merge_tolerance) {
+  PolycubeRelaxation relax;
+  relax.foldover_free = true;
   return compute_polycube_map(mesh, frames, mesh.boundary_tri_surface, surface_axes(mesh, frames), merge_tolerance,
-                              PolycubeRelaxation());
+                              relax);
 }
 
 PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &frames,
@@ -230,11 +245,11 @@ PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &f
       planes.erase(std::unique(planes.begin(), planes.end()), planes.end());
     }
 
-  if (relax.untangle) {
-    std::vector<int> tri_axis(mesh.boundary_tris.size());
-    for (size_t b = 0; b < tri_axis.size(); ++b) tri_axis[b] = chart_axis[size_t(tri_chart[b])];
-    untangle_param_map(mesh, tri_axis, map.uvw);
-  }
+  std::vector<int> tri_axis(mesh.boundary_tris.size());
+  for (size_t b = 0; b < tri_axis.size(); ++b) tri_axis[b] = chart_axis[size_t(tri_chart[b])];
+  if (relax.foldover_free && count_folded(mesh, elems, map.uvw) > 0)
+    untangle_foldover_free(mesh, polycube_free_coordinates(mesh, tri_axis), map.uvw);
+  if (relax.untangle && count_folded(mesh, elems, map.uvw) > 0) untangle_param_map(mesh, tri_axis, map.uvw);
   // The block construction below needs an injective map; a fold means the field is beyond
   // this slice (e.g. a boundary that the frame axes follow only roughly).
   Index folded = 0, worst = -1;

@@ -23,9 +23,10 @@ struct PolycubeMap {
 };
 
 // frames: consistent_frames(). merge_tolerance: surfaces of one axis whose values differ by
-// less than this are put on the same plane (a second solve makes that exact).
+// less than this are put on the same plane (a second solve makes that exact). Where the least
+// squares fold, the foldover-free map untangles them.
 // Throws Error(NotImplemented) when a surface is aligned with no frame axis within 20 degrees
-// or when the map folds (a tet with non-positive parametric volume).
+// or when the map still folds (a tet with non-positive parametric volume).
 PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &frames, double merge_tolerance);
 
 // What the fallback adds to the least squares before the fold check.
@@ -35,13 +36,17 @@ struct PolycubeRelaxation {
   // map that must bend far from the frame (a dodecahedron flattened onto a cube) spreads the
   // bending instead of folding where the charts force it.
   int rigid_iterations = 0;
-  // Nodes move to turn inverted tets right side up (param_untangle.h).
+  // Where the map folds, its inner nodes (and chart nodes within their charts' planes) are
+  // moved by the foldover-free map (foldover_free_map.h), which keeps every plane.
+  bool foldover_free = false;
+  // Nodes move to turn inverted tets right side up (param_untangle.h), where the
+  // foldover-free map leaves some.
   bool untangle = false;
 };
 
 // The same map on any charts of the boundary (the fallback's labelling, polycube_charts.h):
 // tri_chart per boundary triangle, chart_axis per chart (-1: unconstrained). The CAD-surface
-// version above is this one with the surfaces as charts and no relaxation.
+// version above is this one with the surfaces as charts and foldover_free set.
 PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &frames,
                                  const std::vector<Index> &tri_chart, const std::vector<int> &chart_axis,
                                  double merge_tolerance, const PolycubeRelaxation &relax);
