@@ -186,6 +186,33 @@ static void refinement_leaves_no_flattened_chord(void **) {
   assert_true(corners_seen > 0);
 }
 
+// An inner edge asked for (as where a map still folds) is split at its midpoint: one node
+// more, every tet around the edge in two, the volume and the boundary unchanged.
+static void refinement_splits_edges_asked_for(void **) {
+  const TetMesh mesh = build_tet_mesh(structured_box_mesh(3, 3, 3, 3.0, 3.0, 3.0), Params(), Progress());
+  const std::vector<Index> tri_chart(mesh.boundary_tris.size(), 0);
+  const std::vector<int> chart_axis{-1};  // one unconstrained chart: no chord, no corner triangle
+  const Index a = 1 + 4 * (1 + 4 * 1), b = 2 + 4 * (2 + 4 * 2);  // nodes (1,1,1), (2,2,2): a Kuhn diagonal
+  int around = 0;
+  for (const auto &t : mesh.tets)
+    around += std::count(t.begin(), t.end(), a) && std::count(t.begin(), t.end(), b);
+  const PolycubeRefinement r = refine_for_polycube(mesh, tri_chart, chart_axis, {{{a, b}}});
+  double vol0 = 0, vol1 = 0;
+  for (const auto &t : mesh.tets) vol0 += signed_volume(mesh.points, t);
+  for (const auto &t : r.mesh.tets) {
+    const double v = signed_volume(r.mesh.points, t);
+    assert_true(v > 0);
+    vol1 += v;
+  }
+  std::printf("  edge (1,1,1)-(2,2,2): %d tets around it; %zu -> %zu tets\n", around, mesh.tets.size(), r.mesh.tets.size());
+  assert_int_equal(around, 6);
+  assert_int_equal(r.num_chords, 1);
+  assert_int_equal(r.mesh.num_nodes(), mesh.num_nodes() + 1);
+  assert_int_equal(r.mesh.tets.size(), mesh.tets.size() + size_t(around));
+  assert_int_equal(r.mesh.boundary_tris.size(), mesh.boundary_tris.size());
+  assert_true(std::abs(vol1 - vol0) < 1e-12 * vol0);
+}
+
 // A node of a grid pushed through its neighbours folds the tets around it; the untangling
 // turns them right side up with the boundary fixed (every triangle's axis -1), and a map with
 // no fold is left exactly as it was.
@@ -296,6 +323,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(sphere_is_six_charts),
       cmocka_unit_test(refinement_leaves_no_flattened_chord),
+      cmocka_unit_test(refinement_splits_edges_asked_for),
       cmocka_unit_test(untangling_unfolds_a_pushed_node),
       cmocka_unit_test(padding_adds_a_block_per_boundary_face),
       cmocka_unit_test(slanted_hole_is_a_boundary_polycube),

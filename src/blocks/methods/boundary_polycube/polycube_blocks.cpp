@@ -1,5 +1,7 @@
 #include "blocks/methods/boundary_polycube/polycube_blocks.h"
 
+#include <algorithm>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -70,6 +72,29 @@ void mesh_polycube_map(const TetMesh &mesh, const PolycubeMap &map, double paddi
 
 namespace {
 
+// The inner edges of tets whose two ends are boundary nodes, sorted, once each.
+std::vector<std::array<Index, 2>> edges_between_boundary_nodes(const TetMesh &mesh, const std::vector<Index> &tets) {
+  std::vector<char> on_boundary(mesh.points.size(), 0);
+  for (const auto &t : mesh.boundary_tris)
+    for (Index v : t) on_boundary[size_t(v)] = 1;
+  std::vector<std::array<Index, 2>> edges;
+  for (Index t : tets) {
+    const auto &tet = mesh.tets[size_t(t)];
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        const Index a = std::min(tet[size_t(i)], tet[size_t(j)]), b = std::max(tet[size_t(i)], tet[size_t(j)]);
+        if (!on_boundary[size_t(a)] || !on_boundary[size_t(b)]) continue;
+        const auto it = std::lower_bound(mesh.edges.begin(), mesh.edges.end(), std::array<Index, 2>{{a, b}});
+        if (it != mesh.edges.end() && *it == std::array<Index, 2>{{a, b}} &&
+            mesh.edge_boundary_tris[size_t(it - mesh.edges.begin())][0] < 0)
+          edges.push_back({{a, b}});
+      }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
 // The fallback with one labelling: charts -> refinement -> map -> hexes. The map is the plain
 // least squares, untangled where it folds. Where that fails, two repairs, each meshed, and the
 // mesh with the better worst hex kept: 3 rounds as rigid as possible (which spread a large
@@ -82,8 +107,7 @@ void mesh_with_labelling(const TetMesh &mesh, const FrameField &field, ChartLabe
   progress.report(0.1, "polycube parametrization");
   // The map and the hexes are made on the refined mesh (polycube_refine.h); the tets each block
   // covers (tet_blocks) are still found on the caller's mesh.
-  const PolycubeRefinement split = refine_for_polycube(mesh, charts.tri_chart, charts.chart_axis);
-  const std::vector<Mat3> frames(size_t(split.mesh.num_nodes()), charts.frame);
+  PolycubeRefinement split = refine_for_polycube(mesh, charts.tri_chart, charts.chart_axis);
   // The boundary quads come from a least-squares map, uneven where charts meet on a smooth
   // surface: the Surface nodes slide on the boundary while the smoothing evens them. The
   // block edges on smooth parts of the boundary may need the padding layer
@@ -95,29 +119,41 @@ void mesh_with_labelling(const TetMesh &mesh, const FrameField &field, ChartLabe
   const BlockMeshResult empty = out;
   std::string folds;
   bool found = false;
-  for (int attempt = 0; attempt < 3; ++attempt) {
-    PolycubeRelaxation relax;
-    relax.untangle = true;
-    relax.rigid_iterations = attempt == 1 ? 3 : 0;
-    relax.foldover_free = attempt == 2;
-    static const char *const kAttempt[3] = {"", "; as rigid as possible: ", "; foldover-free: "};
-    try {
-      const PolycubeMap map =
-          compute_polycube_map(split.mesh, frames, split.tri_chart, charts.chart_axis, out.hex_size / 3.0, relax);
-      BlockMeshResult hexes = empty;
-      mesh_polycube_map(split.mesh, map, 0.5 * out.hex_size,
-                        [&](size_t, Vec3 &p) {
-                          p = surface.onto_surface(p);
-                          return true;
-                        },
-                        progress, hexes);
-      if (!found || hexes.min_scaled_jacobian > out.min_scaled_jacobian) out = std::move(hexes);
-      found = true;
-      if (attempt == 0) return;
-    } catch (const Error &e) {
-      if (e.status() != Status::NotImplemented && e.status() != Status::Blocks) throw;
-      folds += kAttempt[attempt] + std::string(e.what());
+  // Where even the foldover-free map leaves folds, their tets' nodes are pinned by the charts'
+  // planes: the inner edges of those tets between boundary nodes are split (a free midpoint
+  // each) and the foldover-free map tried again, twice at most.
+  for (int pass = 0; pass < 3 && !found; ++pass) {
+    const std::vector<Mat3> frames(size_t(split.mesh.num_nodes()), charts.frame);
+    std::vector<Index> folded;
+    for (int attempt = pass == 0 ? 0 : 2; attempt < 3; ++attempt) {
+      PolycubeRelaxation relax;
+      relax.untangle = true;
+      relax.rigid_iterations = attempt == 1 ? 3 : 0;
+      relax.foldover_free = attempt == 2;
+      relax.folded_tets = attempt == 2 ? &folded : nullptr;
+      static const char *const kAttempt[3] = {"", "; as rigid as possible: ", "; foldover-free: "};
+      try {
+        const PolycubeMap map =
+            compute_polycube_map(split.mesh, frames, split.tri_chart, charts.chart_axis, out.hex_size / 3.0, relax);
+        BlockMeshResult hexes = empty;
+        mesh_polycube_map(split.mesh, map, 0.5 * out.hex_size,
+                          [&](size_t, Vec3 &p) {
+                            p = surface.onto_surface(p);
+                            return true;
+                          },
+                          progress, hexes);
+        if (!found || hexes.min_scaled_jacobian > out.min_scaled_jacobian) out = std::move(hexes);
+        found = true;
+        if (attempt == 0) return;
+      } catch (const Error &e) {
+        if (e.status() != Status::NotImplemented && e.status() != Status::Blocks) throw;
+        folds += (pass > 0 ? "; after splitting edges, foldover-free: " : kAttempt[attempt]) + std::string(e.what());
+      }
     }
+    if (found) break;
+    const std::vector<std::array<Index, 2>> edges = edges_between_boundary_nodes(split.mesh, folded);
+    if (edges.empty()) break;
+    split = refine_for_polycube(split.mesh, split.tri_chart, charts.chart_axis, edges);
   }
   if (!found) fail(Status::NotImplemented, std::to_string(charts.chart_axis.size()) + " charts: " + folds);
 }

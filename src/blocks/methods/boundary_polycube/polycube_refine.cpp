@@ -88,11 +88,15 @@ struct Splitter {
 }  // namespace
 
 PolycubeRefinement refine_for_polycube(const TetMesh &mesh, const std::vector<Index> &tri_chart,
-                                       const std::vector<int> &chart_axis) {
+                                       const std::vector<int> &chart_axis,
+                                       const std::vector<std::array<Index, 2>> &also_split) {
   std::vector<int> tri_axis(mesh.boundary_tris.size());
   for (size_t b = 0; b < tri_axis.size(); ++b) tri_axis[b] = chart_axis[size_t(tri_chart[b])];
   ChartAxes axes = chart_axes(mesh, tri_axis);
-  const std::vector<std::array<Index, 2>> chords = find_chords(mesh, axes);
+  std::vector<std::array<Index, 2>> chords = find_chords(mesh, axes);
+  chords.insert(chords.end(), also_split.begin(), also_split.end());
+  std::sort(chords.begin(), chords.end());
+  chords.erase(std::unique(chords.begin(), chords.end()), chords.end());
   const std::vector<Index> corner_tris = find_corner_triangles(mesh, axes);
 
   Splitter s;

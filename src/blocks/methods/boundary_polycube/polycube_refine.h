@@ -11,6 +11,7 @@
 //    split at its centroid, a node free in its chart's plane.
 // The charts carry over: a split triangle's three parts keep its chart.
 #pragma once
+#include <array>
 #include <vector>
 
 #include "mesh/tet_mesh.h"
@@ -24,8 +25,10 @@ struct PolycubeRefinement {
   Index num_corner_triangles = 0;  // boundary triangles split
 };
 
-// tri_chart / chart_axis: the labelling of mesh's boundary (polycube_charts.h).
+// tri_chart / chart_axis: the labelling of mesh's boundary (polycube_charts.h). also_split:
+// more inner edges to split at their midpoints (where a map still folds), counted in num_chords.
 PolycubeRefinement refine_for_polycube(const TetMesh &mesh, const std::vector<Index> &tri_chart,
-                                       const std::vector<int> &chart_axis);
+                                       const std::vector<int> &chart_axis,
+                                       const std::vector<std::array<Index, 2>> &also_split = {});
 
 }  // namespace hb

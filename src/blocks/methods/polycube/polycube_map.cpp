@@ -260,7 +260,10 @@ PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &f
     for (int c = 0; c < 3; ++c) j.col(c) = map.uvw[tet[c + 1]] - map.uvw[tet[0]];
     const double ratio = j.determinant() / 6.0 / elems[t].volume;
     if (ratio < min_ratio) min_ratio = ratio, worst = Index(t);
-    if (!(ratio > 1e-8)) ++folded;
+    if (!(ratio > 1e-8)) {
+      ++folded;
+      if (relax.folded_tets) relax.folded_tets->push_back(Index(t));
+    }
   }
   if (folded > 0) {
     Vec3 at = Vec3::Zero();

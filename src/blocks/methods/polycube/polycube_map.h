@@ -42,6 +42,8 @@ struct PolycubeRelaxation {
   // Nodes move to turn inverted tets right side up (param_untangle.h), where the
   // foldover-free map leaves some.
   bool untangle = false;
+  // When the map still folds: filled with the tets not positive (before the throw), if set.
+  std::vector<Index> *folded_tets = nullptr;
 };
 
 // The same map on any charts of the boundary (the fallback's labelling, polycube_charts.h):
