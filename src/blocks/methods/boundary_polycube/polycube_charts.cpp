@@ -85,7 +85,7 @@ void smooth_labels(const Boundary &b, const Mat3 &frame, std::vector<int> &label
 // Charts smaller than min_area take the neighbouring label they share the longest border with
 // (among labels the chart faces on average). Returns whether a label changed.
 bool absorb_small_charts(const TetMesh &mesh, const Boundary &b, const Mat3 &frame, double min_area,
-                         std::vector<int> &label) {
+                         bool avoid_opposite, std::vector<int> &label) {
   std::vector<Index> chart;
   const Index n = label_charts(mesh, label, chart);
   std::vector<double> area(size_t(n), 0.0);
@@ -103,9 +103,14 @@ bool absorb_small_charts(const TetMesh &mesh, const Boundary &b, const Mat3 &fra
   std::vector<int> to(size_t(n), kNoLabel);
   for (size_t c = 0; c < size_t(n); ++c) {
     if (!(area[c] < min_area)) continue;
-    double longest = 0;
-    for (int l = 0; l < 6; ++l)
-      if (border[c][size_t(l)] > longest && facing[c][size_t(l)] > 0) longest = border[c][size_t(l)], to[c] = l;
+    // avoid_opposite: first among the labels whose opposite the chart does not border (the
+    // opposite's separation would make the same small chart again).
+    for (int pass = avoid_opposite ? 0 : 1; pass < 2 && to[c] == kNoLabel; ++pass) {
+      double longest = 0;
+      for (int l = 0; l < 6; ++l)
+        if (border[c][size_t(l)] > longest && facing[c][size_t(l)] > 0 && (pass == 1 || !(border[c][size_t(l ^ 1)] > 0)))
+          longest = border[c][size_t(l)], to[c] = l;
+    }
   }
   bool changed = false;
   for (size_t t = 0; t < label.size(); ++t)
@@ -114,9 +119,10 @@ bool absorb_small_charts(const TetMesh &mesh, const Boundary &b, const Mat3 &fra
 }
 
 // Where +k and -k meet at a node, the side with less area around that node takes, triangle by
-// triangle, its best label of another axis. Returns whether a label changed.
+// triangle, its best label of another axis. Returns whether a label changed over the pass (a
+// triangle between two such nodes may be moved off one axis and back onto it).
 bool separate_opposites(const TetMesh &mesh, const Boundary &b, const Mat3 &frame, std::vector<int> &label) {
-  bool changed = false;
+  const std::vector<int> before = label;
   for (Index v = 0; v < mesh.num_nodes(); ++v) {
     for (int k = 0; k < 3; ++k) {
       double plus = 0, minus = 0;
@@ -137,11 +143,10 @@ bool separate_opposites(const TetMesh &mesh, const Boundary &b, const Mat3 &fram
           if (l / 2 != k && nd > best_nd) best_nd = nd, best = l;
         }
         label[t] = best;
-        changed = true;
       }
     }
   }
-  return changed;
+  return label != before;
 }
 
 // A triangle of axis i whose three corners all lie on the charts of another axis k, joined
@@ -198,23 +203,28 @@ PolycubeCharts label_polycube_charts(const TetMesh &mesh, const FrameField &fiel
   }
 
   // Cleaning rounds: each pass can undo the other's work at a few triangles, so they alternate
-  // until neither changes anything; then (GraphCut) one round of repair, and the cleaning again.
+  // until neither changes anything. GraphCut: then one round of repair, and the cleaning again,
+  // while faults remain and the repair changes something; the validity faults it cannot fix
+  // (counted in remaining_faults) are left to the map, which refuses what it cannot flatten,
+  // but the cleaning's invariants (no small chart, no opposite labels at a node, no pinched
+  // triangle) must hold.
   const double min_area = hex_size * hex_size;
-  const int rounds = how == ChartLabelling::GraphCut ? 60 : 30;
-  bool clean = false;
-  for (int round = 0; round < rounds && !clean; ++round) {
-    const bool absorbed = absorb_small_charts(mesh, b, out.frame, min_area, label);
+  auto cleaning_changes = [&]() {
+    const bool absorbed = absorb_small_charts(mesh, b, out.frame, min_area, how == ChartLabelling::GraphCut, label);
     const bool separated = separate_opposites(mesh, b, out.frame, label);
-    const bool unpinched = !absorbed && !separated && absorb_pinched_triangles(mesh, label);
-    clean = !absorbed && !separated && !unpinched;
-    if (clean && how == ChartLabelling::GraphCut) clean = !repair_round(mesh, out.frame, min_area, label);
+    return absorbed || separated || absorb_pinched_triangles(mesh, label);
+  };
+  bool clean = false;
+  const int rounds = how == ChartLabelling::GraphCut ? 60 : 30;
+  for (int round = 0; round < rounds && !clean; ++round) {
+    clean = !cleaning_changes();
+    if (clean && how == ChartLabelling::GraphCut && repair_round(mesh, out.frame, min_area, label)) clean = false;
   }
   if (how == ChartLabelling::GraphCut) {
+    for (int round = 0; round < 30 && !clean; ++round) clean = !cleaning_changes();
     const std::vector<LabellingFault> faults = faults_to_repair(mesh, label, min_area);
-    if (!faults.empty())
-      fail(Status::NotImplemented, "polycube fallback: the graph-cut labelling is still invalid after " +
-                                       std::to_string(rounds) + " rounds of repair (" + std::to_string(faults.size()) +
-                                       " faults, the first: " + faults.front().message + ")");
+    out.remaining_faults = Index(faults.size());
+    if (!faults.empty()) out.first_fault = faults.front().message;
   }
   if (!clean)
     fail(Status::NotImplemented, "polycube fallback: the boundary labelling did not settle (small or opposite "

@@ -11,6 +11,7 @@
 //    give a block of zero thickness;
 //  - no triangle has its three corners on the charts of another axis (it would collapse).
 #pragma once
+#include <string>
 #include <vector>
 
 #include "field/frame_field.h"
@@ -25,6 +26,8 @@ struct PolycubeCharts {
   std::vector<Index> tri_chart;    // per boundary triangle: its chart
   std::vector<int> chart_axis;     // per chart: the axis 0..2 it is flattened along
   double aligned_fraction = 0.0;   // boundary area whose normal is within 20 degrees of its label
+  Index remaining_faults = 0;      // GraphCut: validity faults the repair left (polycube_repair.h)
+  std::string first_fault;         // the first of them
 };
 
 // How the labels are found before the cleaning:
@@ -34,8 +37,7 @@ struct PolycubeCharts {
 //    of polycube_validity.h hold (charts with holes through the part allowed).
 enum class ChartLabelling { Nearest, GraphCut };
 
-// Throws Error(NotImplemented) when the cleaning (and, for GraphCut, the repair) does not
-// converge to a valid labelling; the message names the criterion that still fails.
+// Throws Error(NotImplemented) when the cleaning does not converge.
 PolycubeCharts label_polycube_charts(const TetMesh &mesh, const FrameField &field, double hex_size,
                                      ChartLabelling how = ChartLabelling::Nearest);
 

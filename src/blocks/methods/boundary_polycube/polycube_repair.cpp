@@ -159,6 +159,26 @@ struct Repair {
       }
       if (best_score == 0) break;
     }
+    if (best_score > 0) {
+      // No chart's share fixes it: the whole ring becomes a small chart of an axis none of the
+      // charts at v has, so that v is inside it and each border that reached v now ends on it
+      // at a corner of three axes (a valence-4 corner split in two of valence 3).
+      std::array<int, 3> axes{{0, 0, 0}};
+      for (int l : now) axes[size_t(l / 2)] = 1;
+      int pick = -1;
+      double pick_facing = 0;
+      for (int l = 0; l < 6; ++l) {
+        if (axes[size_t(l / 2)]) continue;
+        double facing = 0;
+        bool opposite = false;
+        for (Index t : ring) {
+          facing += b.area[size_t(t)] * b.normal[size_t(t)].dot(label_direction(frame, l));
+          for (Index o : b.neighbour[size_t(t)]) opposite = opposite || (o >= 0 && label[size_t(o)] == (l ^ 1));
+        }
+        if (!opposite && facing > pick_facing) pick = l, pick_facing = facing;
+      }
+      if (pick >= 0) best.assign(ring.size(), pick);
+    }
     return !best.empty() && set(ring, best);
   }
 };

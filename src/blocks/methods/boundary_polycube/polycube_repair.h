@@ -8,7 +8,8 @@
 //    node) take their best label of another axis;
 //  - a corner of valence other than 3: the triangles of one chart at the node take the label,
 //    among the others at the node, that leaves the fewest chart borders there without making
-//    two opposite labels share an edge (the smallest change first).
+//    two opposite labels share an edge (the smallest change first); where none leaves a valid
+//    corner, the node's whole ring takes the label of an axis no chart there has.
 // A chart that is not a disc because the part has a hole through it (Euler characteristic 0
 // or less, no pinch) is left as it is: the polycube map flattens an annulus as well as a disc.
 #pragma once

@@ -247,8 +247,14 @@ PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &f
 
   std::vector<int> tri_axis(mesh.boundary_tris.size());
   for (size_t b = 0; b < tri_axis.size(); ++b) tri_axis[b] = chart_axis[size_t(tri_chart[b])];
-  if (relax.foldover_free && count_folded(mesh, elems, map.uvw) > 0)
-    untangle_foldover_free(mesh, polycube_free_coordinates(mesh, tri_axis), map.uvw);
+  // Where some folds cannot be undone (nodes pinned by the planes), the foldover-free energy
+  // spreads the inversion over more tets: its map is kept only if it folds fewer.
+  const Index folded_ls = relax.foldover_free ? count_folded(mesh, elems, map.uvw) : 0;
+  if (folded_ls > 0) {
+    std::vector<Vec3> untangled = map.uvw;
+    untangle_foldover_free(mesh, polycube_free_coordinates(mesh, tri_axis), untangled);
+    if (count_folded(mesh, elems, untangled) < folded_ls) map.uvw.swap(untangled);
+  }
   if (relax.untangle && count_folded(mesh, elems, map.uvw) > 0) untangle_param_map(mesh, tri_axis, map.uvw);
   // The block construction below needs an injective map; a fold means the field is beyond
   // this slice (e.g. a boundary that the frame axes follow only roughly).
