@@ -155,13 +155,7 @@ void mesh_with_labelling(const TetMesh &mesh, const FrameField &field, ChartLabe
     if (edges.empty()) break;
     split = refine_for_polycube(split.mesh, split.tri_chart, charts.chart_axis, edges);
   }
-  if (!found)
-    fail(Status::NotImplemented, std::to_string(charts.chart_axis.size()) + " charts" +
-                                     (charts.remaining_faults > 0 ? " (" + std::to_string(charts.remaining_faults) +
-                                                                        " validity faults left, the first: " +
-                                                                        charts.first_fault + ")"
-                                                                  : std::string()) +
-                                     ": " + folds);
+  if (!found) fail(Status::NotImplemented, std::to_string(charts.chart_axis.size()) + " charts: " + folds);
 }
 
 }  // namespace

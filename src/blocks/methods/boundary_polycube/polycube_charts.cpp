@@ -85,7 +85,7 @@ void smooth_labels(const Boundary &b, const Mat3 &frame, std::vector<int> &label
 // Charts smaller than min_area take the neighbouring label they share the longest border with
 // (among labels the chart faces on average). Returns whether a label changed.
 bool absorb_small_charts(const TetMesh &mesh, const Boundary &b, const Mat3 &frame, double min_area,
-                         bool avoid_opposite, std::vector<int> &label) {
+                         std::vector<int> &label) {
   std::vector<Index> chart;
   const Index n = label_charts(mesh, label, chart);
   std::vector<double> area(size_t(n), 0.0);
@@ -103,14 +103,9 @@ bool absorb_small_charts(const TetMesh &mesh, const Boundary &b, const Mat3 &fra
   std::vector<int> to(size_t(n), kNoLabel);
   for (size_t c = 0; c < size_t(n); ++c) {
     if (!(area[c] < min_area)) continue;
-    // avoid_opposite: first among the labels whose opposite the chart does not border (the
-    // opposite's separation would make the same small chart again).
-    for (int pass = avoid_opposite ? 0 : 1; pass < 2 && to[c] == kNoLabel; ++pass) {
-      double longest = 0;
-      for (int l = 0; l < 6; ++l)
-        if (border[c][size_t(l)] > longest && facing[c][size_t(l)] > 0 && (pass == 1 || !(border[c][size_t(l ^ 1)] > 0)))
-          longest = border[c][size_t(l)], to[c] = l;
-    }
+    double longest = 0;
+    for (int l = 0; l < 6; ++l)
+      if (border[c][size_t(l)] > longest && facing[c][size_t(l)] > 0) longest = border[c][size_t(l)], to[c] = l;
   }
   bool changed = false;
   for (size_t t = 0; t < label.size(); ++t)
@@ -204,27 +199,32 @@ PolycubeCharts label_polycube_charts(const TetMesh &mesh, const FrameField &fiel
 
   // Cleaning rounds: each pass can undo the other's work at a few triangles, so they alternate
   // until neither changes anything. GraphCut: then one round of repair, and the cleaning again,
-  // while faults remain and the repair changes something; the validity faults it cannot fix
-  // (counted in remaining_faults) are left to the map, which refuses what it cannot flatten,
-  // but the cleaning's invariants (no small chart, no opposite labels at a node, no pinched
-  // triangle) must hold.
+  // while faults remain and the repair changes something.
   const double min_area = hex_size * hex_size;
-  auto cleaning_changes = [&]() {
-    const bool absorbed = absorb_small_charts(mesh, b, out.frame, min_area, how == ChartLabelling::GraphCut, label);
+  auto cleaning_changes = [&](int round) {
+    // GraphCut, after 30 rounds: the repair alone absorbs small charts and separates opposite
+    // ones (by edge; at a node they make a corner fault), for the cleaning's own passes can
+    // undo each other round after round.
+    if (how == ChartLabelling::GraphCut && round >= 30) return absorb_pinched_triangles(mesh, label);
+    const bool absorbed = absorb_small_charts(mesh, b, out.frame, min_area, label);
     const bool separated = separate_opposites(mesh, b, out.frame, label);
     return absorbed || separated || absorb_pinched_triangles(mesh, label);
   };
   bool clean = false;
   const int rounds = how == ChartLabelling::GraphCut ? 60 : 30;
   for (int round = 0; round < rounds && !clean; ++round) {
-    clean = !cleaning_changes();
+    clean = !cleaning_changes(round);
     if (clean && how == ChartLabelling::GraphCut && repair_round(mesh, out.frame, min_area, label)) clean = false;
   }
   if (how == ChartLabelling::GraphCut) {
-    for (int round = 0; round < 30 && !clean; ++round) clean = !cleaning_changes();
+    // A labelling with faults left folds its map on every part measured (hundreds of tets):
+    // refused here, with the fault, rather than after three maps.
+    for (int round = 0; round < 30 && !clean; ++round) clean = !cleaning_changes(rounds);
     const std::vector<LabellingFault> faults = faults_to_repair(mesh, label, min_area);
-    out.remaining_faults = Index(faults.size());
-    if (!faults.empty()) out.first_fault = faults.front().message;
+    if (!faults.empty())
+      fail(Status::NotImplemented, "polycube fallback: the graph-cut labelling is still invalid after " +
+                                       std::to_string(rounds) + " rounds of repair (" + std::to_string(faults.size()) +
+                                       " faults, the first: " + faults.front().message + ")");
   }
   if (!clean)
     fail(Status::NotImplemented, "polycube fallback: the boundary labelling did not settle (small or opposite "

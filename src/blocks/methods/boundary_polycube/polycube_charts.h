@@ -11,7 +11,6 @@
 //    give a block of zero thickness;
 //  - no triangle has its three corners on the charts of another axis (it would collapse).
 #pragma once
-#include <string>
 #include <vector>
 
 #include "field/frame_field.h"
@@ -26,8 +25,6 @@ struct PolycubeCharts {
   std::vector<Index> tri_chart;    // per boundary triangle: its chart
   std::vector<int> chart_axis;     // per chart: the axis 0..2 it is flattened along
   double aligned_fraction = 0.0;   // boundary area whose normal is within 20 degrees of its label
-  Index remaining_faults = 0;      // GraphCut: validity faults the repair left (polycube_repair.h)
-  std::string first_fault;         // the first of them
 };
 
 // How the labels are found before the cleaning:
@@ -37,7 +34,8 @@ struct PolycubeCharts {
 //    of polycube_validity.h hold (charts with holes through the part allowed).
 enum class ChartLabelling { Nearest, GraphCut };
 
-// Throws Error(NotImplemented) when the cleaning does not converge.
+// Throws Error(NotImplemented) when the cleaning does not converge or (GraphCut) the repair
+// leaves validity faults; the message names the first.
 PolycubeCharts label_polycube_charts(const TetMesh &mesh, const FrameField &field, double hex_size,
                                      ChartLabelling how = ChartLabelling::Nearest);
 
