@@ -95,11 +95,12 @@ const std::vector<Row> &rows() {
       {"flange", 0.1, {{kAuto, BlockMethod::Stepped, 6, 0.707}}, {}, 0.01, 0.9},
       {"blind_holes", 0.1, {{kAuto, BlockMethod::Stepped, 100, 0.706}}, {}, 0.01, 0.9},
       {"pocket", 0.1, {{kAuto, BlockMethod::Polycube, 17, 0.999}, {BlockMethod::Stepped, BlockMethod::Stepped, 17, 0.999}}, {}, 0.01, 0.9},
-      // test_boundary_polycube.cpp: the fallback.
-      {"slanted_hole", 0.12, {{kAuto, BlockMethod::BoundaryPolycube, 88, 0.014}}, {{BlockMethod::Stepped, "stepped extrusion"}}},
-      {"hexme:s05o_cube_sphere", 0.15, {{kAuto, BlockMethod::BoundaryPolycube, 10, 0.178}}, {}},
-      {"hexme:s06o_dodecahedron", 0.25, {{kAuto, BlockMethod::BoundaryPolycube, 1, 0.324}}, {}, 0.02},
-      {"hexme:s08o_cross_cyls_dr", 0.075, {{kAuto, BlockMethod::BoundaryPolycube, 11, 0.304}}, {}, 0.04},
+      // test_boundary_polycube.cpp: the fallback, forced; in auto mode the tet split competes with
+      // it and wins (a higher worst hex, or every corner and feature edge kept).
+      {"slanted_hole", 0.12, {{kAuto, BlockMethod::TetSplit, 12784, 0.343}, {BlockMethod::BoundaryPolycube, BlockMethod::BoundaryPolycube, 88, 0.014}}, {{BlockMethod::Stepped, "stepped extrusion"}}},
+      {"hexme:s05o_cube_sphere", 0.15, {{kAuto, BlockMethod::TetSplit, 54948, 0.315}, {BlockMethod::BoundaryPolycube, BlockMethod::BoundaryPolycube, 10, 0.178}}, {}},
+      {"hexme:s06o_dodecahedron", 0.25, {{kAuto, BlockMethod::TetSplit, 18564, 0.317}, {BlockMethod::BoundaryPolycube, BlockMethod::BoundaryPolycube, 1, 0.324}}, {}, 0.02},
+      {"hexme:s08o_cross_cyls_dr", 0.075, {{kAuto, BlockMethod::TetSplit, 7984, 0.295}, {BlockMethod::BoundaryPolycube, BlockMethod::BoundaryPolycube, 11, 0.304}}, {}, 0.04},
   };
   return table;
 }
@@ -145,10 +146,13 @@ void check_expect(const Row &row, const Prepared &p, const Expect &e, int &failu
   }
   const HexMeshReport c = check_hex_mesh(b, p.mesh);
   // The node classes agree with the boundary quads; the boundary nodes lie on the tets'
-  // boundary (within 1e-3 of the bounding box diagonal).
+  // boundary (within 1e-3 of the bounding box diagonal), or for the tet split, whose new
+  // boundary points lie on the smooth surface through the nodes, within its facets' sagitta
+  // (1e-2 of the diagonal on these shapes).
+  const double off_boundary = e.method == BlockMethod::TetSplit ? 1e-2 : 1e-3;
   const bool ok = b.method == e.method && b.num_blocks == e.blocks && c.min_sj >= e.min_sj &&
                   std::abs(c.min_sj - b.min_scaled_jacobian) < 1e-9 && c.conformity.empty() && c.blocks.empty() &&
-                  c.class_mismatches == 0 && c.boundary_distance < 1e-3 && c.volume_error < row.max_volume_error &&
+                  c.class_mismatches == 0 && c.boundary_distance < off_boundary && c.volume_error < row.max_volume_error &&
                   c.mean_sj > row.min_mean_sj &&
                   b.num_boundary_block_faces == 6 * b.num_blocks - 2 * b.num_inner_block_faces;
   std::printf("  %-24s h %.3f forced %d: method %d (expected %d)  blocks %d (expected %d)  SJ min %.6f (bound %.3f) "

@@ -186,7 +186,9 @@ static void cube_sphere_meshes_or_says_why(void **) {
   const double h = 0.15;
   const MeshInput in = hexme("s05o_cube_sphere", h);
   if (in.xyz.empty()) skip();
-  const PipelineRun r = run_pipeline(in);
+  Params params;  // the cells alone: in auto mode the tet split meshes s05
+  params.block_method = int(BlockMethod::GraphCells);
+  const PipelineRun r = run_pipeline(in, params);
   std::printf("  s05 h %.2f: %d tets, graph %zu points %zu lines (%lld turning points): status %d %s\n", h,
               r.mesh.num_tets(), r.graph.points.size(), r.graph.lines.size(), (long long)r.graph.num_turning_points,
               int(r.status), r.message.c_str());

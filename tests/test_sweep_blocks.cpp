@@ -161,13 +161,14 @@ static void pent_prism_is_five_blocks(void **) {
 // face: its faces are planar, but the hole's wall joins two of them only, so no two caps that
 // every other face joins (no sweep), and the wall is parallel to no axis (no stepped
 // extrusion); the hole's singular lines give no polycube either. Only the boundary polycube
-// fallback meshes it (test_boundary_polycube.cpp checks that mesh).
+// fallback and the tet split mesh it, and the split's worst hex is the better (test_boundary_polycube.cpp
+// checks the fallback's mesh).
 static void slanted_hole_is_no_sweep(void **) {
   const Run r = run_pipeline(hbtest::mesh_shape("slanted_hole", 0.12));
   std::printf("  slanted_hole: singular faces %lld: status %d, method %d, %d blocks\n",
               (long long)r.graph.num_singular_faces, int(r.status), int(r.blocks.method), r.blocks.num_blocks);
   assert_int_equal(int(r.status), int(Status::Ok));
-  assert_int_equal(int(r.blocks.method), int(BlockMethod::BoundaryPolycube));
+  assert_int_equal(int(r.blocks.method), int(BlockMethod::TetSplit));
 }
 
 // A box with a cylindrical through-hole: a multiply connected cross-section. Its field has 4

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <string>
 
+#include "blocks/methods/polycube/foldover_free_map.h"
 #include "blocks/methods/polycube/param_untangle.h"
 #include "core/error.h"
 #include "core/disjoint_sets.h"
@@ -132,11 +133,25 @@ std::vector<double> solve_coordinate(const TetMesh &mesh, const std::vector<Elem
   return u;
 }
 
+// Tets whose parametric volume is not above 1e-8 of their physical one.
+Index count_folded(const TetMesh &mesh, const std::vector<Element> &elems, const std::vector<Vec3> &uvw) {
+  Index folded = 0;
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    const auto &tet = mesh.tets[t];
+    Mat3 j;
+    for (int c = 0; c < 3; ++c) j.col(c) = uvw[size_t(tet[size_t(c + 1)])] - uvw[size_t(tet[0])];
+    folded += !(j.determinant() / 6.0 / elems[t].volume > 1e-8);
+  }
+  return folded;
+}
+
 }  // namespace
 
 PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &frames, double merge_tolerance) {
+  PolycubeRelaxation relax;
+  relax.foldover_free = true;
   return compute_polycube_map(mesh, frames, mesh.boundary_tri_surface, surface_axes(mesh, frames), merge_tolerance,
-                              PolycubeRelaxation());
+                              relax);
 }
 
 PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &frames,
@@ -228,11 +243,17 @@ PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &f
       planes.erase(std::unique(planes.begin(), planes.end()), planes.end());
     }
 
-  if (relax.untangle) {
-    std::vector<int> tri_axis(mesh.boundary_tris.size());
-    for (size_t b = 0; b < tri_axis.size(); ++b) tri_axis[b] = chart_axis[size_t(tri_chart[b])];
-    untangle_param_map(mesh, tri_axis, map.uvw);
+  std::vector<int> tri_axis(mesh.boundary_tris.size());
+  for (size_t b = 0; b < tri_axis.size(); ++b) tri_axis[b] = chart_axis[size_t(tri_chart[b])];
+  // Where some folds cannot be undone (nodes pinned by the planes), the foldover-free energy
+  // spreads the inversion over more tets: its map is kept only if it folds fewer.
+  const Index folded_ls = relax.foldover_free ? count_folded(mesh, elems, map.uvw) : 0;
+  if (folded_ls > 0) {
+    std::vector<Vec3> untangled = map.uvw;
+    untangle_foldover_free(mesh, polycube_free_coordinates(mesh, tri_axis), untangled);
+    if (count_folded(mesh, elems, untangled) < folded_ls) map.uvw.swap(untangled);
   }
+  if (relax.untangle && count_folded(mesh, elems, map.uvw) > 0) untangle_param_map(mesh, tri_axis, map.uvw);
   // The block construction below needs an injective map; a fold means the field is beyond
   // this slice (e.g. a boundary that the frame axes follow only roughly).
   Index folded = 0, worst = -1;
@@ -243,7 +264,10 @@ PolycubeMap compute_polycube_map(const TetMesh &mesh, const std::vector<Mat3> &f
     for (int c = 0; c < 3; ++c) j.col(c) = map.uvw[tet[c + 1]] - map.uvw[tet[0]];
     const double ratio = j.determinant() / 6.0 / elems[t].volume;
     if (ratio < min_ratio) min_ratio = ratio, worst = Index(t);
-    if (!(ratio > 1e-8)) ++folded;
+    if (!(ratio > 1e-8)) {
+      ++folded;
+      if (relax.folded_tets) relax.folded_tets->push_back(Index(t));
+    }
   }
   if (folded > 0) {
     Vec3 at = Vec3::Zero();
