@@ -4,6 +4,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "blocks/kernels/coons_patch.h"
 #include "core/error.h"
 
 namespace hb {
@@ -179,12 +180,10 @@ class GridBuilder {
       const auto x = [&](Index id) -> const Vec3 & { return out_.nodes[size_t(id)]; };
       for (int b = 1; b < g.nb; ++b)
         for (int a = 1; a < g.na; ++a) {
-          const double s = double(a) / g.na, t = double(b) / g.nb;
-          const Vec3 edges = (1 - t) * x(edge_node(g.c[0], g.c[1], a)) + t * x(edge_node(g.c[3], g.c[2], a)) +
-                             (1 - s) * x(edge_node(g.c[0], g.c[3], b)) + s * x(edge_node(g.c[1], g.c[2], b));
-          const Vec3 corners = (1 - s) * (1 - t) * x(g.c[0]) + s * (1 - t) * x(g.c[1]) + s * t * x(g.c[2]) +
-                               (1 - s) * t * x(g.c[3]);
-          out_.nodes[size_t(g.first + (b - 1) * (g.na - 1) + (a - 1))] = edges - corners;
+          out_.nodes[size_t(g.first + (b - 1) * (g.na - 1) + (a - 1))] =
+              coons_patch(double(a) / g.na, double(b) / g.nb, x(edge_node(g.c[0], g.c[1], a)),
+                          x(edge_node(g.c[3], g.c[2], a)), x(edge_node(g.c[0], g.c[3], b)),
+                          x(edge_node(g.c[1], g.c[2], b)), x(g.c[0]), x(g.c[1]), x(g.c[2]), x(g.c[3]));
         }
     }
   }
