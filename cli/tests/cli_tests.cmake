@@ -193,3 +193,7 @@ if(HB_SCRIPT_EXE)
     $<TARGET_FILE:hexblocks_cli> ${CMAKE_SOURCE_DIR}/examples/box.geo ${_cli_work}/cli_gmsh_heartbeat)
   set_tests_properties(cli_gmsh_heartbeat PROPERTIES TIMEOUT 60)
 endif()
+
+# These read an STL through TetGen, loaded with RTLD_DEEPBIND, which AddressSanitizer refuses:
+# not in the ASan run (they run in build/).
+set_tests_properties(cli_block_method_refused cli_hex_size_over_limit cli_hex_size_subnormal PROPERTIES LABELS no_asan)
