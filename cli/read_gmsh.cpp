@@ -10,7 +10,6 @@
 
 #include "msh2_check.h"
 #include "msh_self_check.h"
-#include "work_limits.h"
 #include "classification.h"
 #include "input_mesh.h"
 #include "gmsh_attempts.h"

@@ -16,7 +16,7 @@ set(_fuzz_flags -fsanitize=fuzzer-no-link)
 # Gmsh's family.
 add_library(hb_fuzz_gmsh_reader STATIC ${_cli}/read_gmsh.cpp ${_cli}/msh2_check.cpp
   ${_cli}/classification.cpp ${_cli}/input_mesh.cpp ${_cli}/isolated.cpp
-  ${_cli}/gmsh_attempts.cpp ${_cli}/gmsh_sizes.cpp)
+  ${_cli}/gmsh_attempts.cpp ${_cli}/gmsh_sizes.cpp ${_cli}/msh_self_check.cpp)
 target_include_directories(hb_fuzz_gmsh_reader PUBLIC ${_cli})
 target_compile_options(hb_fuzz_gmsh_reader PRIVATE ${_fuzz_flags} -Wall -Wextra)
 target_link_libraries(hb_fuzz_gmsh_reader PUBLIC HB::gmsh)
