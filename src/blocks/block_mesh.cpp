@@ -50,7 +50,7 @@ BlockMeshResult run_forced(BlockMethod id, const MethodContext &context) {
 
 // The rows in order: the first result wins, except against a later row that competes with the
 // competing row that made it, whose result is kept when it is better. A row whose hexes stay
-// inverted counts as refused. All refused: NotImplemented with their reasons.
+// inverted, or that fails with an internal error, counts as refused. All refused: NotImplemented with their reasons.
 BlockMeshResult run_table(const MethodContext &context) {
   std::optional<BlockMeshResult> best;
   bool best_competes = false;
@@ -61,7 +61,9 @@ BlockMeshResult run_table(const MethodContext &context) {
     try {
       laid = run_row(row, context);
     } catch (const Error &e) {
-      if (e.status() != Status::Blocks) throw;
+      // A method whose hexes stay inverted, or that fails on its own (an internal error of one
+      // layout), leaves the domain to the next rows: the last of them meshes every tet mesh.
+      if (e.status() != Status::Blocks && e.status() != Status::Internal) throw;
       laid = Refusal{row.id, e.what()};
     }
     if (auto *no = std::get_if<Refusal>(&laid)) {
