@@ -232,10 +232,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     const hb_stage st = stage_of(ctx);
     if ((s == HB_OK) != (st == HB_STAGE_MESH)) finding("hb_set_mesh stage mismatch", "hb_set_mesh", int(s), "");
     if (s == HB_OK) {
-      int64_t nn = -1, nt = -1;
+      int64_t nn = -1, nt = -1, removed = -1;
       check(hb_get_result_int(ctx, HB_RESULT_NUM_NODES, &nn), ctx, "hb_get_result_int");
       check(hb_get_result_int(ctx, HB_RESULT_NUM_TETS, &nt), ctx, "hb_get_result_int");
-      if (nn != n || nt != m) finding("mesh sizes differ from the input", "hb_set_mesh", int(nn), "");
+      // Zero-volume boundary slivers are removed (counted apart): the rest are the input's.
+      check(hb_get_result_int(ctx, HB_RESULT_NUM_REMOVED_SLIVERS, &removed), ctx, "hb_get_result_int");
+      if (nn != n || nt + removed != m) finding("mesh sizes differ from the input", "hb_set_mesh", int(nn), "");
     }
     return s;
   };
