@@ -23,6 +23,14 @@ std::string slurp(const std::string &path) {
   return ss.str();
 }
 
+// A number read from a file, for a message: any double, even one no integer type holds.
+std::string number_text(double v) {
+  std::ostringstream ss;
+  ss.precision(17);
+  ss << v;
+  return ss.str();
+}
+
 // Whitespace tokens of text with '#' comments removed, with line numbers for messages.
 struct Tokens {
   std::vector<std::string> tok;
@@ -271,7 +279,7 @@ Surface read_ply(const std::string &path) {
           for (int j = 0; j < int(k); ++j) {
             const double v = value(p.type);
             if (is_face && (p.name == "vertex_indices" || p.name == "vertex_index")) {
-              if (!(v >= 0 && v < double(nv))) throw InputError("'" + path + "': PLY face refers to vertex " + std::to_string((long long)v) + " out of range");
+              if (!(v >= 0 && v < double(nv))) throw InputError("'" + path + "': PLY face refers to vertex " + number_text(v) + " out of range");
               poly.push_back(int64_t(v));
             }
           }

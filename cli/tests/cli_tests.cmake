@@ -98,6 +98,8 @@ hb_cli_test(cli_fuzz_poly_index_overflow ARGS "${_cli_data}/fuzz_poly_index_over
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=first node index must be 0 or 1")
 hb_cli_test(cli_fuzz_ply_vertex_without_xyz ARGS "${_cli_data}/fuzz_ply_vertex_without_xyz.ply" RC 1
   DEFS "-DSTDERR_LINES=1")
+hb_cli_test(cli_fuzz_ply_face_index_huge ARGS "${_cli_data}/fuzz_ply_face_index_huge.ply" RC 1
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=PLY face refers to vertex 3e.119 out of range")
 hb_cli_test(cli_fuzz_msh41_bad_alloc ARGS "${_cli_data}/fuzz_msh41_bad_alloc.msh" RC 1
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=file type 4; only 0 .ASCII. and 1 .binary. exist")
 hb_cli_test(cli_fuzz_msh2_binary_huge_alloc ARGS "${_cli_data}/fuzz_msh2_binary_huge_alloc.msh" RC 1
