@@ -97,10 +97,10 @@ const std::vector<Row> &rows() {
       {"pocket", 0.1, {{kAuto, BlockMethod::Polycube, 17, 0.999}, {BlockMethod::Stepped, BlockMethod::Stepped, 17, 0.999}}, {}, 0.01, 0.9},
       // test_boundary_polycube.cpp: the fallback, forced; in auto mode the tet split competes with
       // it and wins (a higher worst hex, or every corner and feature edge kept).
-      {"slanted_hole", 0.12, {{kAuto, BlockMethod::TetSplit, 12784, 0.343}, {BlockMethod::BoundaryPolycube, BlockMethod::BoundaryPolycube, 88, 0.014}}, {{BlockMethod::Stepped, "stepped extrusion"}}},
-      {"hexme:s05o_cube_sphere", 0.15, {{kAuto, BlockMethod::TetSplit, 54948, 0.315}, {BlockMethod::BoundaryPolycube, BlockMethod::BoundaryPolycube, 10, 0.178}}, {}},
-      {"hexme:s06o_dodecahedron", 0.25, {{kAuto, BlockMethod::TetSplit, 18564, 0.317}, {BlockMethod::BoundaryPolycube, BlockMethod::BoundaryPolycube, 1, 0.324}}, {}, 0.02},
-      {"hexme:s08o_cross_cyls_dr", 0.075, {{kAuto, BlockMethod::TetSplit, 7984, 0.295}, {BlockMethod::BoundaryPolycube, BlockMethod::BoundaryPolycube, 11, 0.304}}, {}, 0.04},
+      {"slanted_hole", 0.12, {{kAuto, BlockMethod::TetSplit, 12784, 0.349}, {BlockMethod::BoundaryPolycube, BlockMethod::BoundaryPolycube, 88, 0.014}}, {{BlockMethod::Stepped, "stepped extrusion"}}},
+      {"hexme:s05o_cube_sphere", 0.15, {{kAuto, BlockMethod::TetSplit, 54948, 0.349}, {BlockMethod::BoundaryPolycube, BlockMethod::BoundaryPolycube, 10, 0.178}}, {}},
+      {"hexme:s06o_dodecahedron", 0.25, {{kAuto, BlockMethod::TetSplit, 18564, 0.349}, {BlockMethod::BoundaryPolycube, BlockMethod::BoundaryPolycube, 1, 0.324}}, {}, 0.02},
+      {"hexme:s08o_cross_cyls_dr", 0.075, {{kAuto, BlockMethod::TetSplit, 7984, 0.302}, {BlockMethod::BoundaryPolycube, BlockMethod::BoundaryPolycube, 11, 0.304}}, {}, 0.04},
   };
   return table;
 }

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "blocks/hexing/hex_quality.h"
+#include "blocks/kernels/pn_surface.h"
 #include "blocks/hexing/optimize_hex_shapes.h"
 #include "blocks/hexing/raise_worst_hexes.h"
 #include "blocks/hexing/structure_grid.h"
@@ -20,20 +21,26 @@ namespace {
 // mean, so the pass is kept to the hexes that set the minimum (on the tet split of a torus,
 // 0.5 instead gives the same minimum, 0.348 against 0.334, a lower mean and 4 times the time).
 constexpr double kRaiseBelow = 0.35;
+// At most this many passes of it; each stops being worth its time once the worst hex and the
+// count below the threshold stay (raise_worst_hexes stops there). On the tet splits of the
+// slanted hole, HexMe s05, s06 the minimum goes 0.31-0.34 after 4 passes to 0.350 after 12.
+constexpr int kRaisePasses = 12;
 // L-BFGS iterations of the shape optimisation: on the tet split of a torus (15k hexes) the mean
 // scaled Jacobian is 0.540 before, 0.558 after 20 iterations, 0.564 after 50, 0.566 after 200.
 constexpr int kShapeIterations = 30;
 
-// One projector per plane surface that has hex nodes: a node slides on its own surface only,
-// so that it never crosses a feature curve onto the neighbouring surface, and only where the
-// facets are the surface (a plane): on a curved surface the facets cut under it by their
-// sagitta, and the structure's points lie on the surface, not on the facets.
+// One projector per surface that has hex nodes: a node slides on its own surface only, so
+// that it never crosses a feature curve onto the neighbouring surface. On a plane the facets
+// are the surface; on a curved one the facets cut under it by their sagitta, so the node goes
+// from its nearest facet point onto that facet's PN patch, the smooth surface the structure's
+// boundary points were placed on (kernels/pn_surface.h).
 bool is_plane(const TetMesh &mesh, const std::vector<Index> &tris);
 
 class SurfacePull {
  public:
   SurfacePull(const TetMesh &mesh, const std::vector<EntityRef> &node_entity)
-      : node_entity_(node_entity), projectors_(size_t(mesh.num_surfaces)) {
+      : mesh_(mesh), node_entity_(node_entity), projectors_(size_t(mesh.num_surfaces)),
+        plane_(size_t(mesh.num_surfaces), 0) {
     std::vector<std::vector<Index>> tris(size_t(mesh.num_surfaces));
     for (size_t t = 0; t < mesh.boundary_tris.size(); ++t)
       tris[size_t(mesh.boundary_tri_surface[t])].push_back(Index(t));
@@ -41,21 +48,33 @@ class SurfacePull {
     for (const EntityRef &e : node_entity)
       if (e.kind == NodeKind::Surface && e.id >= 0 && e.id < mesh.num_surfaces) used[size_t(e.id)] = 1;
     for (size_t s = 0; s < tris.size(); ++s)
-      if (used[s] && !tris[s].empty() && is_plane(mesh, tris[s]))
+      if (used[s] && !tris[s].empty()) {
         projectors_[s] = std::make_unique<SideProjector>(mesh, tris[s]);
+        plane_[s] = is_plane(mesh, tris[s]);
+      }
   }
 
   bool operator()(size_t v, Vec3 &target) const {
     const EntityRef &e = node_entity_[v];
     if (e.kind != NodeKind::Surface || e.id < 0 || size_t(e.id) >= projectors_.size() || !projectors_[size_t(e.id)])
       return false;
-    target = projectors_[size_t(e.id)]->onto_surface(target);
+    const SideProjector &side = *projectors_[size_t(e.id)];
+    if (plane_[size_t(e.id)]) {
+      target = side.onto_surface(target);
+      return true;
+    }
+    Index tri;
+    Vec3 bary;
+    if (!side.nearest_facet(target, tri, bary)) return false;
+    target = pn_surface_point(mesh_, tri, bary);
     return true;
   }
 
  private:
+  const TetMesh &mesh_;
   const std::vector<EntityRef> &node_entity_;
   std::vector<std::unique_ptr<SideProjector>> projectors_;
+  std::vector<char> plane_;
 };
 
 // Whether the triangles lie in one plane: every node within 1e-9 of the mesh's size from the
@@ -93,7 +112,7 @@ void mesh_block_structure(const TetMesh &mesh, const BlockStructure &s, double h
   progress.report(0.6, "hex shape optimisation");
   optimize_hex_shapes(out, kShapeIterations);
   progress.report(0.8, "raising the worst hexes");
-  raise_worst_hexes(out, kRaiseBelow, 4, pull);
+  raise_worst_hexes(out, kRaiseBelow, kRaisePasses, pull);
   hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
   progress.report(1.0, "hex mesh");
 }

@@ -90,13 +90,25 @@ class WorstHexRaiser {
     return moved;
   }
 
+  // Passes until one leaves the worst hex below the threshold and the number below it as they
+  // were: around a node no move can raise (a cusp of the CAD) the passes stop early.
   int run(double threshold, int passes) {
     int moved = 0;
+    double last_min = -1;
+    size_t last_below = 0;
     for (int pass = 0; pass < passes; ++pass) {
       std::vector<char> active(out_.nodes.size(), 0);
-      for (size_t h = 0; h < out_.hexes.size(); ++h)
-        if (sj(h) < threshold)
-          for (Index v : out_.hexes[h]) active[size_t(v)] = 1;
+      double worst = std::numeric_limits<double>::max();
+      size_t below = 0;
+      for (size_t h = 0; h < out_.hexes.size(); ++h) {
+        const double q = sj(h);
+        worst = std::min(worst, q);
+        if (q >= threshold) continue;
+        ++below;
+        for (Index v : out_.hexes[h]) active[size_t(v)] = 1;
+      }
+      if (below == 0 || (pass > 0 && worst < last_min + 1e-4 && below >= last_below)) break;
+      last_min = worst, last_below = below;
       int moved_now = 0;
       for (size_t v = 0; v < out_.nodes.size(); ++v)
         if (active[v] && movable(v)) moved_now += search(v);

@@ -41,7 +41,7 @@ std::vector<Index> SideProjector::ring(const Vec3 &p) const {
 Vec3 SideProjector::onto_surface(const Vec3 &p) const {
   double best = 1e300;
   Vec3 out = p;
-  for_each_side_tri(p, [&](const std::array<Index, 3> &f) {
+  for_each_side_tri(p, [&](Index, const std::array<Index, 3> &f) {
     const Vec3 q = closest_point_on_triangle(p, mesh_.points[size_t(f[0])], mesh_.points[size_t(f[1])],
                                              mesh_.points[size_t(f[2])]);
     const double d = (q - p).norm();
@@ -56,7 +56,7 @@ Vec3 SideProjector::onto_surface(const Vec3 &p) const {
 Vec3 SideProjector::onto_curve(const Vec3 &p) const {
   double best = 1e300;
   Vec3 out = p;
-  for_each_side_tri(p, [&](const std::array<Index, 3> &f) {
+  for_each_side_tri(p, [&](Index, const std::array<Index, 3> &f) {
     for (int k = 0; k < 3; ++k) {
       const Index a = f[size_t(k)], b = f[size_t((k + 1) % 3)];
       const Index e = mesh_.find_edge(a, b);
@@ -73,6 +73,38 @@ Vec3 SideProjector::onto_curve(const Vec3 &p) const {
     }
   });
   return best < 1e299 ? out : onto_surface(p);
+}
+
+namespace {
+
+// Barycentric coordinates of q, a point of triangle a-b-c (Ericson 3.4); the corner a on a
+// degenerate triangle.
+Vec3 barycentric(const Vec3 &q, const Vec3 &a, const Vec3 &b, const Vec3 &c) {
+  const Vec3 v0 = b - a, v1 = c - a, v2 = q - a;
+  const double d00 = v0.dot(v0), d01 = v0.dot(v1), d11 = v1.dot(v1), d20 = v2.dot(v0), d21 = v2.dot(v1);
+  const double den = d00 * d11 - d01 * d01;
+  if (!(den > 0)) return Vec3(1, 0, 0);
+  const double v = std::clamp((d11 * d20 - d01 * d21) / den, 0.0, 1.0);
+  const double w = std::clamp((d00 * d21 - d01 * d20) / den, 0.0, 1.0 - v);
+  return Vec3(1 - v - w, v, w);
+}
+
+}  // namespace
+
+bool SideProjector::nearest_facet(const Vec3 &p, Index &tri, Vec3 &bary) const {
+  double best = 1e300;
+  tri = -1;
+  for_each_side_tri(p, [&](Index t, const std::array<Index, 3> &f) {
+    const Vec3 &a = mesh_.points[size_t(f[0])], &b = mesh_.points[size_t(f[1])], &c = mesh_.points[size_t(f[2])];
+    const Vec3 q = closest_point_on_triangle(p, a, b, c);
+    const double d = (q - p).norm();
+    if (d < best) {
+      best = d;
+      tri = t;
+      bary = barycentric(q, a, b, c);
+    }
+  });
+  return tri >= 0;
 }
 
 }  // namespace hb

@@ -21,16 +21,20 @@ class SideProjector {
   // Nearest point of the feature edges between two side triangles (the curves a swept outline
   // corner follows) around p; onto_surface(p) when there is none.
   Vec3 onto_curve(const Vec3 &p) const;
+  // The side triangle nearest p (an index into mesh.boundary_tris) and the barycentric
+  // coordinates of the nearest point on it; false when no side triangle is near.
+  bool nearest_facet(const Vec3 &p, Index &tri, Vec3 &bary) const;
 
  private:
   std::vector<Index> ring(const Vec3 &p) const;  // nearest side node and its neighbours
-  // f(triangle corners) for the side triangles around the ring of p (a triangle may come twice).
+  // f(triangle index, triangle corners) for the side triangles around the ring of p (a
+  // triangle may come twice).
   template <class F>
   void for_each_side_tri(const Vec3 &p, const F &f) const {
     for (Index w : ring(p))
       for (Index i = mesh_.node_btri_offsets[size_t(w)]; i < mesh_.node_btri_offsets[size_t(w) + 1]; ++i) {
         const Index t = mesh_.node_btris[size_t(i)];
-        if (is_side_[size_t(t)]) f(mesh_.boundary_tris[size_t(t)]);
+        if (is_side_[size_t(t)]) f(t, mesh_.boundary_tris[size_t(t)]);
       }
   }
 

@@ -1,26 +1,10 @@
 #include "blocks/methods/tet_split/smooth_boundary_points.h"
 
+#include "blocks/kernels/pn_surface.h"
+
 namespace hb {
 
 namespace {
-
-// The unit normal at node v of the surface that boundary triangle t lies on: the node's own
-// normal on a surface node, else (curve and corner nodes, on several surfaces) the side normal
-// nearest the triangle's, else the triangle's.
-Vec3 normal_at(const TetMesh &mesh, Index v, Index t) {
-  const auto &tri = mesh.boundary_tris[size_t(t)];
-  Vec3 n_tri = (mesh.points[size_t(tri[1])] - mesh.points[size_t(tri[0])])
-                   .cross(mesh.points[size_t(tri[2])] - mesh.points[size_t(tri[0])]);
-  if (n_tri.norm() > 0) n_tri.normalize();
-  if (mesh.node_kind[size_t(v)] == NodeKind::Surface && mesh.node_normal[size_t(v)].norm() > 0)
-    return mesh.node_normal[size_t(v)];
-  if (mesh.node_kind[size_t(v)] == NodeKind::Curve) {
-    const auto &sides = mesh.node_side_normals[size_t(v)];
-    const Vec3 &best = sides[0].dot(n_tri) >= sides[1].dot(n_tri) ? sides[0] : sides[1];
-    if (best.norm() > 0) return best;
-  }
-  return n_tri;
-}
 
 // Unit tangent of the curve at its node v, oriented along d; d itself where the node has none
 // (a corner).
@@ -44,7 +28,7 @@ Vec3 boundary_edge_midpoint(const TetMesh &mesh, Index e) {
   }
   const Index t = mesh.edge_boundary_tris[size_t(e)][0];
   if (t < 0) return mid;
-  const Vec3 na = normal_at(mesh, a, t), nb = normal_at(mesh, b, t);
+  const Vec3 na = boundary_normal_at(mesh, a, t), nb = boundary_normal_at(mesh, b, t);
   return mid + (-ab.dot(na) * na + ab.dot(nb) * nb) / 8.0;
 }
 

@@ -1,0 +1,101 @@
+// The smooth surface boundary nodes slide on (blocks/kernels/pn_surface.h): the PN patch of each
+// boundary triangle. Checked against independent expectations: on a sphere its points lie far
+// closer to the sphere than the facets' points; on a box (plane facets) it is the facet itself;
+// and its edge midpoints and centroids are the points where the tet split placed its boundary
+// nodes (smooth_boundary_points.h), so a node that slides stays on the surface it started on.
+#include <cmath>
+#include <cstdio>
+
+#include "blocks/kernels/pn_surface.h"
+#include "blocks/methods/tet_split/smooth_boundary_points.h"
+#include "mesh/tet_mesh.h"
+#include "test_shapes.h"
+
+#include "cmocka_cpp.h"  // last: it drops cmocka's fail() macro
+
+using namespace hb;
+using namespace hbtest;
+
+namespace {
+
+const Vec3 kBary[] = {{1.0 / 3, 1.0 / 3, 1.0 / 3}, {0.6, 0.3, 0.1}, {0.1, 0.2, 0.7}, {0.5, 0.5, 0.0},
+                      {0.25, 0.0, 0.75}, {0.8, 0.1, 0.1}};
+
+Vec3 facet_point(const TetMesh &mesh, Index t, const Vec3 &bary) {
+  const auto &tri = mesh.boundary_tris[size_t(t)];
+  return bary[0] * mesh.points[size_t(tri[0])] + bary[1] * mesh.points[size_t(tri[1])] +
+         bary[2] * mesh.points[size_t(tri[2])];
+}
+
+}  // namespace
+
+// Sphere r = 0.5 at h = 0.15: the facets lie up to their sagitta (about h^2/(8r) = 0.0056)
+// under the sphere; the cubic patch with the exact normals is off by a small fraction of that.
+static void sphere_patch_is_near_the_sphere(void **) {
+  const TetMesh mesh = build_tet_mesh(mesh_shape("sphere", 0.15), Params(), Progress());
+  double facet_err = 0, patch_err = 0, patch_max = 0;
+  int samples = 0;
+  for (size_t t = 0; t < mesh.boundary_tris.size(); ++t)
+    for (const Vec3 &b : kBary) {
+      facet_err += std::abs(facet_point(mesh, Index(t), b).norm() - 0.5);
+      const double e = std::abs(pn_surface_point(mesh, Index(t), b).norm() - 0.5);
+      patch_err += e;
+      patch_max = std::max(patch_max, e);
+      ++samples;
+    }
+  facet_err /= samples, patch_err /= samples;
+  std::printf("  sphere: mean |r - 0.5| facets %.3g, PN patches %.3g (max %.3g)\n", facet_err, patch_err, patch_max);
+  assert_true(facet_err > 1e-3);
+  assert_true(patch_err < 0.2 * facet_err);
+}
+
+// On a plane every edge point lies in the plane: the patch is the facet, at every point.
+static void box_patch_is_the_facet(void **) {
+  const TetMesh mesh = build_tet_mesh(mesh_shape("box", 0.3), Params(), Progress());
+  double worst = 0;
+  for (size_t t = 0; t < mesh.boundary_tris.size(); ++t)
+    for (const Vec3 &b : kBary)
+      worst = std::max(worst, (pn_surface_point(mesh, Index(t), b) - facet_point(mesh, Index(t), b)).norm());
+  std::printf("  box: largest patch-facet distance %.3g\n", worst);
+  assert_true(worst < 1e-12);
+}
+
+// The patch at an edge midpoint is the split's lifted midpoint of a surface edge, and at the
+// centroid the split's triangle centre, on every triangle of the sphere none of whose edges is on
+// a curve (the seam's neighbours take the curve's tangent there instead).
+static void patch_passes_through_the_split_points(void **) {
+  const TetMesh mesh = build_tet_mesh(mesh_shape("sphere", 0.15), Params(), Progress());
+  double worst_mid = 0, worst_centre = 0;
+  int checked = 0;
+  for (size_t t = 0; t < mesh.boundary_tris.size(); ++t) {
+    const auto &tri = mesh.boundary_tris[size_t(t)];
+    std::array<Vec3, 3> mids;
+    bool on_curve = false;
+    for (size_t k = 0; k < 3; ++k) {
+      const Index e = mesh.find_edge(tri[k], tri[(k + 1) % 3]);
+      assert_true(e >= 0);
+      on_curve = on_curve || mesh.edge_curve[size_t(e)] >= 0;
+      mids[k] = boundary_edge_midpoint(mesh, e);
+      Vec3 b = Vec3::Zero();
+      b[Eigen::Index(k)] = 0.5, b[Eigen::Index((k + 1) % 3)] = 0.5;
+      if (!on_curve) worst_mid = std::max(worst_mid, (pn_surface_point(mesh, Index(t), b) - mids[k]).norm());
+    }
+    if (on_curve) continue;
+    const Vec3 centre = boundary_triangle_centre(mesh, Index(t), mids);
+    worst_centre = std::max(worst_centre, (pn_surface_point(mesh, Index(t), Vec3::Constant(1.0 / 3)) - centre).norm());
+    ++checked;
+  }
+  std::printf("  sphere: %d triangles, midpoint gap %.3g, centre gap %.3g\n", checked, worst_mid, worst_centre);
+  assert_true(checked > 100);
+  assert_true(worst_mid < 1e-12);
+  assert_true(worst_centre < 1e-12);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(sphere_patch_is_near_the_sphere),
+      cmocka_unit_test(box_patch_is_the_facet),
+      cmocka_unit_test(patch_passes_through_the_split_points),
+  };
+  return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
