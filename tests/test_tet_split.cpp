@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "blocks/block_mesh.h"
+#include "blocks/hexing/mesh_block_structure.h"
 #include "blocks/hexing/optimize_hex_shapes.h"
 #include "blocks/structure/feature_fidelity.h"
 #include "blocks/methods/tet_split/tet_split_blocks.h"
@@ -245,6 +246,38 @@ static void feature_fidelity_counts_corners_and_curves(void **) {
   assert_false(moved.all_kept());
 }
 
+// A hex size a third of the tets': the grid nodes inside the boundary block edges and faces go
+// onto the smooth surface and curves, not onto the chords and Coons patches between the block
+// corners. On the cylinder (r = 0.5) at h = 0.25 the chords lie up to about h^2/(8r) = 0.016
+// inside the side; the flat split (every point on the facets, as on a fold) is the baseline.
+static void finer_grid_follows_the_curved_boundary(void **) {
+  const TetMesh mesh = build_tet_mesh(mesh_shape("cylinder", 0.25), Params(), Progress());
+  const double hex_size = mesh.mean_edge_length / 3;
+  double worst[2] = {0, 0};
+  int side_nodes = 0;
+  for (const bool lift : {true, false}) {
+    BlockMeshResult b;
+    mesh_block_structure(mesh, tet_split_structure(mesh, lift), hex_size, lift, Progress(), b);
+    const HexMeshReport c = check_hex_mesh(b, mesh);
+    assert_string_equal(c.conformity.c_str(), "");
+    assert_true(c.min_sj > 0);
+    side_nodes = 0;
+    for (size_t v = 0; v < b.nodes.size(); ++v) {
+      const Vec3 &x = b.nodes[v];
+      const double r = std::hypot(x[0], x[1]);
+      if (b.node_class[v] < HexNodeClass::Surface || r < 0.4 || x[2] < 1e-9 || x[2] > 1 - 1e-9) continue;
+      worst[lift ? 0 : 1] = std::max(worst[lift ? 0 : 1], std::abs(r - 0.5));
+      ++side_nodes;
+    }
+    std::printf("  cylinder at %.3f, hexes %.3f, %s: %zu hexes, SJ %.3f / %.3f, %d side nodes, largest |r - 0.5| %.2e\n",
+                mesh.mean_edge_length, hex_size, lift ? "on the smooth boundary" : "on the facets", b.hexes.size(),
+                c.min_sj, c.mean_sj, side_nodes, worst[lift ? 0 : 1]);
+  }
+  assert_true(side_nodes > 500);
+  assert_true(worst[1] > 5e-3);
+  assert_true(worst[0] < 0.2 * worst[1]);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(box_splits_into_four_hexes_per_tet),
@@ -253,6 +286,7 @@ int main(void) {
       cmocka_unit_test(shape_energy_gradient_matches_differences),
       cmocka_unit_test(feature_fidelity_counts_corners_and_curves),
       cmocka_unit_test(box_with_hole_keeps_every_surface),
+      cmocka_unit_test(finer_grid_follows_the_curved_boundary),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

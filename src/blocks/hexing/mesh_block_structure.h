@@ -14,8 +14,10 @@ inline constexpr double kMaxHexNodes = 5e7;
 // Fills out (nodes, classes, hexes, blocks, quality); out.hex_size is the size used. Throws
 // Error(OutOfMemory) for a hex size that asks too many nodes, Error(Blocks) when a hex stays
 // inverted after untangling.
-// slide_on_surfaces lets the nodes on a plane surface move on it while the mesh is smoothed
-// (nodes on curved surfaces, curves and corners stay where the structure put them).
+// slide_on_surfaces puts the grid nodes of boundary block edges and faces on the smooth
+// surface and curves through the tet mesh's boundary (hexing/boundary_slides.h) and lets the
+// surface nodes move on their surface while the mesh is smoothed (curve and corner nodes stay);
+// without it they stay on straight edges and Coons faces where the structure put them.
 void mesh_block_structure(const TetMesh &mesh, const BlockStructure &s, double hex_size, bool slide_on_surfaces,
                           const Progress &progress, BlockMeshResult &out);
 

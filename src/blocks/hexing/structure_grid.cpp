@@ -66,15 +66,20 @@ HexNodeClass class_of(const EntityRef &e) {
 
 class GridBuilder {
  public:
-  GridBuilder(const BlockStructure &s, const StructureEdges &e, BlockMeshResult &out, std::vector<EntityRef> &ent)
-      : s_(s), e_(e), out_(out), ent_(ent) {}
+  GridBuilder(const BlockStructure &s, const StructureEdges &e, BlockMeshResult &out, std::vector<EntityRef> &ent,
+              const BoundaryPlacer &onto_boundary)
+      : s_(s), e_(e), out_(out), ent_(ent), onto_boundary_(onto_boundary) {}
 
   void run() {
     number_edges();
+    const size_t edge_nodes = out_.nodes.size();
     number_faces();
+    const size_t face_nodes = out_.nodes.size();
     number_blocks();
     place_edges();
+    to_boundary(s_.corners.size(), edge_nodes);
     place_faces();
+    to_boundary(edge_nodes, face_nodes);
     for (size_t b = 0; b < s_.blocks.size(); ++b) mesh_block(b);
   }
 
@@ -166,6 +171,14 @@ class GridBuilder {
     }
   }
 
+  // The boundary nodes among [from, to) onto their surface or curve, before the faces and
+  // blocks inside them are interpolated from them.
+  void to_boundary(size_t from, size_t to) {
+    if (!onto_boundary_) return;
+    for (size_t v = from; v < to; ++v)
+      if (ent_[v].kind == NodeKind::Surface || ent_[v].kind == NodeKind::Curve) onto_boundary_(v, out_.nodes[v]);
+  }
+
   void place_edges() {
     for (size_t e = 0; e < e_.corners.size(); ++e) {
       const Vec3 &p = s_.corners[size_t(e_.corners[e][0])], &q = s_.corners[size_t(e_.corners[e][1])];
@@ -220,6 +233,7 @@ class GridBuilder {
   const StructureEdges &e_;
   BlockMeshResult &out_;
   std::vector<EntityRef> &ent_;
+  const BoundaryPlacer &onto_boundary_;
   std::vector<Index> edge_first_, block_first_;
   std::vector<FaceGrid> faces_;
   std::unordered_map<std::array<Index, 4>, Index, QuadHash> face_id_;
@@ -271,10 +285,10 @@ void GridBuilder::mesh_block(size_t b) {
 }  // namespace
 
 void build_structure_grid(const BlockStructure &s, const StructureEdges &edges, BlockMeshResult &out,
-                          std::vector<EntityRef> &node_entity) {
+                          std::vector<EntityRef> &node_entity, const BoundaryPlacer &onto_boundary) {
   out.nodes.clear(), out.node_class.clear(), out.hexes.clear(), out.hex_block.clear(), node_entity.clear();
   out.num_inner_block_faces = out.num_boundary_block_faces = 0;
-  GridBuilder(s, edges, out, node_entity).run();
+  GridBuilder(s, edges, out, node_entity, onto_boundary).run();
   out.block_corners = s.blocks;
   out.num_blocks = int(s.blocks.size());
 }

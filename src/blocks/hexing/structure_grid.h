@@ -7,6 +7,7 @@
 // (Gordon & Hall 1973): P = sum of the face blends - sum of the edge blends + sum of the
 // corner blends, which reproduces every boundary node of the block.
 #pragma once
+#include <functional>
 #include <vector>
 
 #include "blocks/block_mesh.h"
@@ -14,10 +15,16 @@
 
 namespace hb {
 
+// Moves a grid node on a boundary block edge or face (not a corner) from its straight or Coons
+// place onto the surface or curve it lies on.
+using BoundaryPlacer = std::function<void(size_t node, Vec3 &x)>;
+
 // Fills out.nodes, out.node_class, out.hexes (Gmsh order), out.hex_block, out.block_corners,
 // out.num_blocks, out.num_inner_block_faces, out.num_boundary_block_faces; node_entity gets,
 // per node, the entity it lies on (Inner inside the volume).
+// With onto_boundary, the boundary edge nodes go onto the boundary before the faces are
+// interpolated from them, and the boundary face nodes before the blocks are.
 void build_structure_grid(const BlockStructure &s, const StructureEdges &edges, BlockMeshResult &out,
-                          std::vector<EntityRef> &node_entity);
+                          std::vector<EntityRef> &node_entity, const BoundaryPlacer &onto_boundary = nullptr);
 
 }  // namespace hb

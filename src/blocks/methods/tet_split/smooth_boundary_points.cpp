@@ -1,20 +1,9 @@
 #include "blocks/methods/tet_split/smooth_boundary_points.h"
 
+#include "blocks/kernels/hermite_curve.h"
 #include "blocks/kernels/pn_surface.h"
 
 namespace hb {
-
-namespace {
-
-// Unit tangent of the curve at its node v, oriented along d; d itself where the node has none
-// (a corner).
-Vec3 tangent_at(const TetMesh &mesh, Index v, const Vec3 &d) {
-  const Vec3 &t = mesh.node_tangent[size_t(v)];
-  if (mesh.node_kind[size_t(v)] != NodeKind::Curve || !(t.norm() > 0)) return d;
-  return t.dot(d) >= 0 ? t : Vec3(-t);
-}
-
-}  // namespace
 
 Vec3 boundary_edge_midpoint(const TetMesh &mesh, Index e) {
   const Index a = mesh.edges[size_t(e)][0], b = mesh.edges[size_t(e)][1];
@@ -22,10 +11,7 @@ Vec3 boundary_edge_midpoint(const TetMesh &mesh, Index e) {
   const Vec3 mid = 0.5 * (pa + pb), ab = pb - pa;
   const double len = ab.norm();
   if (!(len > 0)) return mid;
-  if (mesh.edge_curve[size_t(e)] >= 0) {
-    const Vec3 d = ab / len;
-    return mid + len * (tangent_at(mesh, a, d) - tangent_at(mesh, b, d)) / 8.0;
-  }
+  if (mesh.edge_curve[size_t(e)] >= 0) return hermite_curve_point(mesh, e, 0.5);
   const Index t = mesh.edge_boundary_tris[size_t(e)][0];
   if (t < 0) return mid;
   const Vec3 na = boundary_normal_at(mesh, a, t), nb = boundary_normal_at(mesh, b, t);

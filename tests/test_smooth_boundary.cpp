@@ -1,11 +1,14 @@
-// The smooth surface boundary nodes slide on (blocks/kernels/pn_surface.h): the PN patch of each
-// boundary triangle. Checked against independent expectations: on a sphere its points lie far
+// The smooth boundary the hex mesher puts boundary nodes on: the PN patch of each boundary
+// triangle (blocks/kernels/pn_surface.h) and the Hermite segment of each feature edge
+// (blocks/kernels/hermite_curve.h). Checked against independent expectations: on a sphere its points lie far
 // closer to the sphere than the facets' points; on a box (plane facets) it is the facet itself;
 // and its edge midpoints and centroids are the points where the tet split placed its boundary
 // nodes (smooth_boundary_points.h), so a node that slides stays on the surface it started on.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "blocks/kernels/hermite_curve.h"
 #include "blocks/kernels/pn_surface.h"
 #include "blocks/methods/tet_split/smooth_boundary_points.h"
 #include "mesh/tet_mesh.h"
@@ -91,11 +94,39 @@ static void patch_passes_through_the_split_points(void **) {
   assert_true(worst_centre < 1e-12);
 }
 
+// The cylinder's circles (r = 0.5 at z = 0 and 1) at h = 0.15: the chords lie up to about
+// h^2/(8r) inside the circle; the Hermite segments with the curve's tangents, a small fraction
+// of that, and each passes through its edge's ends.
+static void circle_hermite_is_near_the_circle(void **) {
+  const TetMesh mesh = build_tet_mesh(mesh_shape("cylinder", 0.15), Params(), Progress());
+  double chord_err = 0, curve_err = 0, end_gap = 0;
+  int edges = 0;
+  for (Index e = 0; e < mesh.num_edges(); ++e) {
+    if (mesh.edge_curve[size_t(e)] < 0) continue;
+    const Vec3 &a = mesh.points[size_t(mesh.edges[size_t(e)][0])], &b = mesh.points[size_t(mesh.edges[size_t(e)][1])];
+    if (std::abs(a[2] - b[2]) > 1e-9) continue;  // the seam line, straight
+    end_gap = std::max({end_gap, (hermite_curve_point(mesh, e, 0) - a).norm(), (hermite_curve_point(mesh, e, 1) - b).norm()});
+    for (double t : {0.25, 0.5, 0.75}) {
+      chord_err = std::max(chord_err, std::abs(std::hypot((a + t * (b - a))[0], (a + t * (b - a))[1]) - 0.5));
+      const Vec3 p = hermite_curve_point(mesh, e, t);
+      curve_err = std::max(curve_err, std::abs(std::hypot(p[0], p[1]) - 0.5));
+    }
+    ++edges;
+  }
+  std::printf("  cylinder circles: %d edges, largest |r - 0.5| chords %.3g, Hermite %.3g, end gap %.1e\n", edges,
+              chord_err, curve_err, end_gap);
+  assert_true(edges > 30);
+  assert_true(end_gap < 1e-12);
+  assert_true(chord_err > 2e-3);
+  assert_true(curve_err < 0.1 * chord_err);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(sphere_patch_is_near_the_sphere),
       cmocka_unit_test(box_patch_is_the_facet),
       cmocka_unit_test(patch_passes_through_the_split_points),
+      cmocka_unit_test(circle_hermite_is_near_the_circle),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
