@@ -94,31 +94,37 @@ static void patch_passes_through_the_split_points(void **) {
   assert_true(worst_centre < 1e-12);
 }
 
-// The cylinder's circles (r = 0.5 at z = 0 and 1) at h = 0.15: the chords lie up to about
+// The notch's quarter circles (radius 0.5 about the line y = 0.5, z = 0, at x = 0.1 and 0.5,
+// each between two corners) at h = 0.15, about 5 edges each: the chords lie up to about
 // h^2/(8r) inside the circle; the Hermite segments with the curve's tangents, a small fraction
-// of that, and each passes through its edge's ends.
+// of that, and each passes through its edge's ends. The edges at a corner (no tangent of its
+// own there) mirror the other end's tangent, exact on a circle.
 static void circle_hermite_is_near_the_circle(void **) {
-  const TetMesh mesh = build_tet_mesh(mesh_shape("cylinder", 0.15), Params(), Progress());
-  double chord_err = 0, curve_err = 0, end_gap = 0;
-  int edges = 0;
+  const TetMesh mesh = build_tet_mesh(mesh_shape("notch", 0.15), Params(), Progress());
+  const auto radius = [](const Vec3 &p) { return std::hypot(p[1] - 0.5, p[2]); };
+  double chord_err = 0, curve_err[2] = {0, 0}, end_gap = 0;
+  int edges[2] = {0, 0};
   for (Index e = 0; e < mesh.num_edges(); ++e) {
     if (mesh.edge_curve[size_t(e)] < 0) continue;
-    const Vec3 &a = mesh.points[size_t(mesh.edges[size_t(e)][0])], &b = mesh.points[size_t(mesh.edges[size_t(e)][1])];
-    if (std::abs(a[2] - b[2]) > 1e-9) continue;  // the seam line, straight
+    const Index ia = mesh.edges[size_t(e)][0], ib = mesh.edges[size_t(e)][1];
+    const Vec3 &a = mesh.points[size_t(ia)], &b = mesh.points[size_t(ib)];
+    if (std::abs(radius(a) - 0.5) > 1e-6 || std::abs(radius(b) - 0.5) > 1e-6 || std::abs(a[0] - b[0]) > 1e-9) continue;
+    const int at_corner = mesh.node_kind[size_t(ia)] == NodeKind::Corner || mesh.node_kind[size_t(ib)] == NodeKind::Corner;
     end_gap = std::max({end_gap, (hermite_curve_point(mesh, e, 0) - a).norm(), (hermite_curve_point(mesh, e, 1) - b).norm()});
     for (double t : {0.25, 0.5, 0.75}) {
-      chord_err = std::max(chord_err, std::abs(std::hypot((a + t * (b - a))[0], (a + t * (b - a))[1]) - 0.5));
-      const Vec3 p = hermite_curve_point(mesh, e, t);
-      curve_err = std::max(curve_err, std::abs(std::hypot(p[0], p[1]) - 0.5));
+      chord_err = std::max(chord_err, std::abs(radius(a + t * (b - a)) - 0.5));
+      curve_err[at_corner] = std::max(curve_err[at_corner], std::abs(radius(hermite_curve_point(mesh, e, t)) - 0.5));
     }
-    ++edges;
+    ++edges[at_corner];
   }
-  std::printf("  cylinder circles: %d edges, largest |r - 0.5| chords %.3g, Hermite %.3g, end gap %.1e\n", edges,
-              chord_err, curve_err, end_gap);
-  assert_true(edges > 30);
+  std::printf("  notch arcs: %d + %d edges at a corner, largest |r - 0.5| chords %.3g, Hermite %.3g, at a corner "
+              "%.3g, end gap %.1e\n", edges[0], edges[1], chord_err, curve_err[0], curve_err[1], end_gap);
+  assert_true(edges[0] >= 4);
+  assert_int_equal(edges[1], 4);
   assert_true(end_gap < 1e-12);
   assert_true(chord_err > 2e-3);
-  assert_true(curve_err < 0.1 * chord_err);
+  assert_true(curve_err[0] < 0.1 * chord_err);
+  assert_true(curve_err[1] < 0.1 * chord_err);
 }
 
 int main(void) {

@@ -278,6 +278,32 @@ static void finer_grid_follows_the_curved_boundary(void **) {
   assert_true(worst[0] < 0.2 * worst[1]);
 }
 
+// The quarter bend (tube radii 0.15 < r < 0.3 about a quarter circle of radius 1) at h = 0.35:
+// so coarse that the smooth boundary folds a block. The split then takes the points around the
+// fold back onto the facets and keeps the rest lifted: valid, and its volume nearer the CAD's
+// (pi^2/2 (0.3^2 - 0.15^2)) than the split with every point on the facets.
+static void fold_goes_flat_only_around_it(void **) {
+  const TetMesh mesh = build_tet_mesh(mesh_shape("quarter_bend", 0.35), Params(), Progress());
+  BlockMeshResult lifted;
+  bool folds = false;
+  try {
+    mesh_block_structure(mesh, tet_split_structure(mesh, true), mesh.mean_edge_length, true, Progress(), lifted);
+  } catch (const Error &e) {
+    folds = e.status() == Status::Blocks;
+  }
+  assert_true(folds);
+  const BlockMeshResult b = mesh_tet_split_blocks(mesh, mesh.mean_edge_length, Progress());
+  BlockMeshResult flat;
+  mesh_block_structure(mesh, tet_split_structure(mesh, false), mesh.mean_edge_length, false, Progress(), flat);
+  const HexMeshReport c = check_hex_mesh(b, mesh);
+  const double cad = M_PI * M_PI / 2 * (0.09 - 0.0225), v = mesh_volume(b), v_flat = mesh_volume(flat);
+  std::printf("  quarter bend at 0.35: %d tets, SJ %.3f / %.3f, volume %.5f (all on the facets %.5f, CAD %.5f)\n",
+              mesh.num_tets(), c.min_sj, c.mean_sj, v, v_flat, cad);
+  assert_string_equal(c.conformity.c_str(), "");
+  assert_true(c.min_sj > 0);
+  assert_true(std::abs(v - cad) < 0.8 * std::abs(v_flat - cad));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(box_splits_into_four_hexes_per_tet),
@@ -287,6 +313,7 @@ int main(void) {
       cmocka_unit_test(feature_fidelity_counts_corners_and_curves),
       cmocka_unit_test(box_with_hole_keeps_every_surface),
       cmocka_unit_test(finer_grid_follows_the_curved_boundary),
+      cmocka_unit_test(fold_goes_flat_only_around_it),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -13,7 +13,8 @@ namespace hb {
 // (a corner).
 Vec3 curve_tangent_at(const TetMesh &mesh, Index v, const Vec3 &d);
 
-// The point at parameter s in [0, 1] of feature edge e's Hermite segment, from edges[e][0].
+// The point at parameter s in [0, 1] of feature edge e's Hermite segment, from edges[e][0]. An
+// end on a corner (no tangent of its own) mirrors the other end's tangent about the chord.
 Vec3 hermite_curve_point(const TetMesh &mesh, Index e, double s);
 
 }  // namespace hb

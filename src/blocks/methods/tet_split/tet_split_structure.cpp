@@ -26,7 +26,8 @@ EntityRef edge_entity(const TetMesh &mesh, Index e) {
 
 class TetSplit {
  public:
-  TetSplit(const TetMesh &mesh, bool lift) : mesh_(mesh), lift_(lift), node_corner_(size_t(mesh.num_nodes()), -1) {}
+  TetSplit(const TetMesh &mesh, const std::vector<char> &lift_at)
+      : mesh_(mesh), lift_at_(lift_at), node_corner_(size_t(mesh.num_nodes()), -1) {}
 
   BlockStructure run() {
     add_corners();
@@ -53,6 +54,8 @@ class TetSplit {
   Index edge(Index a, Index b) const { return edge_corner(mesh_.find_edge(a, b)); }
   Index face(Index a, Index b, Index c) const { return face_corner(mesh_.find_face(a, b, c)); }
 
+  bool lifted(Index v) const { return size_t(v) < lift_at_.size() && lift_at_[size_t(v)]; }
+
   void add_corner(const Vec3 &x, const EntityRef &on) {
     s_.corners.push_back(x);
     s_.corner_on.push_back(on);
@@ -70,7 +73,7 @@ class TetSplit {
     for (Index e = 0; e < mesh_.num_edges(); ++e) {
       const auto &ab = mesh_.edges[size_t(e)];
       const EntityRef on = edge_entity(mesh_, e);
-      add_corner(lift_ && on.kind != NodeKind::Inner ? boundary_edge_midpoint(mesh_, e)
+      add_corner(on.kind != NodeKind::Inner && lifted(ab[0]) && lifted(ab[1]) ? boundary_edge_midpoint(mesh_, e)
                                                       : 0.5 * (mesh_.points[size_t(ab[0])] + mesh_.points[size_t(ab[1])]),
                  on);
     }
@@ -100,8 +103,8 @@ class TetSplit {
     const EntityRef on{NodeKind::Surface, mesh_.boundary_tri_surface[size_t(tri)]};
     const Index c = face_corner(f);
     s_.corner_on[size_t(c)] = on;
-    if (lift_) {
-      const auto &v = mesh_.boundary_tris[size_t(tri)];
+    const auto &v = mesh_.boundary_tris[size_t(tri)];
+    if (lifted(v[0]) && lifted(v[1]) && lifted(v[2])) {
       std::array<Vec3, 3> mids;
       for (size_t k = 0; k < 3; ++k) mids[k] = s_.corners[size_t(edge(v[k], v[(k + 1) % 3]))];
       s_.corners[size_t(c)] = boundary_triangle_centre(mesh_, tri, mids);
@@ -130,7 +133,7 @@ class TetSplit {
   }
 
   const TetMesh &mesh_;
-  const bool lift_;
+  const std::vector<char> &lift_at_;
   BlockStructure s_;
   std::vector<Index> node_corner_;
   Index first_edge_ = 0, first_face_ = 0, first_tet_ = 0;
@@ -138,8 +141,12 @@ class TetSplit {
 
 }  // namespace
 
+BlockStructure tet_split_structure(const TetMesh &mesh, const std::vector<char> &lift_at) {
+  return TetSplit(mesh, lift_at).run();
+}
+
 BlockStructure tet_split_structure(const TetMesh &mesh, bool lift_boundary) {
-  return TetSplit(mesh, lift_boundary).run();
+  return tet_split_structure(mesh, std::vector<char>(lift_boundary ? size_t(mesh.num_nodes()) : 0, 1));
 }
 
 }  // namespace hb

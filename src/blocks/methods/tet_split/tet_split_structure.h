@@ -10,6 +10,8 @@
 // The blocks follow the tets, not the field: this is the layout of last resort, for the parts
 // no field-following method and no polycube can lay out.
 #pragma once
+#include <vector>
+
 #include "blocks/structure/block_structure.h"
 
 namespace hb {
@@ -20,5 +22,10 @@ namespace hb {
 // rather than on its facets; the blocks' faces then lie on the boundary's surfaces but are no
 // longer planar, and on a very coarse mesh of a curved part a block can fold.
 BlockStructure tet_split_structure(const TetMesh &mesh, bool lift_boundary = false);
+
+// The same with the lift chosen per mesh node: a boundary edge's midpoint is lifted when both
+// its nodes have lift_at set, a boundary triangle's centre when all three have (lift_at empty
+// or shorter than the nodes: the rest on the facets).
+BlockStructure tet_split_structure(const TetMesh &mesh, const std::vector<char> &lift_at);
 
 }  // namespace hb
