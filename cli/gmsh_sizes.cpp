@@ -1,13 +1,14 @@
 #include "gmsh_sizes.h"
 
 #include <gmsh.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <vector>
+
+#include "work_limits.h"
 
 namespace hbcli {
 namespace {
@@ -18,9 +19,6 @@ double uniform_size(double volume, double tets) { return std::cbrt(6.0 * std::sq
 double uniform_count(double volume, double size) { return 6.0 * std::sqrt(2.0) * volume / (size * size * size); }
 constexpr double kDelaunayExcess = 1.6;
 
-// Peak memory of the whole run per input tet, with a margin of three: the CLI through the blocks
-// stage measured 1.3 kB per tet (HexMe s07 at 50k tets: 65 MB), and Gmsh's child about as much.
-constexpr double kBytesPerTet = 4e3;
 
 std::string fmt(const char *f, double v) {
   char buf[64];
@@ -215,9 +213,7 @@ int64_t gmsh_tet_count() {
 
 void check_fits_in_memory(const MeshingOptions &mo, double tets, const std::string &what) {
   if (mo.no_work_limit) return;
-  const double bytes = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
-  if (!(bytes > 0)) return;
-  const double most = bytes / kBytesPerTet;
+  const double most = most_tets(), bytes = 2 * memory_budget();
   if (tets <= most) return;
   throw InputError(what + " would give about " + fmt("%.3g", tets) + " tets, more than this machine's " +
                    fmt("%.3g", bytes / 1e9) + " GB of memory holds through the pipeline (about " +

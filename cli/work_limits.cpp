@@ -1,7 +1,5 @@
 #include "work_limits.h"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 
@@ -9,12 +7,6 @@
 
 namespace hbcli {
 namespace {
-
-// Half the physical memory, in bytes.
-double memory_budget() {
-  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-  return pages > 0 && page > 0 ? 0.5 * double(pages) * double(page) : 4e9;
-}
 
 std::string refusal(const char *option, double count, const char *things, double limit, const char *advice) {
   char buf[400];
@@ -29,7 +21,7 @@ std::string refusal(const char *option, double count, const char *things, double
 
 std::string tets_over_limit(const Options &o) {
   if (o.no_work_limit || !o.tets) return "";
-  const double limit = memory_budget() / kBytesPerTet;
+  const double limit = most_tets();
   if (double(*o.tets) <= limit) return "";
   return refusal("--tets", double(*o.tets), "tetrahedra", limit, "ask for fewer");
 }
