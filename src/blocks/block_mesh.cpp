@@ -52,7 +52,7 @@ BlockMeshResult run_forced(BlockMethod id, const MethodContext &context) {
 // competing row that made it, whose result is kept when it is better. A row whose hexes stay
 // inverted, or that fails with an internal error, counts as refused. All refused: NotImplemented with their reasons.
 BlockMeshResult run_table(const MethodContext &context) {
-  std::optional<BlockMeshResult> best;
+  std::optional<RankedBlocks> best;
   bool best_competes = false;
   std::vector<Refusal> refusals;
   for (const BlockMethodRow &row : block_method_rows()) {
@@ -70,11 +70,11 @@ BlockMeshResult run_table(const MethodContext &context) {
       refusals.push_back(std::move(*no));
       continue;
     }
-    BlockMeshResult &blocks = std::get<BlockMeshResult>(laid);
-    if (!best || better_blocks(context.in.mesh, blocks, *best)) best = std::move(blocks), best_competes = row.competes;
+    RankedBlocks ranked{std::move(std::get<BlockMeshResult>(laid)), std::nullopt};
+    if (!best || better_blocks(context.in.mesh, ranked, *best)) best = std::move(ranked), best_competes = row.competes;
   }
   if (!best) fail(Status::NotImplemented, joined_reasons(refusals));
-  return std::move(*best);
+  return std::move(best->blocks);
 }
 
 }  // namespace

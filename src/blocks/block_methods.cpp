@@ -183,9 +183,11 @@ const BlockMethodRow *find_block_method(BlockMethod id) {
   return nullptr;
 }
 
-bool better_blocks(const TetMesh &mesh, const BlockMeshResult &a, const BlockMeshResult &b) {
-  const bool a_keeps = feature_fidelity(mesh, a).all_kept(), b_keeps = feature_fidelity(mesh, b).all_kept();
-  if (a_keeps != b_keeps) return a_keeps;
+bool better_blocks(const TetMesh &mesh, RankedBlocks &ra, RankedBlocks &rb) {
+  for (RankedBlocks *r : {&ra, &rb})
+    if (!r->keeps_features) r->keeps_features = feature_fidelity(mesh, r->blocks).all_kept();
+  if (*ra.keeps_features != *rb.keeps_features) return *ra.keeps_features;
+  const BlockMeshResult &a = ra.blocks, &b = rb.blocks;
   const double round_off = 1e-9;
   if (a.min_scaled_jacobian > b.min_scaled_jacobian + round_off) return true;
   if (b.min_scaled_jacobian > a.min_scaled_jacobian + round_off) return false;

@@ -73,9 +73,16 @@ const std::vector<BlockMethodRow> &block_method_rows();
 // The row of a method, or null.
 const BlockMethodRow *find_block_method(BlockMethod id);
 
+// A method's result and, once a comparison asked for it, whether it keeps every sharp corner
+// and feature edge of the mesh (structure/feature_fidelity.h): measured at most once per result.
+struct RankedBlocks {
+  BlockMeshResult blocks;
+  std::optional<bool> keeps_features;
+};
+
 // Whether a is a better result than b for the mesh they fill: keeping every sharp corner and
-// feature edge of the mesh (structure/feature_fidelity.h) where b does not, then a higher
-// minimum scaled Jacobian (beyond round-off), then fewer blocks.
-bool better_blocks(const TetMesh &mesh, const BlockMeshResult &a, const BlockMeshResult &b);
+// feature edge where b does not, then a higher minimum scaled Jacobian (beyond round-off), then
+// fewer blocks.
+bool better_blocks(const TetMesh &mesh, RankedBlocks &a, RankedBlocks &b);
 
 }  // namespace hb
