@@ -250,11 +250,13 @@ static void feature_fidelity_counts_corners_and_curves(void **) {
 // onto the smooth surface and curves, not onto the chords and Coons patches between the block
 // corners. On the cylinder (r = 0.5) at h = 0.25 the chords lie up to about h^2/(8r) = 0.016
 // inside the side; the flat split (every point on the facets, as on a fold) is the baseline.
+// The nodes on the circles stay on them (within the Hermite segments' error), though the
+// worst-hex pass slides them along.
 static void finer_grid_follows_the_curved_boundary(void **) {
   const TetMesh mesh = build_tet_mesh(mesh_shape("cylinder", 0.25), Params(), Progress());
   const double hex_size = mesh.mean_edge_length / 3;
-  double worst[2] = {0, 0};
-  int side_nodes = 0;
+  double worst[2] = {0, 0}, curve_off[2] = {0, 0};
+  int side_nodes = 0, curve_nodes = 0;
   for (const bool lift : {true, false}) {
     BlockMeshResult b;
     mesh_block_structure(mesh, tet_split_structure(mesh, lift), hex_size, lift, Progress(), b);
@@ -265,6 +267,10 @@ static void finer_grid_follows_the_curved_boundary(void **) {
     for (size_t v = 0; v < b.nodes.size(); ++v) {
       const Vec3 &x = b.nodes[v];
       const double r = std::hypot(x[0], x[1]);
+      if (b.node_class[v] == HexNodeClass::Curve && r > 0.4) {  // on a circle, though it may slide
+        curve_off[lift ? 0 : 1] = std::max({curve_off[lift ? 0 : 1], std::abs(r - 0.5), std::min(std::abs(x[2]), std::abs(x[2] - 1))});
+        ++curve_nodes;
+      }
       if (b.node_class[v] < HexNodeClass::Surface || r < 0.4 || x[2] < 1e-9 || x[2] > 1 - 1e-9) continue;
       worst[lift ? 0 : 1] = std::max(worst[lift ? 0 : 1], std::abs(r - 0.5));
       ++side_nodes;
@@ -273,9 +279,13 @@ static void finer_grid_follows_the_curved_boundary(void **) {
                 mesh.mean_edge_length, hex_size, lift ? "on the smooth boundary" : "on the facets", b.hexes.size(),
                 c.min_sj, c.mean_sj, side_nodes, worst[lift ? 0 : 1]);
   }
+  std::printf("  circle nodes: %d, largest distance off the circles %.2e (on the facets %.2e)\n", curve_nodes / 2,
+              curve_off[0], curve_off[1]);
   assert_true(side_nodes > 500);
   assert_true(worst[1] > 5e-3);
   assert_true(worst[0] < 0.2 * worst[1]);
+  assert_true(curve_nodes > 100);
+  assert_true(curve_off[0] < 0.2 * worst[1]);
 }
 
 // The quarter bend (tube radii 0.15 < r < 0.3 about a quarter circle of radius 1) at h = 0.35:

@@ -43,12 +43,15 @@ void mesh_block_structure(const TetMesh &mesh, const BlockStructure &s, double h
   };
   build_structure_grid(s, edges, out, node_entity, slides ? place : BoundaryPlacer());
   progress.report(0.5, "hex smoothing");
-  const BoundaryPull pull = [&](size_t v, Vec3 &target) { return slides && slides->onto_surface(v, target); };
-  smooth_and_measure(out, 10, "hex mesh of the block structure", pull);
+  const BoundaryPull on_surface = [&](size_t v, Vec3 &target) { return slides && slides->onto_surface(v, target); };
+  smooth_and_measure(out, 10, "hex mesh of the block structure", on_surface);
   progress.report(0.6, "hex shape optimisation");
   optimize_hex_shapes(out, kShapeIterations);
   progress.report(0.8, "raising the worst hexes");
-  raise_worst_hexes(out, kRaiseBelow, kRaisePasses, pull);
+  const BoundaryPull on_boundary = [&](size_t v, Vec3 &target) {
+    return slides && (slides->onto_surface(v, target) || slides->onto_curve(v, target));
+  };
+  raise_worst_hexes(out, kRaiseBelow, kRaisePasses, on_boundary);
   hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
   progress.report(1.0, "hex mesh");
 }

@@ -33,7 +33,7 @@ class WorstHexRaiser {
     const HexNodeClass c = out_.node_class[v];
     if (c == HexNodeClass::BlockInterior || c == HexNodeClass::BlockFace) return true;
     Vec3 probe = out_.nodes[v];
-    return c == HexNodeClass::Surface && pull_ && pull_(v, probe);
+    return (c == HexNodeClass::Surface || c == HexNodeClass::Curve) && pull_ && pull_(v, probe);
   }
 
   // Shortest edge at v and the mean of its edge neighbours.
@@ -61,7 +61,7 @@ class WorstHexRaiser {
     Vec3 mean;
     edges_at(v, shortest, mean);
     if (!(shortest > 0) || !(shortest < std::numeric_limits<double>::max())) return false;
-    const bool on_surface = out_.node_class[v] == HexNodeClass::Surface;
+    const bool on_boundary = out_.node_class[v] == HexNodeClass::Surface || out_.node_class[v] == HexNodeClass::Curve;
     double best = local_min(v);
     bool moved = false;
     for (double step = 0.25 * shortest; step >= shortest / 32.0; step *= 0.5) {
@@ -75,7 +75,7 @@ class WorstHexRaiser {
           if (d.squaredNorm() == 0) continue;
           const Vec3 old = out_.nodes[v];
           Vec3 candidate = old + step * d;
-          if (on_surface && !pull_(v, candidate)) continue;
+          if (on_boundary && !pull_(v, candidate)) continue;
           out_.nodes[v] = candidate;
           const double q = local_min(v);
           if (q > best + 1e-9) {

@@ -5,8 +5,9 @@
 // Jacobian of its hexes (the 6 axis directions and the direction to its neighbours' mean,
 // steps from a quarter of its shortest edge down to 1/32 of it); a move is kept only when the
 // minimum rises, so the mesh's minimum never falls. Nodes inside the volume move freely,
-// nodes on a surface move on it (`pull` puts a candidate back on the surface and says whether
-// the node may move at all); curve and corner nodes stay. Deterministic: nodes in index order.
+// nodes on a surface or a curve move on it (`pull` puts a candidate back on its surface or
+// curve and says whether the node may move at all); corner nodes stay. Deterministic: nodes in
+// index order.
 #pragma once
 #include "blocks/block_mesh.h"
 #include "blocks/hexing/hex_quality.h"
