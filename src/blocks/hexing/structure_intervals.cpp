@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "core/clamped_count.h"
@@ -72,10 +73,13 @@ StructureEdges assign_intervals(const BlockStructure &s, double hex_size, double
     }
     nodes += cells;
   }
-  if (!(nodes <= max_nodes))
-    fail(Status::OutOfMemory, "mesh_blocks: the hex size " + std::to_string(hex_size) + " asks for about " +
-                                  std::to_string(nodes) + " hex nodes, more than the limit of " +
-                                  std::to_string(max_nodes) + ": choose a larger hex size");
+  if (!(nodes <= max_nodes)) {
+    // Worded as every counted refusal (core/checked_size.h): "... would need N ...".
+    char text[200];
+    std::snprintf(text, sizeof text, "mesh_blocks: the hex size %.6g would need about %.3g hex nodes, more than the limit of %.3g; choose a larger hex size",
+                  hex_size, nodes, max_nodes);
+    fail(Status::OutOfMemory, text);
+  }
   return out;
 }
 
