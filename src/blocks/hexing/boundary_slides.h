@@ -1,9 +1,10 @@
 // Where the hex mesher of a block structure puts and moves its boundary nodes: on the smooth
 // surface and curves through the tet mesh's boundary (kernels/pn_surface.h,
 // kernels/hermite_curve.h), each node on its own entity only, so that it never crosses a
-// feature curve onto the neighbouring surface nor leaves its curve. On a plane the facets are
-// the surface; on a curved one a node goes from its nearest facet point onto that facet's PN
-// patch, on a curve from its nearest feature edge point onto that edge's Hermite segment.
+// feature curve onto the neighbouring surface nor leaves its curve. A surface node goes from its
+// nearest facet point onto that facet's PN patch (on a plane the facet itself), a curve node
+// from its nearest feature edge point onto that edge's Hermite segment (on a straight curve the
+// edge itself).
 #pragma once
 #include <memory>
 #include <vector>
@@ -30,7 +31,6 @@ class BoundarySlides {
   const TetMesh &mesh_;
   const std::vector<EntityRef> &node_entity_;
   std::vector<std::unique_ptr<SideProjector>> surfaces_;
-  std::vector<char> plane_;
   std::vector<std::vector<Index>> curve_edges_;  // per curve its feature edges, when used
 };
 
