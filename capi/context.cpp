@@ -128,6 +128,8 @@ void hb_context::flatten_blocks() {
   a.edge_nodes.assign(t.edge_nodes.begin(), t.edge_nodes.end());
   a.vertices.assign(t.vertices.begin(), t.vertices.end());
   a.tet_block = blocks.tet_block;
+  a.hex_volume = blocks.hex_volume;
+  a.hex_volume.resize(blocks.hexes.size(), 0);
 
   // The entity each boundary node lies on, from the tet mesh's classified boundary.
   std::vector<hb::EntityDim> dims(blocks.node_class.size(), hb::EntityDim::None);

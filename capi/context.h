@@ -60,6 +60,7 @@ struct hb_context {
     // The block structure's cell complex (blocks/block_topology.h) and the tets' blocks.
     std::vector<int64_t> face_corners, edge_corners, edge_offsets, edge_nodes, vertices;
     std::vector<int32_t> face_blocks, tet_block;
+    std::vector<int32_t> hex_volume;  // per hex, its volume's tag (0 with one volume)
   } hex_arrays;
   void flatten_blocks();  // also finds node_entity (needs mesh and input)
   // The structure hb_mesh_blocks refused with HB_ERR_BLOCKS, until the next run of that stage

@@ -1,4 +1,5 @@
 // hb_set_mesh and the optional CAD classification.
+#include <algorithm>
 #include <cstdint>
 #include <string>
 
@@ -135,6 +136,35 @@ HB_API hb_status hb_set_feature_segments(hb_context *ctx, int64_t num_segments, 
     ctx->input.seg_tag.assign(curve_tag, curve_tag + num_segments);
     ctx->features_stale = true;
     ctx->invalidate_from(HB_STAGE_FIELD);
+  });
+}
+
+HB_API hb_status hb_set_tet_volumes(hb_context *ctx, const int32_t *volume_tag) {
+  if (!ctx) return HB_ERR_NULL_ARGUMENT;
+  if (!volume_tag) return hbc::set_error(ctx, HB_ERR_NULL_ARGUMENT, "hb_set_tet_volumes: volume_tag is NULL");
+  return hbc::guarded(ctx, [&] {
+    require_mesh(ctx, "hb_set_tet_volumes");
+    hb::TetMesh &m = *ctx->mesh;
+    // The input's order, less the removed slivers (ascending input numbers).
+    std::vector<int32_t> kept;
+    kept.reserve(m.tets.size());
+    const int64_t num_input = int64_t(ctx->input.tets.size() / 4);
+    size_t next_removed = 0;
+    for (int64_t k = 0; k < num_input; ++k) {
+      if (next_removed < m.removed_tets.size() && int64_t(m.removed_tets[next_removed]) == k) {
+        ++next_removed;
+        continue;
+      }
+      kept.push_back(volume_tag[k]);
+    }
+    if (kept.size() != m.tets.size())
+      hb::fail(hb::Status::Internal, "hb_set_tet_volumes: the kept tets do not match the mesh");
+    std::vector<int32_t> tags = kept;
+    std::sort(tags.begin(), tags.end());
+    ctx->invalidate_from(HB_STAGE_BLOCKS);
+    m.num_volumes = int(std::unique(tags.begin(), tags.end()) - tags.begin());
+    m.tet_volume = std::move(kept);
+    if (m.num_volumes == 0) m.num_volumes = 1;
   });
 }
 

@@ -40,6 +40,7 @@ Scalar scalar(const hb_context *ctx, hb_result key) {
     case HB_RESULT_NUM_REORIENTED_TETS: return {need(ctx, HB_STAGE_MESH), true, m ? double(m->num_reoriented) : 0};
     case HB_RESULT_NUM_REMOVED_SLIVERS:
       return {need(ctx, HB_STAGE_MESH), true, m ? double(m->removed_tets.size()) : 0};
+    case HB_RESULT_NUM_VOLUMES: return {need(ctx, HB_STAGE_MESH), true, m ? double(m->num_volumes) : 0};
     case HB_RESULT_NUM_COMPONENTS: return {need(ctx, HB_STAGE_MESH), true, m ? double(m->num_components) : 0};
     case HB_RESULT_MEAN_EDGE_LENGTH: return {need(ctx, HB_STAGE_MESH), false, m ? m->mean_edge_length : 0};
     case HB_RESULT_SECONDS_MESH: return {need(ctx, HB_STAGE_MESH), false, ctx->seconds_mesh};
@@ -135,6 +136,7 @@ ArrayRef array(const hb_context *ctx, hb_array key) {
     case HB_ARRAY_BLOCK_EDGE_OFFSETS: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int64, h.edge_offsets);
     case HB_ARRAY_BLOCK_EDGE_NODES: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int64, h.edge_nodes);
     case HB_ARRAY_BLOCK_VERTICES: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int64, h.vertices);
+    case HB_ARRAY_HEX_VOLUME: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int32, h.hex_volume);
     case HB_ARRAY_TET_BLOCK: return ref(need(ctx, HB_STAGE_BLOCKS), Type::Int32, h.tet_block);
     case HB_ARRAY_REMOVED_TETS: return ref(need(ctx, HB_STAGE_MESH), Type::Int64, ctx->removed_tets);
     case HB_ARRAY_REJECTED_HEX_NODE_XYZ: return ref(rejected(ctx), Type::Double, ctx->rejected.node_xyz);

@@ -134,6 +134,7 @@ module hexblocks
   integer(c_int), parameter :: HB_RESULT_NUM_REJECTED_BLOCKS = 39
   integer(c_int), parameter :: HB_RESULT_BLOCK_METHOD = 40
   integer(c_int), parameter :: HB_RESULT_NUM_REMOVED_SLIVERS = 50
+  integer(c_int), parameter :: HB_RESULT_NUM_VOLUMES = 51
 
   ! ------------------------------------------------------------------ hb_array
   integer(c_int), parameter :: HB_ARRAY_NODE_KIND = 1
@@ -168,6 +169,7 @@ module hexblocks
   integer(c_int), parameter :: HB_ARRAY_REJECTED_HEX_BLOCK = 30
   integer(c_int), parameter :: HB_ARRAY_REJECTED_BLOCK_CORNERS = 31
   integer(c_int), parameter :: HB_ARRAY_REMOVED_TETS = 40
+  integer(c_int), parameter :: HB_ARRAY_HEX_VOLUME = 41
 
   ! ------------------------------------------------------------------ hb_point_kind
   integer(c_int), parameter :: HB_POINT_INNER = 0
@@ -302,6 +304,13 @@ module hexblocks
       integer(c_int32_t), intent(in) :: curve_tag(*)
       integer(c_int) :: status
     end function hb_set_feature_segments
+
+    function hb_set_tet_volumes(ctx, volume_tag) bind(C, name="hb_set_tet_volumes") result(status)
+      import :: c_ptr, c_int, c_int32_t
+      type(c_ptr), value :: ctx
+      integer(c_int32_t), intent(in) :: volume_tag(*)
+      integer(c_int) :: status
+    end function hb_set_tet_volumes
 
     ! ---------------------------------------------------------------- parameters
     function hb_set_param_int(ctx, key, value) bind(C, name="hb_set_param_int") result(status)

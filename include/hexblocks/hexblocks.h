@@ -143,6 +143,16 @@ HB_API hb_status hb_set_boundary_triangles(hb_context *ctx, int64_t num_triangle
 HB_API hb_status hb_set_feature_segments(hb_context *ctx, int64_t num_segments,
                                          const int64_t *seg, const int32_t *curve_tag);
 
+/* Optional: the volume each tetrahedron belongs to, volume_tag[num_tets] in the input order of
+ * hb_set_mesh (entries of removed slivers are ignored); tags are any integers. After hb_set_mesh,
+ * before hb_mesh_blocks (it discards the blocks stage's results). With two or more tags the hex
+ * mesh keeps every block inside one volume: the faces between tets of different volumes (the
+ * interfaces) are block faces, their hex nodes shared by both sides and held on the tets'
+ * interface while the others move, and HB_ARRAY_HEX_VOLUME gives each hex its volume. Only the
+ * tet split lays blocks out that way: in the auto mode the blocks stage uses it alone, and a
+ * block_method forcing another method is refused (HB_ERR_NOT_IMPLEMENTED) saying so. */
+HB_API hb_status hb_set_tet_volumes(hb_context *ctx, const int32_t *volume_tag);
+
 /* -------------------------------------------------------------- parameters */
 /* Keys are fixed forever; new ones are appended. Ranges and defaults in docs/parameters.md. */
 typedef enum hb_param {
@@ -256,6 +266,7 @@ typedef enum hb_result {
                                          HB_ARRAY_REJECTED_HEXES); HB_ERR_NO_RESULT when there is none */
   HB_RESULT_BLOCK_METHOD = 40,        /* int   blocks: the hb_block_method that built the structure */
   HB_RESULT_NUM_REMOVED_SLIVERS = 50, /* int   mesh: zero-volume input tets removed (hb_set_mesh) */
+  HB_RESULT_NUM_VOLUMES = 51,         /* int   mesh: distinct tags of hb_set_tet_volumes (1 without) */
   HB_RESULT_ENUM_MIN_ = INT32_MIN,    /* not keys: see HB_STATUS_ENUM_MIN_ */
   HB_RESULT_ENUM_MAX_ = INT32_MAX
 } hb_result;
@@ -329,6 +340,8 @@ typedef enum hb_array {
   HB_ARRAY_REJECTED_BLOCK_CORNERS = 31, /* int64 [8b]: as HB_ARRAY_BLOCK_CORNERS */
   HB_ARRAY_REMOVED_TETS = 40,     /* int64 [k]: input numbers of the removed zero-volume tets,
                                      ascending (see hb_set_mesh) (mesh) */
+  HB_ARRAY_HEX_VOLUME = 41,       /* int32 [h]: per hex, the hb_set_tet_volumes tag of the tets its
+                                     block lies in; 0 for every hex without that call (blocks) */
   HB_ARRAY_ENUM_MIN_ = INT32_MIN, /* not keys: see HB_STATUS_ENUM_MIN_ */
   HB_ARRAY_ENUM_MAX_ = INT32_MAX
 } hb_array;

@@ -19,6 +19,10 @@ namespace {
 
 // One row: its fit, then its layout; the result says which method made it.
 BlockLayout run_row(const BlockMethodRow &row, const MethodContext &context) {
+  const TetMesh &mesh = context.in.mesh;
+  if (mesh.num_volumes > 1 && !row.keeps_volumes)
+    return Refusal{row.id, std::string("its blocks could cross the interfaces between the mesh's ") +
+                               std::to_string(mesh.num_volumes) + " volumes (only the tet split keeps each block in one volume)"};
   if (std::optional<Refusal> no = row.fits(context)) return std::move(*no);
   BlockLayout laid = row.lay_out(context);
   if (auto *blocks = std::get_if<BlockMeshResult>(&laid)) blocks->method = row.id;

@@ -48,7 +48,15 @@ struct BlockMeshResult {
   // the distinct corners. Checked: a method's structure that fails is refused.
   BlockTopology topology;
   std::vector<int32_t> tet_block;  // per input tet, the block that covers it (tet_blocks.h)
+  // Per hex, the tag (TetMesh::tet_volume) of the volume its block lies in; empty with one volume.
+  std::vector<int32_t> hex_volume;
+  // Per node, 1 where the node is held in place while the others move (on an interface between
+  // volumes: shared by the hexes of both sides); empty when none is.
+  std::vector<char> node_pinned;
 };
+
+// Whether node v of r is held in place (r.node_pinned).
+inline bool is_pinned(const BlockMeshResult &r, size_t v) { return v < r.node_pinned.size() && r.node_pinned[v]; }
 
 // Throws Error: NotImplemented (singular field, disconnected or non simply connected mesh,
 // boundary surface not aligned with a frame axis, folded parametrization), Cancelled, Internal;

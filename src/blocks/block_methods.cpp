@@ -172,7 +172,7 @@ const std::vector<BlockMethodRow> &block_method_rows() {
       {BlockMethod::GraphCells, "graph cells", graph_cells_fit, graph_cells_lay_out, false},
       {BlockMethod::Stepped, "stepped extrusion", stepped_fits, stepped_lay_out, false},
       {BlockMethod::BoundaryPolycube, "boundary polycube", boundary_polycube_fits, boundary_polycube_lay_out, true},
-      {BlockMethod::TetSplit, "tet split", tet_split_fits, tet_split_lay_out, true},
+      {BlockMethod::TetSplit, "tet split", tet_split_fits, tet_split_lay_out, true, true},
   };
   return rows;
 }

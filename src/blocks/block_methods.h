@@ -65,6 +65,9 @@ struct BlockMethodRow {
   // true: tried also after an earlier competing row produced one; the better result is kept
   // (better_blocks). A result of a row that does not compete ends the dispatch.
   bool competes = false;
+  // true: every block lies in one volume of a multi-volume mesh (TetMesh::tet_volume); the
+  // other rows are refused on such a mesh (block_mesh.cpp).
+  bool keeps_volumes = false;
 };
 
 // The rows in priority order.

@@ -28,6 +28,10 @@ struct TetMesh {
   std::vector<Index> removed_tets;
   std::vector<std::array<std::array<Index, 3>, 4>> sliver_faces;
   int num_components = 0;                  // connected components (through faces)
+  // Per tet, the tag of the volume it belongs to (hb_set_tet_volumes); empty: one volume.
+  // Faces between tets of different tags are interfaces: inner faces that blocks never cross.
+  std::vector<int32_t> tet_volume;
+  int num_volumes = 1;                     // distinct tags of tet_volume
   double mean_edge_length = 0.0;
   double bbox_diagonal = 0.0;
 

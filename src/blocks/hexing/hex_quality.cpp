@@ -75,6 +75,7 @@ void smooth_hex_mesh(BlockMeshResult &out, int iterations, const BoundaryPull &p
     size_t moved = 0;
     for (size_t v = 0; v < nn; ++v) {
       const HexNodeClass c = out.node_class[v];
+      if (is_pinned(out, v)) continue;
       const bool inside = c == HexNodeClass::BlockInterior || c == HexNodeClass::BlockFace;
       if (!inside && !(pull && c == HexNodeClass::Surface)) continue;
       Vec3 target = Vec3::Zero();

@@ -145,7 +145,7 @@ int untangle_rounds(Untangler &u, int max_rounds, int inverted) {
   BlockMeshResult &out = u.out;
   for (int round = 0; round < max_rounds; ++round) {
     for (size_t v = 0; v < out.nodes.size(); ++v) {
-      if (!u.active[v] || !movable(out.node_class[v])) continue;
+      if (!u.active[v] || !movable(out.node_class[v]) || is_pinned(out, v)) continue;
       double shortest = 0;
       Vec3 mean;
       edges_at(u, v, shortest, mean);
@@ -180,7 +180,7 @@ void polish(Untangler &u) {
   };
   for (int pass = 0; pass < 2; ++pass)
     for (size_t v = 0; v < u.out.nodes.size(); ++v) {
-      if (!u.active[v] || !movable(u.out.node_class[v])) continue;
+      if (!u.active[v] || !movable(u.out.node_class[v]) || is_pinned(u.out, v)) continue;
       double shortest = 0;
       Vec3 mean;
       edges_at(u, v, shortest, mean);

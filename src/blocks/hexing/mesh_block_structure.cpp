@@ -9,6 +9,7 @@
 #include "blocks/hexing/raise_worst_hexes.h"
 #include "blocks/hexing/structure_grid.h"
 #include "blocks/hexing/structure_intervals.h"
+#include "blocks/hexing/volume_interfaces.h"
 
 namespace hb {
 
@@ -42,6 +43,7 @@ void mesh_block_structure(const TetMesh &mesh, const BlockStructure &s, double h
     if (!slides->onto_surface(v, x)) slides->onto_curve(v, x);
   };
   build_structure_grid(s, edges, out, node_entity, slides ? place : BoundaryPlacer());
+  assign_hex_volumes(mesh, s, out);
   progress.report(0.5, "hex smoothing");
   const BoundaryPull on_surface = [&](size_t v, Vec3 &target) { return slides && slides->onto_surface(v, target); };
   smooth_and_measure(out, 10, "hex mesh of the block structure", on_surface);

@@ -48,7 +48,7 @@ class ShapeObjective {
  public:
   ShapeObjective(const BlockMeshResult &out, double eps) : out_(out), eps_(eps), x_(out.nodes) {
     for (size_t v = 0; v < out.nodes.size(); ++v)
-      if (is_free(out.node_class[v])) free_.push_back(v);
+      if (is_free(out.node_class[v]) && !is_pinned(out, v)) free_.push_back(v);
   }
 
   Eigen::VectorXd start() const {

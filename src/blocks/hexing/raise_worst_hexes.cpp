@@ -31,6 +31,7 @@ class WorstHexRaiser {
 
   bool movable(size_t v) const {
     const HexNodeClass c = out_.node_class[v];
+    if (is_pinned(out_, v)) return false;
     if (c == HexNodeClass::BlockInterior || c == HexNodeClass::BlockFace) return true;
     Vec3 probe = out_.nodes[v];
     return (c == HexNodeClass::Surface || c == HexNodeClass::Curve) && pull_ && pull_(v, probe);
