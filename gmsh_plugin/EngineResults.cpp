@@ -133,10 +133,15 @@ void copyResults(const hb_context *ctx, int64_t numNodes, Results &r)
     const hb_status es = hb_get_array_int32(ctx, HB_ARRAY_HEX_NODE_ENTITY, &entity, &count);
     if(es == HB_OK && count > 0 && entity) r.hexEntity.assign(entity, entity + count);
     else if(es != HB_ERR_UNKNOWN_KEY) check(ctx, es, "hex node entities");
+    const int32_t *volume = nullptr;
+    const hb_status vs = hb_get_array_int32(ctx, HB_ARRAY_HEX_VOLUME, &volume, &count);
+    if(vs == HB_OK && count > 0 && volume) r.hexVolume.assign(volume, volume + count);
+    else if(vs != HB_ERR_UNKNOWN_KEY) check(ctx, vs, "hex volumes");
     const int64_t m = (int64_t)(r.hexXyz.size() / 3), h = (int64_t)(r.hexes.size() / 8);
     bool ok = r.hexXyz.size() % 3 == 0 && r.hexes.size() % 8 == 0 &&
               (int64_t)r.hexBlock.size() == h && h > 0 && (int64_t)r.hexClass.size() == m &&
-              (r.hexEntity.empty() || (int64_t)r.hexEntity.size() == m);
+              (r.hexEntity.empty() || (int64_t)r.hexEntity.size() == m) &&
+              (r.hexVolume.empty() || (int64_t)r.hexVolume.size() == h);
     for(int64_t v : r.hexes) ok = ok && v >= 0 && v < m;
     for(double x : r.hexXyz) ok = ok && std::isfinite(x);
     if(!ok) throw PluginError("the engine returned inconsistent hexahedron arrays");

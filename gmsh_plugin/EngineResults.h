@@ -27,6 +27,8 @@ struct Results {
   std::vector<int32_t> hexBlock;
   std::vector<int32_t> hexClass;       // HB_ARRAY_HEX_NODE_CLASS
   std::vector<int32_t> hexEntity;      // HB_ARRAY_HEX_NODE_ENTITY; empty from an older library
+  std::vector<int32_t> hexVolume;      // HB_ARRAY_HEX_VOLUME: the volume tag of each hex (the
+                                       // tags the plugin gave); empty from an older library
   std::vector<CadNode> hexOnCad;       // per hex node, the CAD entity it was projected onto
 };
 

@@ -68,8 +68,11 @@ Results runEngine(const MeshData &d, int stageWanted, int numThreads)
                                     d.segTag.data()),
             "hb_set_feature_segments");
   }
-  Msg::Info("HexBlocks: %lld nodes, %lld tetrahedra, %zu boundary triangles%s", (long long)n,
-            (long long)nt, d.numBoundaryFaces, d.classified ? " (CAD-classified)" : "");
+  if(d.regions.size() > 1)
+    check(ctx.get(), hb_set_tet_volumes(ctx.get(), d.tetRegion.data()), "hb_set_tet_volumes");
+  Msg::Info("HexBlocks: %lld nodes, %lld tetrahedra in %zu volume%s, %zu boundary triangles%s",
+            (long long)n, (long long)nt, d.regions.size(), d.regions.size() > 1 ? "s" : "",
+            d.numBoundaryFaces, d.classified ? " (CAD-classified)" : "");
 
   struct StageCall {
     hb_status (*fn)(hb_context *);

@@ -117,8 +117,8 @@ std::string GMSH_HexBlocksPlugin::getShortHelp() const
 std::string GMSH_HexBlocksPlugin::getHelp() const
 {
   return "Plugin(HexBlocks) runs the HexBlocks pipeline on the tetrahedra of the current "
-         "model (its volume, or the volume `VolumeTag'; a model of several meshed volumes is "
-         "refused), using the CAD classification of the "
+         "model (its volumes, as one conforming hex mesh whose blocks stay inside each volume, "
+         "or the volume `VolumeTag'), using the CAD classification of the "
          "mesh nodes, boundary triangles and curve segments when the surface mesh matches the "
          "boundary of the tetrahedra.\n\n"
          "The stages are: 1 frame field initialisation (`InitMethod'), 2 smoothing "
@@ -158,18 +158,18 @@ StringXString *GMSH_HexBlocksPlugin::getOptionStr(int iopt)
 
 namespace {
 
-// The engine's blocks may cross the surface between two volumes: rather than merging the
-// volumes into one hex mesh that keeps neither, such a model is refused.
-void refuseSeveralVolumes(const MeshData &d)
+// The hexes beside kept tetrahedra go into one new volume: several volumes would be merged
+// there, losing their interfaces and groups, so that is refused.
+void refuseSeveralVolumesBesideTets(const MeshData &d)
 {
   if(d.regions.size() < 2) return;
   std::string tags;
   for(GRegion *gr : d.regions) tags += (tags.empty() ? "" : ", ") + std::to_string(gr->tag());
   throw PluginError(format(
-    "the model has %zu volumes with tetrahedra (%s); HexBlocks cannot yet keep its blocks "
-    "inside each volume, and merging them would lose the volumes, their interface and their "
-    "physical groups: convert one volume at a time with VolumeTag (volumes that share no "
-    "surface), or fuse the volumes into one (BooleanUnion) for one hex mesh",
+    "the model has %zu volumes with tetrahedra (%s); with KeepTets = 1 their hexahedra would "
+    "go into one new volume, losing the volumes, their interfaces and their physical groups: "
+    "set KeepTets = 0 (the hexahedra then replace the tetrahedra in each volume), or convert "
+    "one volume with VolumeTag",
     d.regions.size(), tags.c_str()));
 }
 
@@ -197,8 +197,8 @@ void runPlugin(bool &committing)
     Msg::Info("HexBlocks: volume %d holds the previous run's hexahedra: running again on the "
               "tetrahedra they replaced; the new result replaces them",
               d.regions.front()->tag());
-  refuseSeveralVolumes(d);
-  if(stage == 4 && !co.keepTets && !previous) checkReplaceable(d.regions.front(), d.classified);
+  if(co.keepTets) refuseSeveralVolumesBesideTets(d);
+  if(stage == 4 && !co.keepTets && !previous) checkReplaceable(d.regions, d.classified);
   co.order = std::max(CTX::instance()->mesh.order, d.order);
   Results r;
   {
@@ -208,7 +208,7 @@ void runPlugin(bool &committing)
   if(r.haveHexes && projectCad) projectHexNodes(m, r);
   HexBoundary boundary;
   if(r.haveHexes && !co.keepTets) {
-    const PointSnapStats s = snapNodesToPoints(d.regions.front(), r);
+    const PointSnapStats s = snapNodesToPoints(d.regions, r);
     if(s.points)
       Msg::Info("HexBlocks: %zu of %zu points without a hex node got the nearest node of their "
                 "curves (%zu refused: too far, or worse hexahedra)",

@@ -10,6 +10,7 @@
 #include "GEdge.h"
 #include "GFace.h"
 #include "GModel.h"
+#include "GRegion.h"
 #include "GVertex.h"
 
 namespace hbgmsh {
@@ -40,6 +41,70 @@ std::vector<BoundaryQuad> boundaryFaces(const std::vector<int64_t> &hexes)
   for(const auto &f : faces)
     if(f.second.first == 1) out.push_back(f.second.second);
   return out;
+}
+
+// The faces two hexes of different volumes share, in the outward order of the hex of the
+// smaller volume tag, with the two volume tags.
+struct InterfaceQuad {
+  BoundaryQuad q;
+  int lower, upper;  // volume tags
+};
+
+std::vector<InterfaceQuad> interfaceFaces(const std::vector<int64_t> &hexes,
+                                          const std::vector<int32_t> &volume)
+{
+  std::vector<InterfaceQuad> out;
+  if(volume.empty()) return out;
+  std::map<std::array<int64_t, 4>, InterfaceQuad> open;
+  for(std::size_t k = 0; k < hexes.size() / 8; k++)
+    for(const auto &f : kHexFaces) {
+      InterfaceQuad iq;
+      for(int i = 0; i < 4; i++) iq.q.v[i] = hexes[8 * k + f[i]];
+      iq.q.surface = -1;
+      iq.lower = iq.upper = volume[k];
+      std::array<int64_t, 4> key = iq.q.v;
+      std::sort(key.begin(), key.end());
+      auto ins = open.emplace(key, iq);
+      if(ins.second) continue;
+      InterfaceQuad &first = ins.first->second;
+      if(first.lower != volume[k]) {
+        if(volume[k] < first.lower) first.q = iq.q;
+        first.upper = std::max(first.lower, volume[k]);
+        first.lower = std::min(first.lower, volume[k]);
+        out.push_back(first);
+      }
+      open.erase(ins.first);
+    }
+  return out;
+}
+
+// The surface an interface quad lies on: the one surface both volumes bound, or of several the
+// one with the interface triangle nearest to the quad's centroid; -1 when there is none.
+int interfaceSurface(GModel *m, const MeshData &d, const Results &r, const InterfaceQuad &iq)
+{
+  GRegion *a = m->getRegionByTag(iq.lower), *b = m->getRegionByTag(iq.upper);
+  if(!a || !b) return -1;
+  TagSet shared;
+  for(GFace *gf : a->faces())
+    for(GRegion *other : gf->regions())
+      if(other == b) shared.insert(gf->tag());
+  if(shared.size() <= 1) return shared.empty() ? -1 : *shared.begin();
+  std::array<double, 3> c = {0., 0., 0.};
+  for(int64_t v : iq.q.v)
+    for(int j = 0; j < 3; j++) c[j] += r.hexXyz[3 * v + j] / 4.;
+  double best = std::numeric_limits<double>::max();
+  int tag = -1;
+  for(std::size_t t = 0; t < d.innerTriTag.size(); t++) {
+    if(!shared.count(d.innerTriTag[t])) continue;
+    double d2 = 0.;
+    for(int j = 0; j < 3; j++) {
+      double x = 0.;
+      for(int i = 0; i < 3; i++) x += d.xyz[3 * d.innerTri[3 * t + i] + j] / 3.;
+      d2 += (x - c[j]) * (x - c[j]);
+    }
+    if(d2 < best) best = d2, tag = d.innerTriTag[t];
+  }
+  return tag;
 }
 
 class SurfaceChooser {
@@ -208,6 +273,11 @@ HexBoundary findHexBoundary(GModel *m, const MeshData &d, const Results &r)
     b.byTopology += s.second == 2;
     b.byDistance += s.second == 3;
     b.undecided += s.second == 0;
+  }
+  for(const InterfaceQuad &iq : interfaceFaces(r.hexes, r.hexVolume)) {
+    b.quads.push_back(iq.q);
+    b.quads.back().surface = interfaceSurface(m, d, r, iq);
+    b.onInterfaces++;
   }
   findCurveEdges(m, d, r, b);
   std::set<int64_t> corners;

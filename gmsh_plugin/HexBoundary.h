@@ -41,12 +41,16 @@ struct HexBoundary {
                                // all touch
   std::size_t byDistance = 0;  // decided by the nearest boundary triangle of the candidates
   std::size_t undecided = 0;   // no surface (the input had no classification)
+  std::size_t onInterfaces = 0;  // quads between the hexes of two volumes, on the surface
+                                 // the two volumes share
 };
 
 // r: the engine's hexes with their node classes and entities; d: the tet input (its classified
 // boundary triangles and feature segments break ties). A quad's surface is the one most of its
 // surface nodes lie on; a quad whose nodes are all on curves and corners takes the one surface
 // all their entities touch, or the surface of the boundary triangle nearest to its centroid.
+// Between two volumes (r.hexVolume), the hex faces that two hexes of different volumes share
+// are quads of the surface both volumes bound (of several, the one whose triangle is nearest).
 HexBoundary findHexBoundary(GModel *m, const MeshData &d, const Results &r);
 
 }  // namespace hbgmsh

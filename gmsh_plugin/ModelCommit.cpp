@@ -100,7 +100,7 @@ void addBlockView(GModel *m, const std::vector<MHexahedron *> &hexes, const Resu
 {
   std::map<int, std::vector<double> > data;
   for(std::size_t k = 0; k < hexes.size(); k++)
-    data[(int)hexes[k]->getNum()] = {(double)r.hexBlock[k]};
+    if(hexes[k]) data[(int)hexes[k]->getNum()] = {(double)r.hexBlock[k]};
   const int last = *std::max_element(r.hexBlock.begin(), r.hexBlock.end());
   hideView(new PView("HexBlocks block id", "ElementData", m, data, 0., 1), views, 0.,
            std::max(1, last), true);
@@ -154,24 +154,26 @@ int addVolumeBesideTets(GModel *m, const Results &r, GRegion *&gr)
   return phys;
 }
 
-// KeepTets = 0: the hex mesh in the user's volume, its surfaces, curves and points.
-void replaceTets(GModel *m, const MeshData &d, const Results &r, const HexBoundary &b)
+// KeepTets = 0: the hex mesh in the user's volumes, their surfaces, curves and points.
+void replaceTets(GModel *m, const MeshData &d, const Results &r, const HexBoundary &b,
+                 std::vector<MHexahedron *> &made)
 {
-  GRegion *gr = d.regions.front();
-  const ReplaceCounts n = replaceVolumeMesh(m, gr, r, b);
+  const ReplaceCounts n = replaceVolumeMesh(m, d.regions, r, b, made);
   if(n.reversed)
     Msg::Warning("Plugin(HexBlocks): %zu hexahedra had a negative volume and were reversed",
                  n.reversed);
-  Msg::Info("HexBlocks: volume %d now holds %zu hexahedra (%zu nodes, %zu on its surfaces, "
-            "curves and points); its surfaces %zu boundary quadrangles (%zu decided by their "
-            "surface nodes, %zu by the curves and points they touch, %zu by the nearest "
-            "boundary triangle), its curves %zu lines, its points %zu",
-            gr->tag(), n.hexes, n.nodes, n.onCad, n.quads, b.byMajority, b.byTopology,
-            b.byDistance, n.lines, n.points);
+  for(GRegion *gr : d.regions)
+    Msg::Info("HexBlocks: volume %d now holds %zu hexahedra", gr->tag(), gr->hexahedra.size());
+  Msg::Info("HexBlocks: %zu hexahedra (%zu nodes, %zu on surfaces, curves and points); the "
+            "surfaces %zu quadrangles (%zu decided by their surface nodes, %zu by the curves "
+            "and points they touch, %zu by the nearest boundary triangle, %zu between two "
+            "volumes), the curves %zu lines, the points %zu",
+            n.hexes, n.nodes, n.onCad, n.quads, b.byMajority, b.byTopology, b.byDistance,
+            b.onInterfaces, n.lines, n.points);
   if(n.quads != b.quads.size())
-    Msg::Warning("Plugin(HexBlocks): %zu boundary quadrangles lie on no surface of volume %d "
+    Msg::Warning("Plugin(HexBlocks): %zu boundary quadrangles lie on no surface of the volumes "
                  "(the surface mesh carried no CAD classification) and are not in the model",
-                 b.quads.size() - n.quads, gr->tag());
+                 b.quads.size() - n.quads);
 }
 
 }  // namespace
@@ -182,15 +184,15 @@ void commit(GModel *m, const MeshData &d, const Results &r, const HexBoundary &b
   removePreviousResult(m);
   const bool replace = r.haveHexes && !o.keepTets;
   std::vector<int> views;
-  GRegion *hexRegion = nullptr;
+  std::vector<MHexahedron *> made;
+  std::vector<GRegion *> hexRegions = d.regions;
   int added = -1, addedPhysical = -1;
-  if(replace) {
-    replaceTets(m, d, r, b);
-    hexRegion = d.regions.front();
-  }
+  if(replace) replaceTets(m, d, r, b, made);
   else if(r.haveHexes) {
+    GRegion *hexRegion = nullptr;
     addedPhysical = addVolumeBesideTets(m, r, hexRegion);
     added = hexRegion->tag();
+    hexRegions = {hexRegion};
   }
   if(r.haveHexes && o.order > 1) {
     Msg::Info("HexBlocks: raising the hexahedral mesh to order %d (Mesh.ElementOrder)", o.order);
@@ -199,7 +201,11 @@ void commit(GModel *m, const MeshData &d, const Results &r, const HexBoundary &b
   }
   if(o.createViews && !r.frames.empty()) addFrameViews(m, d, r, replace || d.nodes.empty(), views);
   if(o.createViews && r.haveGraph) addSingularLineView(r, views);
-  if(o.createViews && hexRegion) addBlockView(m, hexRegion->hexahedra, r, views);
+  if(o.createViews && r.haveHexes) {
+    // In the volumes, not `made': raising the order replaced those elements.
+    made = hexesInResultOrder(m, hexRegions, r);
+    addBlockView(m, made, r, views);
+  }
   if(!views.empty())
     Msg::Info("HexBlocks: %zu views added, hidden (Tools > Visibility, or View[i].Visible = 1)",
               views.size());

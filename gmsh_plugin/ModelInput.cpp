@@ -29,11 +29,11 @@ FaceKey faceKey(int64_t a, int64_t b, int64_t c)
   return k;
 }
 
-}  // namespace
+using NodeIndex = std::unordered_map<MVertex *, int64_t>;
 
-MeshData readModel(GModel *m, int volumeTag)
+// The volumes to read: volumeTag's, or every volume meshed with tetrahedra.
+void findRegions(GModel *m, int volumeTag, MeshData &d)
 {
-  MeshData d;
   bool volumeFound = false;
   for(auto it = m->firstRegion(); it != m->lastRegion(); ++it) {
     GRegion *gr = *it;
@@ -55,9 +55,12 @@ MeshData readModel(GModel *m, int volumeTag)
     throw PluginError(format("the model has no volume %d", volumeTag));
   if(d.regions.empty())
     throw PluginError("the model has no tetrahedra: mesh it in 3D first (Mesh 3)");
+}
 
-  std::unordered_map<MVertex *, int64_t> index;
-  std::vector<int32_t> nodeRegion;
+// The tets of the regions with their nodes (each once, with its classification) and volumes;
+// nodeRegion: per node, the volume of the first tet that uses it.
+void readTets(MeshData &d, NodeIndex &index, std::vector<int32_t> &nodeRegion)
+{
   auto nodeIndex = [&](MVertex *v, GRegion *gr) -> int64_t {
     auto ins = index.emplace(v, (int64_t)d.nodes.size());
     if(ins.second) {
@@ -74,51 +77,60 @@ MeshData readModel(GModel *m, int volumeTag)
   };
   for(GRegion *gr : d.regions) {
     d.tets.reserve(d.tets.size() + 4 * gr->tetrahedra.size());
-    for(MTetrahedron *t : gr->tetrahedra)
+    d.tetRegion.reserve(d.tetRegion.size() + gr->tetrahedra.size());
+    for(MTetrahedron *t : gr->tetrahedra) {
       for(int i = 0; i < 4; i++) d.tets.push_back(nodeIndex(t->getVertex(i), gr));
+      d.tetRegion.push_back(gr->tag());
+    }
   }
+}
 
-  // Boundary faces of the tetrahedra: the faces that belong to exactly one tetrahedron.
+// Every face of the tets (sorted, a face of two tets twice) and the boundary faces, those of
+// exactly one tet.
+void tetFaces(const MeshData &d, std::vector<FaceKey> &faces, std::vector<FaceKey> &boundary)
+{
   const std::size_t nt = d.tets.size() / 4;
-  std::vector<FaceKey> faces;
   faces.reserve(4 * nt);
   static const int tetFace[4][3] = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}};
   for(std::size_t t = 0; t < nt; t++)
     for(const auto &f : tetFace)
       faces.push_back(faceKey(d.tets[4 * t + f[0]], d.tets[4 * t + f[1]], d.tets[4 * t + f[2]]));
   std::sort(faces.begin(), faces.end());
-  std::vector<FaceKey> boundary;
   for(std::size_t i = 0; i < faces.size();) {
     std::size_t j = i;
     while(j < faces.size() && faces[j] == faces[i]) j++;
     if(j - i == 1) boundary.push_back(faces[i]);
     i = j;
   }
-  d.numBoundaryFaces = boundary.size();
-  std::vector<char> onBoundary(d.nodes.size(), 0);
-  for(const FaceKey &f : boundary)
-    for(int64_t v : f) onBoundary[v] = 1;
+}
 
-  // Classified boundary triangles: each boundary face must be listed exactly once.
+// The surfaces' triangles on the tets: boundary faces into d.tri (false when one is listed
+// twice), faces between two volumes into d.innerTri. Returns how many boundary faces matched.
+std::size_t matchTriangles(GModel *m, const NodeIndex &index, const std::vector<FaceKey> &faces,
+                           const std::vector<FaceKey> &boundary, MeshData &d, bool &consistent)
+{
   std::vector<char> matched(boundary.size(), 0);
-  bool consistent = true;
+  consistent = true;
   for(auto it = m->firstFace(); it != m->lastFace() && consistent; ++it) {
     GFace *gf = *it;
     for(MTriangle *t : gf->triangles) {
       int64_t v[3];
       bool inMesh = true;
-      for(int i = 0; i < 3; i++) {
+      for(int i = 0; i < 3 && inMesh; i++) {
         auto f = index.find(t->getVertex(i));
-        if(f == index.end()) {
-          inMesh = false;
-          break;
-        }
-        v[i] = f->second;
+        inMesh = f != index.end();
+        if(inMesh) v[i] = f->second;
       }
       if(!inMesh) continue;
       const FaceKey k = faceKey(v[0], v[1], v[2]);
       auto pos = std::lower_bound(boundary.begin(), boundary.end(), k);
-      if(pos == boundary.end() || *pos != k) continue;  // an inner surface between volumes
+      if(pos == boundary.end() || *pos != k) {  // an inner surface between volumes
+        if(std::binary_search(faces.begin(), faces.end(), k)) {
+          d.innerTri.insert(d.innerTri.end(), v, v + 3);
+          d.innerTriTag.push_back(gf->tag());
+        }
+        continue;
+      }
       char &seen = matched[pos - boundary.begin()];
       if(seen) {
         consistent = false;
@@ -129,42 +141,65 @@ MeshData readModel(GModel *m, int volumeTag)
       d.triTag.push_back(gf->tag());
     }
   }
-  const std::size_t numMatched = std::count(matched.begin(), matched.end(), 1);
-  if(consistent && numMatched == boundary.size()) {
-    // Nodes on inner surfaces/curves between volumes are inner nodes of the tet mesh.
-    for(std::size_t i = 0; i < d.nodes.size(); i++) {
-      if(!onBoundary[i] && d.dim[i] < 3) {
-        d.dim[i] = 3;
-        d.tag[i] = nodeRegion[i];
-      }
-      if(onBoundary[i] && d.dim[i] == 3) consistent = false;  // unclassified boundary node
-    }
-  }
-  else
-    consistent = false;
+  return std::count(matched.begin(), matched.end(), 1);
+}
 
-  if(consistent) {
-    for(auto it = m->firstEdge(); it != m->lastEdge(); ++it) {
-      GEdge *ge = *it;
-      for(MLine *l : ge->lines) {
-        auto a = index.find(l->getVertex(0)), b = index.find(l->getVertex(1));
-        if(a == index.end() || b == index.end()) continue;
-        if(!onBoundary[a->second] || !onBoundary[b->second]) continue;
-        d.seg.push_back(a->second);
-        d.seg.push_back(b->second);
-        d.segTag.push_back(ge->tag());
-      }
+// The curves' segments on the boundary.
+void readSegments(GModel *m, const NodeIndex &index, const std::vector<char> &onBoundary,
+                  MeshData &d)
+{
+  for(auto it = m->firstEdge(); it != m->lastEdge(); ++it) {
+    GEdge *ge = *it;
+    for(MLine *l : ge->lines) {
+      auto a = index.find(l->getVertex(0)), b = index.find(l->getVertex(1));
+      if(a == index.end() || b == index.end()) continue;
+      if(!onBoundary[a->second] || !onBoundary[b->second]) continue;
+      d.seg.push_back(a->second);
+      d.seg.push_back(b->second);
+      d.segTag.push_back(ge->tag());
     }
+  }
+}
+
+}  // namespace
+
+MeshData readModel(GModel *m, int volumeTag)
+{
+  MeshData d;
+  findRegions(m, volumeTag, d);
+  NodeIndex index;
+  std::vector<int32_t> nodeRegion;
+  readTets(d, index, nodeRegion);
+  std::vector<FaceKey> faces, boundary;
+  tetFaces(d, faces, boundary);
+  d.numBoundaryFaces = boundary.size();
+  std::vector<char> onBoundary(d.nodes.size(), 0);
+  for(const FaceKey &f : boundary)
+    for(int64_t v : f) onBoundary[v] = 1;
+
+  // Classified boundary triangles: each boundary face must be listed exactly once.
+  bool consistent = true;
+  const std::size_t numMatched = matchTriangles(m, index, faces, boundary, d, consistent);
+  consistent = consistent && numMatched == boundary.size();
+  // Nodes on inner surfaces/curves between volumes are inner nodes of the tet mesh.
+  for(std::size_t i = 0; consistent && i < d.nodes.size(); i++) {
+    if(!onBoundary[i] && d.dim[i] < 3) {
+      d.dim[i] = 3;
+      d.tag[i] = nodeRegion[i];
+    }
+    if(onBoundary[i] && d.dim[i] == 3) consistent = false;  // unclassified boundary node
+  }
+  if(consistent) {
+    readSegments(m, index, onBoundary, d);
     d.classified = true;
+    return d;
   }
-  else {
-    Msg::Warning("Plugin(HexBlocks): the surface mesh does not match the boundary of the "
-                 "tetrahedra (%zu of %zu boundary faces classified); HexBlocks will find the "
-                 "features from FeatureAngle",
-                 numMatched, boundary.size());
-    d.tri.clear();
-    d.triTag.clear();
-  }
+  Msg::Warning("Plugin(HexBlocks): the surface mesh does not match the boundary of the "
+               "tetrahedra (%zu of %zu boundary faces classified); HexBlocks will find the "
+               "features from FeatureAngle",
+               numMatched, boundary.size());
+  d.tri.clear();
+  d.triTag.clear();
   return d;
 }
 

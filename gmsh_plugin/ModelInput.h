@@ -21,9 +21,12 @@ struct MeshData {
                                       // (PreviousRun), whose nodes are gone
   std::vector<double> xyz;            // 3 per node
   std::vector<int64_t> tets;          // 4 per tet, 0-based
+  std::vector<int32_t> tetRegion;     // per tet, the tag of its volume (hb_set_tet_volumes)
   std::vector<int32_t> dim, tag;      // CAD classification per node
   std::vector<int64_t> tri;           // boundary triangles, 3 each
   std::vector<int32_t> triTag;
+  std::vector<int64_t> innerTri;      // triangles of surfaces between two volumes, 3 each
+  std::vector<int32_t> innerTriTag;   // (not passed to the engine: they are inside the tets)
   std::vector<int64_t> seg;           // feature segments, 2 each
   std::vector<int32_t> segTag;
   bool classified = false;            // tri/dim/tag/seg are consistent and passed to the engine

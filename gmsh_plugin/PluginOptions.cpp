@@ -33,8 +33,8 @@ StringXNumber HexBlocksOptions_Number[OPT_NUMBER_COUNT] = {
    "triangles of its surfaces, with the model's physical groups; 1: keep the tetrahedra and put "
    "the hexahedra into a new volume of their own"},
   {GMSH_FULLRC, "VolumeTag", nullptr, -1.,
-   "Tag of the volume to convert; -1 = every volume meshed with tetrahedra (one at most until "
-   "HexBlocks keeps its blocks inside each volume of a multi-volume model)"},
+   "Tag of the volume to convert; -1 = every volume meshed with tetrahedra, as one conforming "
+   "hex mesh whose blocks stay inside each volume"},
   {GMSH_FULLRC, "ProjectOnCAD", nullptr, 1.,
    "1: move the boundary nodes of the hexahedra onto the exact CAD surfaces, curves and points "
    "(where the entity is not discrete, the move is small and no hexahedron gets worse than the "

@@ -33,7 +33,7 @@ void around(const Results &r, const std::vector<std::vector<std::size_t> > &hexe
 
 }  // namespace
 
-PointSnapStats snapNodesToPoints(GRegion *gr, Results &r)
+PointSnapStats snapNodesToPoints(const std::vector<GRegion *> &regions, Results &r)
 {
   PointSnapStats s;
   if(r.hexEntity.empty()) return s;
@@ -48,7 +48,11 @@ PointSnapStats snapNodesToPoints(GRegion *gr, Results &r)
     globalMin = std::min(globalMin, hexScaledJacobian(r.hexXyz.data(), &r.hexes[8 * k]));
   }
   if(r.hexOnCad.size() < nv) r.hexOnCad.resize(nv);
-  for(GVertex *gv : gr->vertices()) {
+  std::vector<GVertex *> vertices;  // of every volume in order, a point two volumes share once
+  for(GRegion *gr : regions)
+    for(GVertex *gv : gr->vertices())
+      if(std::find(vertices.begin(), vertices.end(), gv) == vertices.end()) vertices.push_back(gv);
+  for(GVertex *gv : vertices) {
     if(pointsWithNode.count(gv->tag())) continue;
     s.points++;
     std::set<int> curves;

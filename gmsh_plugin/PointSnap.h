@@ -7,6 +7,7 @@
 #include "GmshConfig.h"
 
 #include <cstddef>
+#include <vector>
 
 #include "EngineResults.h"
 
@@ -23,6 +24,6 @@ struct PointSnapStats {
 // Moves r's nodes in place (coordinates, class, entity, CAD classification). A move is kept when
 // it is at most half the shortest hex edge at the node and every hex around the node keeps a
 // scaled Jacobian > 0 and >= the minimum over all hexes before.
-PointSnapStats snapNodesToPoints(GRegion *gr, Results &r);
+PointSnapStats snapNodesToPoints(const std::vector<GRegion *> &regions, Results &r);
 
 }  // namespace hbgmsh

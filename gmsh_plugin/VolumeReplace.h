@@ -8,6 +8,7 @@
 #include "GmshConfig.h"
 
 #include <cstddef>
+#include <vector>
 
 #include "EngineResults.h"
 #include "HexBoundary.h"
@@ -15,6 +16,7 @@
 
 class GModel;
 class GRegion;
+class MHexahedron;
 
 namespace hbgmsh {
 
@@ -23,13 +25,26 @@ namespace hbgmsh {
 // replacing it would leave with deleted nodes, or when its surfaces are meshed but their
 // triangles do not match the tets' boundary (classified false), so that no quadrangle could be
 // put on them.
-void checkReplaceable(GRegion *gr, bool classified);
+void checkReplaceable(const std::vector<GRegion *> &regions, bool classified);
 
 struct ReplaceCounts {
   std::size_t hexes = 0, quads = 0, lines = 0, points = 0, nodes = 0, onCad = 0, reversed = 0;
 };
 
-// Deletes the mesh of gr and of its surfaces, curves and points and puts the hex mesh there.
-ReplaceCounts replaceVolumeMesh(GModel *m, GRegion *gr, const Results &r, const HexBoundary &b);
+// Deletes the mesh of the volumes and of their surfaces, curves and points and puts the hex mesh
+// there: each hex in its volume (r.hexVolume), the quads between two volumes on the surface they
+// share, whose nodes both volumes' hexes use. made: the hexahedra, in the order of r's hexes.
+// The volume hex k of r goes into: its r.hexVolume where that is one of the regions, else the first.
+GRegion *regionOfHex(GModel *m, const std::vector<GRegion *> &regions, const Results &r,
+                     std::size_t k);
+
+// The volumes' hexahedra in the order of r's hexes (after replaceVolumeMesh, and after Gmsh
+// raised their order, which replaces every element but keeps each volume's order).
+std::vector<MHexahedron *> hexesInResultOrder(GModel *m, const std::vector<GRegion *> &regions,
+                                              const Results &r);
+
+ReplaceCounts replaceVolumeMesh(GModel *m, const std::vector<GRegion *> &regions,
+                                const Results &r, const HexBoundary &b,
+                                std::vector<MHexahedron *> &made);
 
 }  // namespace hbgmsh

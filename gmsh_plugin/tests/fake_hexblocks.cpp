@@ -136,6 +136,10 @@ HB_API hb_status hb_set_feature_segments(hb_context *c, int64_t n, const int64_t
   return HB_OK;
 }
 
+HB_API hb_status hb_set_tet_volumes(hb_context *c, const int32_t *tag)
+{
+  return (c && tag) ? HB_OK : HB_ERR_NULL_ARGUMENT;
+}
 HB_API hb_status hb_init_field(hb_context *c)
 {
   if(c->stage < HB_STAGE_MESH) return fail(c, HB_ERR_STATE, "no mesh");
@@ -266,7 +270,7 @@ HB_API hb_status hb_get_array_int32(const hb_context *c, hb_array k, const int32
   if(k == HB_ARRAY_HEX_BLOCK && c->stage >= HB_STAGE_BLOCKS) v = &c->hexBlock;
   if(k == HB_ARRAY_HEX_NODE_CLASS && c->stage >= HB_STAGE_BLOCKS) v = &c->hexClass;
   // Like a library older than HB_ARRAY_HEX_NODE_ENTITY: the plugin then projects nothing.
-  if(k == HB_ARRAY_HEX_NODE_ENTITY) return HB_ERR_UNKNOWN_KEY;
+  if(k == HB_ARRAY_HEX_NODE_ENTITY || k == HB_ARRAY_HEX_VOLUME) return HB_ERR_UNKNOWN_KEY;
   if(!v) return HB_ERR_NO_RESULT;
   *d = v->data();
   *n = (int64_t)v->size();

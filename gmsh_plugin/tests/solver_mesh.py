@@ -42,24 +42,40 @@ def feature(dim, tag):
     return len(up) >= (2 if dim == 1 else 3)
 
 
+def interface_faces(hexes_of):
+    """The faces two hexahedra of different volumes share: {volume pair: set of node sets}."""
+    owner, out = {}, {}
+    for v, hexes in hexes_of.items():
+        for h in hexes:
+            for f in HEX_FACES:
+                key = frozenset(h[i] for i in f)
+                if key in owner and owner[key] != v:
+                    out.setdefault(tuple(sorted((owner[key], v))), set()).add(key)
+                owner[key] = v
+    return out
+
+
 def check_solver_mesh(what, volumes, order=1, saved=False):
     """volumes: the volume tags that must hold the hexahedra; saved: the model was read from a
     file, which holds the curves' and points' elements only where they are in a physical group
     (Mesh.SaveAll = 0). Feature curves and corners must hold lines and a node, every other curve
-    and point may. Returns the number of hexahedra."""
+    and point may. A surface between two of the volumes must hold the faces their hexahedra
+    share, and only those. Returns the number of hexahedra."""
     import gmsh
     ents = gmsh.model.getEntities()
     check(sorted(t for d, t in ents if d == 3) == sorted(volumes),
           "%s: the volumes are the model's own %s (no volume added)" % (what, volumes))
-    hexes = []
+    hexes, hexes_of = [], {}
     for v in volumes:
         e = elements(3, v)
         check(set(e) and set(e) <= HEX and len(e) == 1,
               "%s: volume %d holds hexahedra only (types %s)" % (what, v, sorted(e)))
         for t in e:
-            hexes += [h[:8] for h in e[t]]
+            hexes_of[v] = [h[:8] for h in e[t]]
+            hexes += hexes_of[v]
     faces, edges = hex_faces_and_edges(hexes)
     boundary = {f for f, n in faces.items() if n == 1}
+    between = interface_faces(hexes_of)
     quads = []
     simplices = [(d, t) for d, t in ents if set(elements(d, t)) & {2, 4, 9, 11}]
     check(not simplices, "%s: no triangle or tetrahedron on any entity %s" % (what, simplices))
@@ -68,8 +84,14 @@ def check_solver_mesh(what, volumes, order=1, saved=False):
         if d == 2:
             q = [x[:4] for ty in e for x in e[ty]]
             check(q and set(e) <= QUAD, "%s: surface %d holds %d quadrangles only" % (what, t, len(q)))
-            check(all(frozenset(x) in boundary for x in q),
-                  "%s: every quadrangle of surface %d is a boundary face of a hexahedron" % (what, t))
+            pair = tuple(sorted(int(x) for x in gmsh.model.getAdjacencies(2, t)[0]))
+            if len(pair) == 2:
+                check(all(frozenset(x) in between.get(pair, ()) for x in q),
+                      "%s: every quadrangle of surface %d is a face the hexahedra of volumes %s share"
+                      % (what, t, pair))
+            else:
+                check(all(frozenset(x) in boundary for x in q),
+                      "%s: every quadrangle of surface %d is a boundary face of a hexahedron" % (what, t))
             quads += q
         elif d == 1 and (e or (not saved and feature(d, t))):
             lines = [x[:2] for ty in e for x in e[ty]]
@@ -77,9 +99,10 @@ def check_solver_mesh(what, volumes, order=1, saved=False):
                   "%s: curve %d holds %d lines, each an edge of a hexahedron" % (what, t, len(lines)))
         elif d == 0 and (e or (not saved and feature(d, t))):
             check(len(e.get(15, [])) == 1, "%s: point %d holds its corner node" % (what, t))
-    check(len(quads) == len(boundary) and len(set(frozenset(q) for q in quads)) == len(quads),
-          "%s: the %d quadrangles are the hexahedra's %d boundary faces, each once"
-          % (what, len(quads), len(boundary)))
+    inner = sum(len(f) for f in between.values())
+    check(len(quads) == len(boundary) + inner and len(set(frozenset(q) for q in quads)) == len(quads),
+          "%s: the %d quadrangles are the hexahedra's %d boundary faces and %d faces between "
+          "volumes, each once" % (what, len(quads), len(boundary), inner))
     if order == 1:
         used = set(v for h in hexes for v in h)
         tags = set(int(x) for x in gmsh.model.mesh.getNodes()[0])

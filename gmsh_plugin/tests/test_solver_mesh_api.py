@@ -1,7 +1,9 @@
 """Test (11): the solver mesh through the Python API. The plugin's result in the model itself
 (hexahedra in the part's volume and groups, quadrangles on every surface), a second run replacing
-the first, a box with a hole, KeepTets = 1 run twice, Mesh.ElementOrder = 2 giving 27-node hexahedra, and a refused two-volume model: the
-exception, the reason read back with the gmsh.logger recipe of README.md, the model unchanged."""
+the first, a box with a hole, KeepTets = 1 run twice, Mesh.ElementOrder = 2 giving 27-node
+hexahedra, and a two-volume model refused with KeepTets = 1 (its hexahedra would merge into one
+volume): the exception, the reason read back with the gmsh.logger recipe of README.md, the model
+unchanged; then the same model converted, each volume getting its hexahedra."""
 from gmshapi import gmsh, run_plugin, snapshot
 from hbtest import check
 from solver_mesh import check_groups, check_solver_mesh
@@ -113,7 +115,8 @@ check(sorted(n for _, n in groups) == ["HexBlocks", "solid"], "one named group '
 gmsh.plugin.setNumber("HexBlocks", "KeepTets", 0)
 gmsh.plugin.setNumber("HexBlocks", "HexSize", 0)
 
-# Two volumes sharing a surface: refused, the reason in the log, the model unchanged.
+# Two volumes sharing a surface with KeepTets = 1: refused, the reason in the log, the model
+# unchanged.
 gmsh.model.add("two")
 gmsh.option.setNumber("Mesh.ElementOrder", 1)
 gmsh.model.occ.addBox(0, 0, 0, 1, 1, 1)
@@ -123,6 +126,7 @@ gmsh.model.occ.synchronize()
 gmsh.option.setNumber("Mesh.MeshSizeMax", 0.3)
 gmsh.model.mesh.generate(3)
 before = snapshot()
+gmsh.plugin.setNumber("HexBlocks", "KeepTets", 1)
 # The README's recipe: gmsh.plugin.run raises "Unknown plugin or plugin action"; the reason is
 # the plugin's error, read from the logger.
 gmsh.logger.start()
@@ -138,9 +142,13 @@ check(raised is not None, "two volumes: gmsh.plugin.run raised")
 check(len(reason) == 1 and "2 volumes with tetrahedra" in reason[0] and "VolumeTag" in reason[0],
       "two volumes: the logger holds the reason and what to try")
 check(snapshot() == before, "two volumes: the model is unchanged")
+gmsh.plugin.setNumber("HexBlocks", "KeepTets", 0)
 ok, log = run_plugin(VolumeTag=1)
-check(not ok and "volume 1 shares surface" in log and snapshot() == before,
+check(not ok and "also bounds volume 2" in log and snapshot() == before,
       "VolumeTag = 1 of two volumes sharing a surface: refused, the model unchanged")
+ok, log = run_plugin(VolumeTag=-1)
+check(ok, "two volumes, KeepTets = 0: converted")
+check_solver_mesh("two volumes", [1, 2])
 
 # Two volumes apart: VolumeTag converts one, the other keeps its tets.
 gmsh.model.add("apart")
