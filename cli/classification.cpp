@@ -15,6 +15,8 @@ void drop_classification(TetInput &m) {
   m.tri_surface.clear();
   m.segs.clear();
   m.seg_curve.clear();
+  m.inner_tris.clear();
+  m.inner_tri_surface.clear();
 }
 
 void reconcile_classification(TetInput &m) {
@@ -40,6 +42,10 @@ void reconcile_classification(TetInput &m) {
   for (size_t i = 0; i < m.tri_surface.size(); ++i) {
     const Face f = key(m.tris[3 * i], m.tris[3 * i + 1], m.tris[3 * i + 2]);
     auto it = count.find(f);
+    if (it != count.end() && it->second == 2) {  // on a surface between two volumes
+      m.inner_tris.insert(m.inner_tris.end(), {m.tris[3 * i], m.tris[3 * i + 1], m.tris[3 * i + 2]});
+      m.inner_tri_surface.push_back(m.tri_surface[i]);
+    }
     if (it == count.end() || it->second != 1) continue;  // interface or stray triangle
     if (seen[f]++) { twice = true; continue; }
     tris.insert(tris.end(), {m.tris[3 * i], m.tris[3 * i + 1], m.tris[3 * i + 2]});

@@ -16,6 +16,8 @@ struct TetInput {
   std::vector<int32_t> node_dim, node_tag;   // per node
   std::vector<int64_t> tris;                 // 3 per boundary triangle
   std::vector<int32_t> tri_surface;
+  std::vector<int64_t> inner_tris;           // 3 per triangle of a surface between two volumes
+  std::vector<int32_t> inner_tri_surface;    // (not given to the engine: inside the tet mesh)
   std::vector<int64_t> segs;                 // 2 per feature segment
   std::vector<int32_t> seg_curve;
 

@@ -98,13 +98,6 @@ int run(int argc, char **argv) {
     return fail(1, e.what());
   }
   for (const auto &w : input.warnings) warn(opt, w);
-  // The blocks may cross the surface between two volumes: rather than one hex mesh that keeps
-  // neither volume, no hex mesh.
-  if (input.num_input_volumes > 1 && opt.stage >= StopStage::Blocks)
-    return fail(1, "the input has " + std::to_string(input.num_input_volumes) +
-                       " volumes; HexBlocks cannot yet keep its blocks inside each volume, and merging them would "
-                       "lose the volumes and their interface: fuse them into one volume, or mesh each volume from "
-                       "a file of its own (--stage graph still shows the frame field of all of them)");
   if (!hexes_over_limit(opt, input).empty()) return fail(2, hexes_over_limit(opt, input));
 
   ProgressBar bar(!opt.quiet && ProgressBar::stderr_is_terminal());

@@ -118,6 +118,7 @@ Written write_outputs(const Engine &e, const TetInput &m, const Options &o, cons
     }
     w.hex = st;
 
+    const auto hvol = e.array_int32(HB_ARRAY_HEX_VOLUME);
     MshVolumeMesh mesh;
     mesh.xyz = &xyz;
     mesh.conn = hexes.data;
@@ -128,12 +129,15 @@ Written write_outputs(const Engine &e, const TetInput &m, const Options &o, cons
       mesh.group.resize(size_t(nh));
       for (int64_t h = 0; h < nh; ++h) mesh.group[size_t(h)] = block[h] + 1;  // physical tags > 0
       mesh.group_prefix = "block";
+    } else if (m.num_input_volumes > 1 && hvol.count == nh) {
+      mesh.group.assign(hvol.data, hvol.data + nh);  // each hex in its input volume
     } else if (!m.tet_volume.empty()) {
-      mesh.group.assign(size_t(nh), m.tet_volume[0]);  // one input volume (main.cpp refuses more)
+      mesh.group.assign(size_t(nh), m.tet_volume[0]);
     }
     const auto nent = e.array_int32(HB_ARRAY_HEX_NODE_ENTITY);
-    const SurfaceQuads boundary = boundary_quads(hx.data, hexes.data, nh, ncl.count == nn ? ncl.data : nullptr,
-                                                 nent.count == nn ? nent.data : nullptr, m);
+    const SurfaceQuads boundary =
+        boundary_quads(hx.data, hexes.data, nh, ncl.count == nn ? ncl.data : nullptr, nent.count == nn ? nent.data : nullptr,
+                       m.num_input_volumes > 1 && hvol.count == nh ? hvol.data : nullptr, m);
     mesh.quads = &boundary.quads;
     mesh.quad_surface = &boundary.surface;
     w.msh_file = prefix + ".msh";

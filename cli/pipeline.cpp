@@ -59,8 +59,11 @@ void apply_parameters(Engine &e, const Options &o, std::vector<std::string> &war
 
 namespace {
 
+// The tets, and with several input volumes the volume of each (the blocks then stay inside them).
 hb_status set_mesh(Engine &e, const TetInput &m) {
-  return hb_set_mesh(e.get(), m.num_nodes(), m.xyz.data(), m.num_tets(), m.tets.data());
+  const hb_status s = hb_set_mesh(e.get(), m.num_nodes(), m.xyz.data(), m.num_tets(), m.tets.data());
+  if (s != HB_OK || m.num_input_volumes < 2 || m.tet_volume.size() != size_t(m.num_tets())) return s;
+  return hb_set_tet_volumes(e.get(), m.tet_volume.data());
 }
 
 // The classification, if any; on refusal the mesh is set again without it.

@@ -4,21 +4,10 @@ with its physical group, and every input surface an entity holding the boundary 
 Arguments: the .msh file, the number of input surfaces, the input volume's tag."""
 import sys
 
+from msh41 import read_msh41
+
 path, surfaces, volume = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
-lines = open(path).read().split("\n")
-i = lines.index("$PhysicalNames")
-names = {}
-for k in range(int(lines[i + 1])):
-    dim, tag, name = lines[i + 2 + k].split(" ", 2)
-    names[(int(dim), int(tag))] = name.strip('"')
-i = lines.index("$Elements")
-nblocks = int(lines[i + 1].split()[0])
-j, blocks = i + 2, []
-for _ in range(nblocks):
-    dim, tag, typ, n = map(int, lines[j].split())
-    elems = [tuple(int(x) for x in lines[j + 1 + k].split()[1:]) for k in range(n)]
-    blocks.append((dim, tag, typ, elems))
-    j += 1 + n
+names, _, blocks = read_msh41(path)
 hexes = [e for d, t, ty, es in blocks if d == 3 and ty == 5 for e in es]
 quads = {t: es for d, t, ty, es in blocks if d == 2 and ty == 3}
 assert [(d, t, ty) for d, t, ty, _ in blocks if d == 3] == [(3, volume, 5)], blocks

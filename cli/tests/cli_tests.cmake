@@ -154,10 +154,11 @@ endif()
 hb_cli_test(cli_msh_surfaces ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--quiet@@-o@@box_out.msh" RC 0
   DEFS "-DEXPECT_FILES=box_out.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_msh_surfaces.py"
        "-DPY_ARGS=box_out.msh@@6@@1")
-# No hex mesh, non-zero exit, and no .msh: a model of two volumes is refused with the reason.
-hb_cli_test(cli_two_volumes_refused ARGS "${_cli_data}/two_boxes.geo@@--quiet@@-o@@two.msh" RC 1
-  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=the input has 2 volumes; HexBlocks cannot yet keep its blocks"
-       "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_no_files.py" "-DPY_ARGS=two.msh@@two.msh.msh")
+# A model of two volumes: one conforming hex mesh, the hexes of each volume in its own entity
+# and group, the quads of the shared face between the two volumes' hexes, no node duplicated.
+hb_cli_test(cli_two_volumes ARGS "${_cli_data}/two_boxes.geo@@--quiet@@-o@@two.msh" RC 0
+  DEFS "-DEXPECT_FILES=two.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_msh_volumes.py"
+       "-DPY_ARGS=two.msh@@1,2@@1")
 
 # Output safety and the Gmsh child (issue 21): scripts of their own, several runs each.
 if(HB_GMSH_EXE)

@@ -1,4 +1,4 @@
-// Two boxes sharing a face (two volumes): the tool refuses to make one hex mesh of both.
+// Two boxes sharing a face (two volumes): one conforming hex mesh, each box's hexes its own.
 SetFactory("OpenCASCADE");
 Mesh.MeshSizeMax = 0.3;
 Box(1) = {0, 0, 0, 1, 1, 1};
