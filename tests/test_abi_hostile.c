@@ -13,7 +13,9 @@
  *  - HB_PARAM_NUM_THREADS = 1024 under a 1 GiB address-space limit: the stages run (libgomp
  *    used to print "Thread creation failed" and exit(1), ending the host process);
  *  - a box scaled by 1e200, 1e150 or 1e-150: HB_ERR_INVALID_ARGUMENT naming the range (it was
- *    "zero volume (... = nan)"); by 1e80 and 1e-80 accepted like the unit box;
+ *    "zero volume (... = nan)"); the range is 1e-30..1e30, where the cube is meshed as the
+ *    unit one (scaled by 1e-85 it looped forever in the polycube's untangling, by 1e80 it got
+ *    the tet split's 24 hexes instead of one);
  *  - a hex size larger than the part: HB_ERR_INVALID_ARGUMENT saying so (it was "the polycube
  *    parametrization folds").
  *
@@ -300,6 +302,10 @@ static void test_1024_threads_under_address_limit(void **state) {
 
 /* ------------------------------------------------ range of the numbers */
 
+/* The ends of the range of scales the engine accepts (capi/input_range.cpp). */
+#define HBT_SMALLEST_SCALE 1e-30
+#define HBT_LARGEST_SCALE 1e30
+
 static hb_status set_scaled_box(hb_context *ctx, double scale) {
   hbt_grid g;
   hb_status s;
@@ -322,10 +328,57 @@ static void test_scale_outside_range_is_named(void **state) {
   assert_int_equal(set_scaled_box(ctx, 1e150), HB_ERR_INVALID_ARGUMENT);
   assert_int_equal(set_scaled_box(ctx, 1e-150), HB_ERR_INVALID_ARGUMENT);
   assert_non_null(strstr(hb_last_error(ctx), "spans only"));
-  /* Inside the range the mesh is the unit one. */
-  assert_int_equal(set_scaled_box(ctx, 1e80), HB_OK);
-  assert_int_equal(set_scaled_box(ctx, 1e-80), HB_OK);
+  /* Just beyond the accepted range (where the pipeline still met the unit cube up to 1e77 and
+   * down to 1e-80, 50 orders of magnitude are kept as margin): refused by name. */
+  assert_int_equal(set_scaled_box(ctx, 2 * HBT_LARGEST_SCALE), HB_ERR_INVALID_ARGUMENT);
+  assert_non_null(strstr(hb_last_error(ctx), "beyond the engine's range of +-1e+30"));
+  assert_int_equal(set_scaled_box(ctx, 0.5 * HBT_SMALLEST_SCALE), HB_ERR_INVALID_ARGUMENT);
+  assert_non_null(strstr(hb_last_error(ctx), "below the engine's range of 1e-30"));
+  assert_int_equal(set_scaled_box(ctx, 1e80), HB_ERR_INVALID_ARGUMENT);
+  assert_int_equal(set_scaled_box(ctx, 1e-85), HB_ERR_INVALID_ARGUMENT);
+  /* Inside it the mesh is accepted (test_scale_ends_mesh_as_unit_cube meshes it through). */
+  assert_int_equal(set_scaled_box(ctx, HBT_LARGEST_SCALE), HB_OK);
+  assert_int_equal(set_scaled_box(ctx, HBT_SMALLEST_SCALE), HB_OK);
   hb_destroy(ctx);
+}
+
+/* The 8-node, 6-tet unit cube scaled by `scale` through every stage: its hex count and worst
+ * scaled Jacobian. */
+static hb_status mesh_scaled_cube(double scale, int64_t *hexes, double *min_sj) {
+  hb_context *ctx = NULL;
+  hbt_grid g;
+  hb_status s;
+  size_t k;
+  int64_t i;
+  *hexes = -1;
+  *min_sj = -2;
+  if (hbt_grid_make(&g, 1, 1, 1, 0.0) != 0) return HB_ERR_OUT_OF_MEMORY;
+  for (i = 0; i < 3 * g.num_nodes; ++i) g.xyz[i] *= scale;
+  s = hb_create(&ctx);
+  if (s == HB_OK) s = hb_set_param_int(ctx, HB_PARAM_NUM_THREADS, 1);
+  if (s == HB_OK) s = hb_set_mesh(ctx, g.num_nodes, g.xyz, g.num_tets, g.tets);
+  for (k = 0; s == HB_OK && k < sizeof hbt_stage_calls / sizeof hbt_stage_calls[0]; ++k) s = hbt_stage_calls[k].run(ctx);
+  if (s == HB_OK) s = hb_get_result_int(ctx, HB_RESULT_NUM_HEXES, hexes);
+  if (s == HB_OK) s = hb_get_result_double(ctx, HB_RESULT_HEX_MIN_SCALED_JACOBIAN, min_sj);
+  if (s != HB_OK) print_message("scale %g: status %d (%s)\n", scale, s, hb_last_error(ctx));
+  hb_destroy(ctx);
+  hbt_grid_free(&g);
+  return s;
+}
+
+/* At both ends of the accepted range the cube is meshed as the unit one: 1 hex, SJ 1. Beyond
+ * them it used to loop forever in the polycube's untangling (1e-81..1e-90) or fall back to the
+ * tet split's 24 hexes of SJ 0.41 (1e78..1e99). */
+static void test_scale_ends_mesh_as_unit_cube(void **state) {
+  const double scales[] = {1.0, HBT_SMALLEST_SCALE, HBT_LARGEST_SCALE};
+  size_t k;
+  (void)state;
+  for (k = 0; k < sizeof scales / sizeof scales[0]; ++k) {
+    int64_t hexes = 0;
+    double sj = 0;
+    assert_int_equal(mesh_scaled_cube(scales[k], &hexes, &sj), HB_OK);
+    if (hexes != 1 || !(sj > 0.99)) fail_msg("scale %g: %lld hexes, min SJ %g; the unit cube gives 1 hex of SJ 1", scales[k], (long long)hexes, sj);
+  }
 }
 
 static void test_hex_size_larger_than_part(void **state) {
@@ -358,6 +411,7 @@ int main(void) {
       cmocka_unit_test(test_folded_star_is_refused),
       cmocka_unit_test(test_consistently_inverted_mesh_is_accepted),
       cmocka_unit_test(test_scale_outside_range_is_named),
+      cmocka_unit_test(test_scale_ends_mesh_as_unit_cube),
       cmocka_unit_test(test_hex_size_larger_than_part),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -105,10 +105,11 @@ Index untangle_param_map(const TetMesh &mesh, const std::vector<int> &tri_axis, 
           for (int k = 0; k < 3; ++k) ok = ok && (free[v][size_t(k)] || d[k] == 0);
           if (ok) dirs.push_back(d.normalized());
         }
-        bool moved = false;
+        bool moved = false, changed = false;
         for (const Vec3 &d : dirs) {
           const Vec3 keep = uvw[v];
           uvw[v] += step * d;
+          changed = changed || uvw[v] != keep;
           const double g = shortfall(v);
           if (g < f) {
             f = g;
@@ -117,6 +118,9 @@ Index untangle_param_map(const TetMesh &mesh, const std::vector<int> &tri_axis, 
           }
           uvw[v] = keep;
         }
+        // A step that moves the node nowhere (0 when its neighbours share its position, or
+        // below the spacing of doubles there) stays so when halved: the search ends.
+        if (!changed) break;
         if (!moved) step /= 2;
       }
     }
