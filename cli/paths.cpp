@@ -1,5 +1,7 @@
 #include "paths.h"
 
+#include "input_mesh.h"
+
 #include <unistd.h>
 
 #include <climits>
@@ -45,8 +47,8 @@ std::string default_prefix(const std::string &input) {
 }
 
 std::string script_input_notice(const std::string &input) {
-  const size_t dot = input.find_last_of('.');
-  if (dot == std::string::npos || input.compare(dot, std::string::npos, ".geo") != 0) return "";
+  // file_extension() lower-cases, as the reader dispatch does: x.GEO runs as a script too.
+  if (file_extension(input) != ".geo") return "";
   return input + " is a Gmsh script: it runs as a program with your rights (System and SystemCall run shell "
                  "commands); read only .geo files you trust, and .step, .brep, .msh or .stl files from others";
 }
