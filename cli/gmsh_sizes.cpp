@@ -174,9 +174,12 @@ bool mesh_own_sizes(const MeshAttempt &a, CadSizes &out) {
     out.how = "the file's own sizes";
     return true;
   }
-  const std::string count = std::to_string(int64_t(moderate ? got : own));
+  // The count said is the one judged: the 3D mesh's when it was made, else the estimate (a
+  // count too large is never meshed, so `got` is 0 then and says nothing about too few).
+  const double said = moderate ? got : own;
+  const std::string count = std::to_string(int64_t(said));
   out.warning = "the file's own mesh sizes give " + std::string(moderate ? "" : "about ") + count + " tets, " +
-                (own < kMinOwnTets || got < kMinOwnTets ? "too few for a good frame field" : "more than the default's range") +
+                (said < kMinOwnTets ? "too few for a good frame field" : "more than the default's range") +
                 "; meshed at the part's default sizes instead (choose with --size or --tets)";
   return false;
 }

@@ -57,6 +57,10 @@ endforeach()
 hb_cli_test(cli_coarse_cad_remeshed ARGS "${_cli_data}/coarse_prism.geo@@--json@@--quiet@@-o@@coarse" RC 0
   DEFS "-DEXPECT_FILES=coarse.json@@coarse.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py"
        "-DPY_ARGS=coarse.json@@remeshed@@hexes@@ball")
+# A .geo whose own sizes give far too many tets: no 3D mesh is made at those sizes, and the
+# warning says too many (it said "too few" from the count of the 3D mesh never made).
+hb_cli_test(cli_fine_cad_remeshed ARGS "${_cli_data}/box_fine_own_sizes.geo@@--stage@@field@@-o@@fine" RC "0@@3"
+  DEFS "-DSTDERR_MATCH=own mesh sizes give about [0-9]+ tets, more than the default's range")
 # Gmsh fails on this tube with the first algorithms (a PLC error): the third attempt meshes it
 # and the summary says so.
 hb_cli_test(cli_gmsh_retry ARGS "${_cli_data}/thin_tube.geo@@--size@@1@@--stage@@field@@--iterations@@1" RC "0@@3"
