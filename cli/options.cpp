@@ -104,7 +104,7 @@ std::string help_text(const char *program) {
       "\n"
       "Tetrahedral mesh of the input (CAD and surface inputs):\n"
       "  --size H             target tet edge length (default for CAD: sizes from the part's\n"
-      "                       curvature and shortest curves, 5k-30k tets, or a .geo file's own\n"
+      "                       curvature and shortest curves, 3.5k-30k tets, or a .geo file's own\n"
       "                       sizes when they give 3k-60k; see the README; for surfaces the\n"
       "                       mean surface edge length, at most the size that gives about\n"
       "                       5000 tets)\n"

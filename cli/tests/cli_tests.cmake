@@ -188,6 +188,9 @@ hb_cli_test(cli_size_over_limit ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--si
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--size 0.0001 would give about .* tets, more than this machine.s .* memory holds.*--no-work-limit")
 hb_cli_test(cli_hex_size_over_limit ARGS "${_cli_data}/cube.stl@@--hex-size@@0.001@@--quiet" RC 2
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--hex-size asks for about 1e\\+09 hexahedra.*--no-work-limit")
+# Below the work limit's check too: the count (1e+960) overflows a double, and said "about inf".
+hb_cli_test(cli_hex_size_subnormal_estimate ARGS "${_cli_data}/cube.stl@@--hex-size@@1e-320@@--quiet" RC 2
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--hex-size asks for about [0-9.]+e\\+9[0-9][0-9] hexahedra; this machine")
 hb_cli_test(cli_hex_size_subnormal ARGS "${_cli_data}/cube.stl@@--hex-size@@1e-320@@--no-work-limit@@--quiet" RC 1
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=out of memory: the hex grid's nodes would need .* the hex size is too small")
 # .msh files that contradict themselves (a node id twice, an $Elements count short): refused
@@ -207,4 +210,5 @@ endif()
 
 # These read an STL through TetGen, loaded with RTLD_DEEPBIND, which AddressSanitizer refuses:
 # not in the ASan run (they run in build/).
-set_tests_properties(cli_block_method_refused cli_hex_size_over_limit cli_hex_size_subnormal PROPERTIES LABELS no_asan)
+set_tests_properties(cli_block_method_refused cli_hex_size_over_limit cli_hex_size_subnormal
+  cli_hex_size_subnormal_estimate PROPERTIES LABELS no_asan)
