@@ -127,6 +127,8 @@ int run(int argc, char **argv) {
   summary.input_path = opt.input;
   summary.input = &input;
   summary.log = &log;
+  // From here on a SIGINT or SIGTERM removes the files being written before it ends the run.
+  const StagedFilesGuard staged_guard(staging_prefix(prefix));
   Written written;
   try {
     const std::string staging = staging_prefix(prefix);  // then renamed: whole files or none

@@ -1,7 +1,11 @@
 #include "output_paths.h"
 
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <climits>
+#include <csignal>
 
 #include <cerrno>
 #include <cstdio>
@@ -43,6 +47,19 @@ std::string clash_with_input(const std::string &input, const std::string &prefix
 }
 
 bool starts_with(const std::string &s, const std::string &head) { return s.compare(0, head.size(), head) == 0; }
+
+// The staged paths for the signal handler, built beforehand: it may only call async-signal-safe
+// functions (unlink, signal, raise), so no string is built in it.
+constexpr size_t kNumSuffixes = sizeof kSuffixes / sizeof kSuffixes[0];
+char g_staged[kNumSuffixes][PATH_MAX];
+volatile sig_atomic_t g_num_staged = 0;
+struct sigaction g_before[2];  // SIGINT's and SIGTERM's actions before the guard
+
+extern "C" void remove_staged_and_end(int sig) {
+  for (sig_atomic_t i = 0; i < g_num_staged; ++i) unlink(g_staged[i]);
+  signal(sig, SIG_DFL);
+  raise(sig);  // delivered when the handler returns: the process ends by the signal
+}
 
 }  // namespace
 
@@ -104,6 +121,32 @@ void publish_outputs(Written &w, const std::string &staging, const std::string &
 
 void discard_staged(const std::string &staging) {
   for (const char *s : kSuffixes) std::remove((staging + s).c_str());
+}
+
+StagedFilesGuard::StagedFilesGuard(const std::string &staging) {
+  sig_atomic_t n = 0;
+  for (const char *suffix : kSuffixes) {
+    const std::string p = staging + suffix;
+    if (p.size() >= PATH_MAX) continue;  // no file of that name can be created either
+    std::memcpy(g_staged[n], p.c_str(), p.size() + 1);
+    ++n;
+  }
+  g_num_staged = n;
+  struct sigaction sa;
+  std::memset(&sa, 0, sizeof sa);
+  sa.sa_handler = remove_staged_and_end;
+  sigemptyset(&sa.sa_mask);
+  const int sigs[2] = {SIGINT, SIGTERM};
+  for (int i = 0; i < 2; ++i) {
+    sigaction(sigs[i], nullptr, &g_before[i]);
+    if (g_before[i].sa_handler != SIG_IGN) sigaction(sigs[i], &sa, nullptr);
+  }
+}
+
+StagedFilesGuard::~StagedFilesGuard() {
+  sigaction(SIGINT, &g_before[0], nullptr);
+  sigaction(SIGTERM, &g_before[1], nullptr);
+  g_num_staged = 0;
 }
 
 void write_file_atomically(const std::string &path, const std::string &text) {

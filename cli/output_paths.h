@@ -32,6 +32,18 @@ void publish_outputs(Written &w, const std::string &staging, const std::string &
 // Removes whatever files a failed write left under `staging`.
 void discard_staged(const std::string &staging);
 
+// While it lives, SIGINT and SIGTERM remove the files staged under `staging` (any of them that
+// exists) and then end the process as they would have: a signal during a write leaves neither a
+// half-written output nor a hidden .hexblocks-PID-* file. A signal that was ignored stays
+// ignored (SIGINT of a background job). One guard at a time.
+class StagedFilesGuard {
+ public:
+  explicit StagedFilesGuard(const std::string &staging);
+  ~StagedFilesGuard();
+  StagedFilesGuard(const StagedFilesGuard &) = delete;
+  StagedFilesGuard &operator=(const StagedFilesGuard &) = delete;
+};
+
 // Writes `text` to `path` through a staged file and a rename; std::runtime_error on failure.
 void write_file_atomically(const std::string &path, const std::string &text);
 

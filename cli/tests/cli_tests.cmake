@@ -173,6 +173,10 @@ endif()
 add_test(NAME cli_gmsh_child_dies_with_parent COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_child_dies.sh
   $<TARGET_FILE:hexblocks_cli> ${CMAKE_SOURCE_DIR}/examples/box.geo ${_cli_work}/cli_gmsh_child_dies_with_parent)
 set_tests_properties(cli_gmsh_child_dies_with_parent PROPERTIES TIMEOUT 120)
+# SIGTERM and SIGINT while a large output is written: no staged file left, the old one whole.
+add_test(NAME cli_signal_mid_write COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_signal_mid_write.sh
+  $<TARGET_FILE:hexblocks_cli> ${_cli_work}/cli_signal_mid_write)
+set_tests_properties(cli_signal_mid_write PROPERTIES TIMEOUT 300 LABELS no_asan)
 # A .geo is a program: the tool says so before Gmsh runs it.
 hb_cli_test(cli_geo_is_trusted_code ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--stage@@field@@-o@@trusted" RC "0@@3"
   DEFS "-DSTDERR_MATCH=box.geo is a Gmsh script: it runs as a program with your rights")
