@@ -70,6 +70,12 @@ Results runEngine(const MeshData &d, int stageWanted, int numThreads)
   }
   Msg::Info("HexBlocks: %lld nodes, %lld tetrahedra, %zu boundary triangles%s", (long long)n,
             (long long)nt, d.numBoundaryFaces, d.classified ? " (CAD-classified)" : "");
+  // Flat slivers between boundary faces (common in Gmsh's meshes) are dropped by hb_set_mesh: the
+  // engine then works on fewer tets than the model has, which the user is told, as the CLI does.
+  int64_t slivers = 0;
+  if(hb_get_result_int(ctx.get(), HB_RESULT_NUM_REMOVED_SLIVERS, &slivers) == HB_OK && slivers > 0)
+    Msg::Warning("HexBlocks: %lld zero-volume tets between boundary faces (flat slivers from the "
+                 "mesher) were removed", (long long)slivers);
 
   struct StageCall {
     hb_status (*fn)(hb_context *);

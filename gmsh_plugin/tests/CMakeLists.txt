@@ -62,6 +62,9 @@ hb_gmsh_test(gmsh_cpp_api ENV ${_env_real} COMMAND $<TARGET_FILE:gmsh_cpp_api_cl
 # (3) failures leave the model untouched
 hb_gmsh_test(gmsh_failure ENV ${_env_real}
   COMMAND ${HB_SYSTEM_PYTHON} ${_src}/test_failure.py)
+# (3c) a mesh with a zero-volume sliver: the engine removes it, the plugin warns with the count
+hb_gmsh_test(gmsh_sliver_warning ENV ${_env_real}
+  COMMAND ${HB_SYSTEM_PYTHON} ${_src}/test_slivers.py ${PROJECT_SOURCE_DIR}/cli/tests/data/box_sliver.msh)
 # (3b) the same in a .geo run by the stock gmsh, also after the hexahedra were made and projected
 hb_gmsh_test(gmsh_revert ENV ${_env_real}
   COMMAND ${HB_SYSTEM_PYTHON} ${_src}/test_revert.py)
