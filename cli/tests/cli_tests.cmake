@@ -173,6 +173,12 @@ endif()
 add_test(NAME cli_gmsh_child_dies_with_parent COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_child_dies.sh
   $<TARGET_FILE:hexblocks_cli> ${CMAKE_SOURCE_DIR}/examples/box.geo ${_cli_work}/cli_gmsh_child_dies_with_parent)
 set_tests_properties(cli_gmsh_child_dies_with_parent PROPERTIES TIMEOUT 120)
+# Every HexMe CAD file reaches the engine at the default size (the field stage runs); skipped
+# (77) without ../shared.
+get_filename_component(_cli_hexme ${CMAKE_SOURCE_DIR}/../shared/data/hexme ABSOLUTE)
+add_test(NAME cli_hexme_reach_engine COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_hexme_reach_engine.sh
+  $<TARGET_FILE:hexblocks_cli> ${_cli_hexme} ${_cli_work}/cli_hexme_reach_engine)
+set_tests_properties(cli_hexme_reach_engine PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS no_asan)
 # SIGTERM and SIGINT while a large output is written: no staged file left, the old one whole.
 add_test(NAME cli_signal_mid_write COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_signal_mid_write.sh
   $<TARGET_FILE:hexblocks_cli> ${_cli_work}/cli_signal_mid_write)
