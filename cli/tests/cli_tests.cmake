@@ -57,6 +57,10 @@ endforeach()
 hb_cli_test(cli_coarse_cad_remeshed ARGS "${_cli_data}/coarse_prism.geo@@--json@@--quiet@@-o@@coarse" RC 0
   DEFS "-DEXPECT_FILES=coarse.json@@coarse.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py"
        "-DPY_ARGS=coarse.json@@remeshed@@hexes@@ball")
+# A .geo whose own sizes give far too many tets: no 3D mesh is made at those sizes, and the
+# warning says too many (it said "too few" from the count of the 3D mesh never made).
+hb_cli_test(cli_fine_cad_remeshed ARGS "${_cli_data}/box_fine_own_sizes.geo@@--stage@@field@@-o@@fine" RC "0@@3"
+  DEFS "-DSTDERR_MATCH=own mesh sizes give about [0-9]+ tets, more than the default's range")
 # Gmsh fails on this tube with the first algorithms (a PLC error): the third attempt meshes it
 # and the summary says so.
 hb_cli_test(cli_gmsh_retry ARGS "${_cli_data}/thin_tube.geo@@--size@@1@@--stage@@field@@--iterations@@1" RC "0@@3"
@@ -170,9 +174,24 @@ endif()
 add_test(NAME cli_gmsh_child_dies_with_parent COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_child_dies.sh
   $<TARGET_FILE:hexblocks_cli> ${CMAKE_SOURCE_DIR}/examples/box.geo ${_cli_work}/cli_gmsh_child_dies_with_parent)
 set_tests_properties(cli_gmsh_child_dies_with_parent PROPERTIES TIMEOUT 120)
+# Every HexMe CAD file reaches the engine at the default size (the field stage runs); skipped
+# (77) without ../shared.
+get_filename_component(_cli_hexme ${CMAKE_SOURCE_DIR}/../shared/data/hexme ABSOLUTE)
+add_test(NAME cli_hexme_reach_engine COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_hexme_reach_engine.sh
+  $<TARGET_FILE:hexblocks_cli> ${_cli_hexme} ${_cli_work}/cli_hexme_reach_engine)
+set_tests_properties(cli_hexme_reach_engine PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS no_asan)
+# SIGTERM and SIGINT while a large output is written: no staged file left, the old one whole.
+add_test(NAME cli_signal_mid_write COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_signal_mid_write.sh
+  $<TARGET_FILE:hexblocks_cli> ${_cli_work}/cli_signal_mid_write)
+set_tests_properties(cli_signal_mid_write PROPERTIES TIMEOUT 300 LABELS no_asan)
 # A .geo is a program: the tool says so before Gmsh runs it.
 hb_cli_test(cli_geo_is_trusted_code ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--stage@@field@@-o@@trusted" RC "0@@3"
   DEFS "-DSTDERR_MATCH=box.geo is a Gmsh script: it runs as a program with your rights")
+# The same under an upper-case extension (Gmsh runs x.GEO as a script too), and with --quiet: it
+# is a security notice, not progress, so --quiet does not silence it.
+hb_cli_test(cli_geo_upper_case_is_trusted_code
+  ARGS "${_cli_data}/box_upper_case.GEO@@--stage@@field@@--quiet@@-o@@trusted_upper" RC "0@@3"
+  DEFS "-DSTDERR_MATCH=box_upper_case.GEO is a Gmsh script: it runs as a program with your rights")
 # Work estimated before it starts (cli/work_limits.h), and the hex grid that used to overflow.
 hb_cli_test(cli_tets_over_limit ARGS "${_cli_data}/cube.stl@@--tets@@9223372036854775807@@--quiet" RC 2
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--tets asks for about 9.22e\\+18 tetrahedra.*--no-work-limit")
@@ -180,6 +199,9 @@ hb_cli_test(cli_size_over_limit ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--si
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--size 0.0001 would give about .* tets, more than this machine.s .* memory holds.*--no-work-limit")
 hb_cli_test(cli_hex_size_over_limit ARGS "${_cli_data}/cube.stl@@--hex-size@@0.001@@--quiet" RC 2
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--hex-size asks for about 1e\\+09 hexahedra.*--no-work-limit")
+# Below the work limit's check too: the count (1e+960) overflows a double, and said "about inf".
+hb_cli_test(cli_hex_size_subnormal_estimate ARGS "${_cli_data}/cube.stl@@--hex-size@@1e-320@@--quiet" RC 2
+  DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=--hex-size asks for about [0-9.]+e\\+9[0-9][0-9] hexahedra; this machine")
 hb_cli_test(cli_hex_size_subnormal ARGS "${_cli_data}/cube.stl@@--hex-size@@1e-320@@--no-work-limit@@--quiet" RC 1
   DEFS "-DSTDERR_LINES=1" "-DSTDERR_MATCH=out of memory: the hex grid's nodes would need .* the hex size is too small")
 # .msh files that contradict themselves (a node id twice, an $Elements count short): refused
@@ -199,4 +221,5 @@ endif()
 
 # These read an STL through TetGen, loaded with RTLD_DEEPBIND, which AddressSanitizer refuses:
 # not in the ASan run (they run in build/).
-set_tests_properties(cli_block_method_refused cli_hex_size_over_limit cli_hex_size_subnormal PROPERTIES LABELS no_asan)
+set_tests_properties(cli_block_method_refused cli_hex_size_over_limit cli_hex_size_subnormal
+  cli_hex_size_subnormal_estimate PROPERTIES LABELS no_asan)
