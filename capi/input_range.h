@@ -10,10 +10,11 @@
 
 namespace hbc {
 
-// Coordinates up to kMaxCoordinate in magnitude and a mesh spanning at least kMinExtent, so that
-// lengths cubed (volumes, the degeneracy test) neither overflow nor underflow. Non-finite
-// values are left to the mesh validation (HB_ERR_MESH_NONFINITE). InvalidArgument otherwise.
-inline constexpr double kMaxCoordinate = 1e100, kMinExtent = 1e-90;
+// Coordinates up to kMaxCoordinate in magnitude and a mesh spanning at least kMinExtent: where
+// the whole pipeline meshes a part as it does at unit scale (input_range.cpp says why these
+// bounds). Non-finite values are left to the mesh validation (HB_ERR_MESH_NONFINITE).
+// InvalidArgument otherwise.
+inline constexpr double kMaxCoordinate = 1e30, kMinExtent = 1e-30;
 void check_coordinate_range(const std::vector<double> &xyz);
 
 // A hex size (when set) no larger than the part's largest extent: InvalidArgument otherwise.
