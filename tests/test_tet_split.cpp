@@ -140,6 +140,21 @@ static void finer_hex_size_keeps_the_grid_conforming(void **) {
   assert_valid_on_planar_boundary(c, 0.1);
 }
 
+// The engine itself (below the ABI's range check) on a box of edge 1e-81: the shape energy's
+// corner volumes underflow, and the hexes keep the same shape as on the unit box instead of
+// losing their nodes (the shape pass once handed back an empty node list, and the next pass
+// read past it).
+static void tiny_box_meshes_as_the_unit_one(void **) {
+  const TetMesh unit = box_mesh(1, 1.0), tiny = box_mesh(1, 1e-81);
+  const BlockMeshResult a = mesh_tet_split_blocks(unit, unit.mean_edge_length, Progress());
+  const BlockMeshResult b = mesh_tet_split_blocks(tiny, tiny.mean_edge_length, Progress());
+  std::printf("  box of edge 1e-81: %zu hexes, SJ min %.3f (unit box %zu, %.3f)\n", b.hexes.size(),
+              b.min_scaled_jacobian, a.hexes.size(), a.min_scaled_jacobian);
+  assert_int_equal(b.nodes.size(), a.nodes.size());
+  assert_int_equal(b.hexes.size(), a.hexes.size());
+  assert_true(std::abs(b.min_scaled_jacobian - a.min_scaled_jacobian) < 1e-6);
+}
+
 // A hex size that would ask for about 1e18 nodes is refused before anything is allocated.
 static void huge_request_is_refused(void **) {
   const TetMesh mesh = box_mesh(1, 1.0);
@@ -319,6 +334,7 @@ int main(void) {
       cmocka_unit_test(box_splits_into_four_hexes_per_tet),
       cmocka_unit_test(finer_hex_size_keeps_the_grid_conforming),
       cmocka_unit_test(huge_request_is_refused),
+      cmocka_unit_test(tiny_box_meshes_as_the_unit_one),
       cmocka_unit_test(shape_energy_gradient_matches_differences),
       cmocka_unit_test(feature_fidelity_counts_corners_and_curves),
       cmocka_unit_test(box_with_hole_keeps_every_surface),

@@ -113,6 +113,9 @@ HexShapeReport optimize_hex_shapes(BlockMeshResult &out, int max_iterations) {
   } catch (const std::exception &) {
     // A line search that finds no decrease: the best point evaluated so far stands.
   }
+  // No finite energy evaluated (the corner volumes underflow on a mesh of edge 1e-81): the
+  // nodes stay where they are.
+  if (objective.best.empty()) return report;
   report.energy_after = objective.best_energy / corners;
   double min_before, mean_before, min_after, mean_after;
   hex_quality(out, min_before, mean_before);
