@@ -36,9 +36,6 @@ void warn(const hbcli::Options &o, const std::string &msg) {
   if (!o.quiet) std::fprintf(stderr, "%s: warning: %s\n", kProgram, msg.c_str());
 }
 
-// A security notice is not progress: --quiet does not silence it.
-void security_notice(const std::string &msg) { std::fprintf(stderr, "%s: warning: %s\n", kProgram, msg.c_str()); }
-
 // 0 when the product asked for (the hex mesh, or the stage given with --stage) was made; 3 when
 // a stage before it is not implemented for this input; 1 on failure.
 int exit_code_for(const hbcli::RunLog &log) {
@@ -94,7 +91,7 @@ int run(int argc, char **argv) {
   if (!tets_over_limit(opt).empty()) return fail(2, tets_over_limit(opt));
   set_isolation_heartbeat(!opt.quiet && ProgressBar::stderr_is_terminal());
   TetInput input;
-  if (!opt.demo && !script_input_notice(opt.input).empty()) security_notice(script_input_notice(opt.input));
+  if (!opt.demo && !script_input_notice(opt.input).empty()) warn(opt, script_input_notice(opt.input));
   try {
     input = read_input(opt.input, mo);
   } catch (const InputError &e) {
