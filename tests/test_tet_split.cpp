@@ -155,6 +155,40 @@ static void tiny_box_meshes_as_the_unit_one(void **) {
   assert_true(std::abs(b.min_scaled_jacobian - a.min_scaled_jacobian) < 1e-6);
 }
 
+// A ball (radius 0.5) inside a box, as two volumes: the tet split puts the points of the
+// interface on the smooth surface through its vertices (interface_points.h), as it does on the
+// boundary, so the interface's hex nodes lie far nearer the sphere than on the tets' facets, and
+// they are pinned there: shared by both sides, no hex crossing the sphere.
+static void curved_interface_follows_the_sphere(void **) {
+  TetMesh mesh = build_tet_mesh(mesh_shape("ball_in_box", 0.25, false), Params(), Progress());
+  mesh.tet_volume.assign(size_t(mesh.num_tets()), 1);
+  for (Index t = 0; t < mesh.num_tets(); ++t) {
+    bool inside = true;  // the ball's tets have every vertex on or inside the sphere
+    for (Index v : mesh.tets[size_t(t)]) inside = inside && mesh.points[size_t(v)].norm() < 0.5 + 1e-9;
+    if (inside) mesh.tet_volume[size_t(t)] = 2;
+  }
+  mesh.num_volumes = 2;
+  double worst[2] = {0, 0}, mean[2] = {0, 0};
+  for (int lift = 0; lift < 2; ++lift) {
+    BlockMeshResult out;
+    mesh_block_structure(mesh, tet_split_structure(mesh, lift == 1), mesh.mean_edge_length, false, Progress(), out);
+    size_t pinned = 0;
+    for (size_t v = 0; v < out.nodes.size(); ++v)
+      if (is_pinned(out, v)) {
+        const double off = std::abs(out.nodes[v].norm() - 0.5);
+        worst[lift] = std::max(worst[lift], off), mean[lift] += off, ++pinned;
+      }
+    mean[lift] /= double(std::max<size_t>(pinned, 1));
+    std::printf("  ball in box, interface %s: %zu pinned nodes, %.2e off the sphere on average, at most %.2e, SJ "
+                "min %.3f\n",
+                lift ? "lifted" : "on the facets", pinned, mean[lift], worst[lift], out.min_scaled_jacobian);
+    assert_true(pinned > 100);
+    assert_true(out.min_scaled_jacobian > 0);
+  }
+  assert_true(mean[1] < 0.2 * mean[0]);  // measured 9.2e-4 against 1.1e-2
+  assert_true(worst[1] < 0.5 * worst[0]);  // 1.0e-2 against 3.0e-2
+}
+
 // A hex size that would ask for about 1e18 nodes is refused before anything is allocated.
 static void huge_request_is_refused(void **) {
   const TetMesh mesh = box_mesh(1, 1.0);
@@ -335,6 +369,7 @@ int main(void) {
       cmocka_unit_test(finer_hex_size_keeps_the_grid_conforming),
       cmocka_unit_test(huge_request_is_refused),
       cmocka_unit_test(tiny_box_meshes_as_the_unit_one),
+      cmocka_unit_test(curved_interface_follows_the_sphere),
       cmocka_unit_test(shape_energy_gradient_matches_differences),
       cmocka_unit_test(feature_fidelity_counts_corners_and_curves),
       cmocka_unit_test(box_with_hole_keeps_every_surface),

@@ -1,5 +1,6 @@
 #include "blocks/methods/tet_split/tet_split_structure.h"
 
+#include "blocks/methods/tet_split/interface_points.h"
 #include "blocks/methods/tet_split/smooth_boundary_points.h"
 
 namespace hb {
@@ -31,6 +32,7 @@ class TetSplit {
 
   BlockStructure run() {
     add_corners();
+    place_interface_points();
     const std::vector<Index> face_tri = boundary_tri_of_faces();
     for (Index e = 0; e < mesh_.num_edges(); ++e) {
       const EntityRef on = edge_entity(mesh_, e);
@@ -89,6 +91,13 @@ class TetSplit {
       for (Index v : t) c += mesh_.points[size_t(v)];
       add_corner(c / 4.0, EntityRef{});
     }
+  }
+
+  // The corners on the interfaces between volumes, off their chords and facets (interface_points.h).
+  void place_interface_points() {
+    const InterfacePoints p = interface_points(mesh_, [this](Index v) { return lifted(v); });
+    for (size_t k = 0; k < p.edges.size(); ++k) s_.corners[size_t(edge_corner(p.edges[k]))] = p.edge_point[k];
+    for (size_t k = 0; k < p.faces.size(); ++k) s_.corners[size_t(face_corner(p.faces[k]))] = p.face_point[k];
   }
 
   std::vector<Index> boundary_tri_of_faces() const {
