@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "boundary_quads.h"
 #include "cad_fit.h"
@@ -78,6 +79,25 @@ GraphArrays graph_arrays(const Engine &e) {
   return g;
 }
 
+namespace {
+
+// The block nodes of the quads between two input volumes go onto the surface those quads lie on
+// (the engine holds them on its tets' interface, inside its mesh), so that the CAD fit moves them
+// onto the exact interface too.
+void classify_interface_nodes(const double *hex_xyz, const int64_t *hexes, int64_t nh, const int32_t *hex_volume,
+                              const TetInput &m, std::vector<int32_t> &cls, std::vector<int32_t> &tags) {
+  const SurfaceQuads q = boundary_quads(hex_xyz, hexes, nh, cls.data(), tags.data(), hex_volume, m);
+  const std::set<int32_t> inner(m.inner_tri_surface.begin(), m.inner_tri_surface.end());
+  for (size_t k = 0; k < q.quads.size(); ++k) {
+    if (!inner.count(q.surface[k])) continue;
+    for (int64_t v : q.quads[k])
+      if (cls[size_t(v)] == HB_HEX_NODE_BLOCK_INTERIOR || cls[size_t(v)] == HB_HEX_NODE_BLOCK_FACE)
+        cls[size_t(v)] = HB_HEX_NODE_SURFACE, tags[size_t(v)] = q.surface[k];
+  }
+}
+
+}  // namespace
+
 Written write_outputs(const Engine &e, const TetInput &m, const Options &o, const std::string &prefix) {
   Written w;
   const hb_stage reached = e.stage();
@@ -95,8 +115,12 @@ Written write_outputs(const Engine &e, const TetInput &m, const Options &o, cons
     st.num_hex_nodes = nn;
     std::vector<double> xyz(hx.data, hx.data + hx.count);
     const auto ent = e.array_int32(HB_ARRAY_HEX_NODE_ENTITY);
-    if (m.kind == "cad" && m.classified() && ncl.count == nn && ent.count == nn)  // CAD tags: the file's
-      st.cad = fit_on_cad(o.input, xyz, hexes.data, nh, ncl.data, ent.data);
+    if (m.kind == "cad" && m.classified() && ncl.count == nn && ent.count == nn) {  // CAD tags: the file's
+      std::vector<int32_t> cls(ncl.data, ncl.data + nn), tags(ent.data, ent.data + nn);
+      const auto hvol = e.array_int32(HB_ARRAY_HEX_VOLUME);
+      if (m.num_input_volumes > 1 && hvol.count == nh) classify_interface_nodes(hx.data, hexes.data, nh, hvol.data, m, cls, tags);
+      st.cad = fit_on_cad(o.input, xyz, hexes.data, nh, cls.data(), tags.data());
+    }
     std::vector<double> sj(static_cast<size_t>(nh));
     double sum = 0, mn = 1;
     for (int64_t h = 0; h < nh; ++h) {

@@ -25,6 +25,7 @@
 #include "GRegion.h"
 #include "HexBlocksAbi.h"
 #include "HexBoundary.h"
+#include "InterfaceNodes.h"
 #include "ModelCommit.h"
 #include "ModelInput.h"
 #include "PluginError.h"
@@ -204,6 +205,11 @@ void runPlugin(bool &committing)
   {
     const SigintCancel cancelOnCtrlC;
     r = runEngine(d, stage, threads);
+  }
+  if(r.haveHexes && d.regions.size() > 1) {
+    const InterfaceNodeStats s = classifyInterfaceNodes(m, d, r);
+    Msg::Info("HexBlocks: between the volumes, %zu hex nodes on surfaces, %zu on curves, %zu on "
+              "points", s.onSurfaces, s.onCurves, s.onPoints);
   }
   if(r.haveHexes && projectCad) projectHexNodes(m, r);
   HexBoundary boundary;

@@ -261,6 +261,16 @@ void findCurveEdges(GModel *m, const MeshData &d, const Results &r, HexBoundary 
 
 }  // namespace
 
+std::vector<BoundaryQuad> interfaceQuads(GModel *m, const MeshData &d, const Results &r)
+{
+  std::vector<BoundaryQuad> out;
+  for(const InterfaceQuad &iq : interfaceFaces(r.hexes, r.hexVolume)) {
+    out.push_back(iq.q);
+    out.back().surface = interfaceSurface(m, d, r, iq);
+  }
+  return out;
+}
+
 HexBoundary findHexBoundary(GModel *m, const MeshData &d, const Results &r)
 {
   HexBoundary b;
@@ -274,9 +284,8 @@ HexBoundary findHexBoundary(GModel *m, const MeshData &d, const Results &r)
     b.byDistance += s.second == 3;
     b.undecided += s.second == 0;
   }
-  for(const InterfaceQuad &iq : interfaceFaces(r.hexes, r.hexVolume)) {
-    b.quads.push_back(iq.q);
-    b.quads.back().surface = interfaceSurface(m, d, r, iq);
+  for(const BoundaryQuad &q : interfaceQuads(m, d, r)) {
+    b.quads.push_back(q);
     b.onInterfaces++;
   }
   findCurveEdges(m, d, r, b);

@@ -53,4 +53,8 @@ struct HexBoundary {
 // are quads of the surface both volumes bound (of several, the one whose triangle is nearest).
 HexBoundary findHexBoundary(GModel *m, const MeshData &d, const Results &r);
 
+// The quads between two volumes alone (the faces two hexes of different volumes share), each on
+// its surface as findHexBoundary puts it.
+std::vector<BoundaryQuad> interfaceQuads(GModel *m, const MeshData &d, const Results &r);
+
 }  // namespace hbgmsh

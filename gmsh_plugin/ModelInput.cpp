@@ -144,7 +144,8 @@ std::size_t matchTriangles(GModel *m, const NodeIndex &index, const std::vector<
   return std::count(matched.begin(), matched.end(), 1);
 }
 
-// The curves' segments on the boundary.
+// The curves' segments on the boundary into d.seg, those inside the tets into d.innerSeg; the
+// points inside the tets into d.innerPoint.
 void readSegments(GModel *m, const NodeIndex &index, const std::vector<char> &onBoundary,
                   MeshData &d)
 {
@@ -153,12 +154,19 @@ void readSegments(GModel *m, const NodeIndex &index, const std::vector<char> &on
     for(MLine *l : ge->lines) {
       auto a = index.find(l->getVertex(0)), b = index.find(l->getVertex(1));
       if(a == index.end() || b == index.end()) continue;
-      if(!onBoundary[a->second] || !onBoundary[b->second]) continue;
-      d.seg.push_back(a->second);
-      d.seg.push_back(b->second);
-      d.segTag.push_back(ge->tag());
+      const bool outer = onBoundary[a->second] && onBoundary[b->second];
+      (outer ? d.seg : d.innerSeg).push_back(a->second);
+      (outer ? d.seg : d.innerSeg).push_back(b->second);
+      (outer ? d.segTag : d.innerSegTag).push_back(ge->tag());
     }
   }
+  for(auto it = m->firstVertex(); it != m->lastVertex(); ++it)
+    for(MVertex *v : (*it)->mesh_vertices) {
+      auto f = index.find(v);
+      if(f == index.end() || onBoundary[f->second]) continue;
+      d.innerPoint.push_back(f->second);
+      d.innerPointTag.push_back((*it)->tag());
+    }
 }
 
 }  // namespace

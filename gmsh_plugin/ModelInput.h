@@ -27,6 +27,10 @@ struct MeshData {
   std::vector<int32_t> triTag;
   std::vector<int64_t> innerTri;      // triangles of surfaces between two volumes, 3 each
   std::vector<int32_t> innerTriTag;   // (not passed to the engine: they are inside the tets)
+  std::vector<int64_t> innerSeg;      // segments of curves inside the tets (where volumes meet),
+  std::vector<int32_t> innerSegTag;   // 2 each, with their curve (kept aside like innerTri)
+  std::vector<int64_t> innerPoint;    // nodes of points inside the tets, with their point
+  std::vector<int32_t> innerPointTag;
   std::vector<int64_t> seg;           // feature segments, 2 each
   std::vector<int32_t> segTag;
   bool classified = false;            // tri/dim/tag/seg are consistent and passed to the engine

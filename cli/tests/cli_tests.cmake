@@ -163,6 +163,11 @@ hb_cli_test(cli_msh_surfaces ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--quiet
 hb_cli_test(cli_two_volumes ARGS "${_cli_data}/two_boxes.geo@@--quiet@@-o@@two.msh" RC 0
   DEFS "-DEXPECT_FILES=two.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_msh_volumes.py"
        "-DPY_ARGS=two.msh@@1,2@@1")
+# A ball inside a box: the interface is a sphere, its nodes go onto the CAD with the boundary's,
+# and the ball's hexes fill its volume within 2% (measured 0.11198 of 0.113097).
+hb_cli_test(cli_ball_in_box ARGS "${_cli_data}/ball_in_box.geo@@--quiet@@-o@@ball" RC 0
+  DEFS "-DEXPECT_FILES=ball.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_msh_volumes.py"
+       "-DPY_ARGS=ball.msh@@2,3@@1@@2:0.113097")
 
 # Output safety and the Gmsh child (issue 21): scripts of their own, several runs each.
 if(HB_GMSH_EXE)

@@ -150,6 +150,54 @@ ok, log = run_plugin(VolumeTag=-1)
 check(ok, "two volumes, KeepTets = 0: converted")
 check_solver_mesh("two volumes", [1, 2])
 
+# Four volumes: two boxes side by side, a slab on both (a curve inside the part, where three
+# volumes meet), and a ball inside the first box (a curved interface, with its seam and poles
+# inside the part). Every inner curve gets lines (check_solver_mesh asks it of every curve between
+# two or more surfaces), the ball's surface nodes lie on the sphere, the ball keeps its volume.
+gmsh.model.add("four")
+occ = gmsh.model.occ
+occ.addBox(0, 0, 0, 1, 1, 1)
+occ.addBox(1, 0, 0, 1, 1, 1)
+occ.addBox(0, 0, 1, 2, 1, 1)
+occ.addSphere(0.5, 0.5, 0.5, 0.3)
+occ.fragment([(3, 1), (3, 2), (3, 3)], [(3, 4)])
+occ.synchronize()
+gmsh.option.setNumber("Mesh.MeshSizeMax", 0.2)
+gmsh.option.setNumber("Mesh.MeshSizeFromCurvature", 16)
+gmsh.model.mesh.generate(3)
+ok, log = run_plugin()
+check(ok, "four volumes: converted")
+vols = [t for _, t in gmsh.model.getEntities(3)]
+check_solver_mesh("four volumes", vols)
+ball = [t for t in vols if gmsh.model.getBoundingBox(3, t)[3] < 0.81][0]
+r, centre = 0.3, (0.5, 0.5, 0.5)
+sphere = [t for _, t in gmsh.model.getBoundary([(3, ball)], oriented=False)]
+tags, xyz, _ = gmsh.model.mesh.getNodes(2, sphere[0], includeBoundary=True)
+off = [abs(sum((xyz[3 * i + k] - centre[k]) ** 2 for k in range(3)) ** 0.5 - r) for i in range(len(tags))]
+on = sum(1 for d in off if d < 1e-6)
+print("info: ball %d, sphere nodes %d, %d within 1e-6, farthest %.2e" % (ball, len(off), on, max(off)))
+check(on >= 0.98 * len(off), "four volumes: %d of the sphere's %d nodes on it (1e-6)" % (on, len(off)))
+ntags, nxyz, _ = gmsh.model.mesh.getNodes()
+at = {int(t): nxyz[3 * i:3 * i + 3] for i, t in enumerate(ntags)}
+
+
+def six_volume(a, b, c, d):
+    u, v, w = [[q[k] - a[k] for k in range(3)] for q in (b, c, d)]
+    return (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0])
+            + u[2] * (v[0] * w[1] - v[1] * w[0]))
+
+
+_, _, hexes = gmsh.model.mesh.getElements(3, ball)
+corners = [int(x) for x in hexes[0]]
+volume = 0.
+for k in range(0, len(corners), 8):
+    p = [at[corners[k + i]] for i in range(8)]
+    for a, b, c, d in ((0, 1, 2, 6), (0, 2, 3, 6), (0, 3, 7, 6), (0, 7, 4, 6), (0, 4, 5, 6), (0, 5, 1, 6)):
+        volume += six_volume(p[a], p[b], p[c], p[d]) / 6.
+exact = 4. / 3. * 3.141592653589793 * r ** 3
+print("info: ball volume %.5f, exact %.5f" % (volume, exact))
+check(abs(volume - exact) < 0.02 * exact, "four volumes: the ball's hexahedra fill %.5f of its %.5f" % (volume, exact))
+
 # Two volumes apart: VolumeTag converts one, the other keeps its tets.
 gmsh.model.add("apart")
 gmsh.model.occ.addBox(0, 0, 0, 1, 1, 1)
