@@ -125,9 +125,12 @@ RunLog run_pipeline(Engine &e, TetInput &m, const Options &o, ProgressBar &bar) 
       log.stop = StopReason::NotImplemented;
       // The engine says why (which kind of domain or field it cannot handle yet, and where).
       const char *why = hb_last_error(e.get());
+      // A method the user forced that does not fit is theirs to drop; otherwise the tets are.
+      const bool forced = stage == HB_STAGE_BLOCKS && o.block_method && *o.block_method != 0;
       log.message = std::string("no hex mesh: the ") + stage_label(stage) +
-                    " stage cannot handle this model yet (stopped after " + after +
-                    "); try a finer --size or another --feature-angle" +
+                    " stage cannot handle this model yet (stopped after " + after + "); " +
+                    (forced ? "the forced --block-method does not fit it: try --block-method auto"
+                            : "try a finer --size or another --feature-angle") +
                     (why && *why ? "; --verbose shows the library's reason" : "");
       log.detail = why ? why : "";
     } else if (s == HB_ERR_CANCELLED || ProgressBar::interrupted()) {

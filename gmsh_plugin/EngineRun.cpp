@@ -31,11 +31,17 @@ void runStage(hb_context *ctx, hb_status (*stage)(hb_context *), hb_stage id, co
     throw PluginError(format("cancelled by Ctrl-C (SIGINT) during the %s stage", hb_stage_name(id)));
   if(status == HB_ERR_NOT_IMPLEMENTED) {
     const char *detail = hb_last_error(ctx);
+    // A method the user forced that does not fit is theirs to drop; otherwise the tets are.
+    int64_t method = 0;
+    const bool forced = id == HB_STAGE_BLOCKS &&
+                        hb_get_param_int(ctx, HB_PARAM_BLOCK_METHOD, &method) == HB_OK && method != 0;
     throw PluginError(format(
-      "no %s: the %s stage is not implemented for this model in this version of HexBlocks; "
-      "try a finer tet mesh (Mesh.MeshSizeMax), another FeatureAngle, or a lower Stage to look "
-      "at the frame field and its singular lines (the engine says: %s)",
+      "no %s: the %s stage is not implemented for this model in this version of HexBlocks; %s "
+      "(the engine says: %s)",
       lastWanted && id == HB_STAGE_BLOCKS ? "hexahedral mesh" : "result", hb_stage_name(id),
+      forced ? "the forced BlockMethod does not fit it: try BlockMethod = 0 (auto)" :
+               "try a finer tet mesh (Mesh.MeshSizeMax), another FeatureAngle, or a lower Stage "
+               "to look at the frame field and its singular lines",
       (detail && *detail) ? detail : "no details"));
   }
   check(ctx, status, call);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <unordered_map>
 
 #include "GEdge.h"
@@ -169,6 +170,31 @@ void readSegments(GModel *m, const NodeIndex &index, const std::vector<char> &on
     }
 }
 
+// Volumes that touch without sharing their mesh (boxes side by side, not fragmented): boundary
+// nodes of different volumes at one place. Their hex meshes cannot conform there, so the user is
+// told how to make them share it.
+void warnTouchingVolumes(const MeshData &d, const std::vector<char> &onBoundary,
+                         const std::vector<int32_t> &nodeRegion)
+{
+  if(d.regions.size() < 2) return;
+  std::vector<std::pair<std::array<double, 3>, int64_t> > at;
+  for(std::size_t i = 0; i < onBoundary.size(); i++)
+    if(onBoundary[i]) at.push_back({{d.xyz[3 * i], d.xyz[3 * i + 1], d.xyz[3 * i + 2]}, (int64_t)i});
+  std::sort(at.begin(), at.end());
+  std::size_t twice = 0;
+  int a = 0, b = 0;
+  for(std::size_t k = 1; k < at.size(); k++)
+    if(at[k].first == at[k - 1].first && nodeRegion[at[k].second] != nodeRegion[at[k - 1].second]) {
+      if(twice++ == 0) a = nodeRegion[at[k - 1].second], b = nodeRegion[at[k].second];
+    }
+  if(twice)
+    Msg::Warning("Plugin(HexBlocks): volumes %d and %d touch without sharing their mesh (%zu "
+                 "boundary nodes at the place of another volume's): their hexahedra will not "
+                 "conform there; fragment the volumes (BooleanFragments) so that they share "
+                 "their surfaces",
+                 a, b, twice);
+}
+
 }  // namespace
 
 MeshData readModel(GModel *m, int volumeTag)
@@ -184,6 +210,7 @@ MeshData readModel(GModel *m, int volumeTag)
   std::vector<char> onBoundary(d.nodes.size(), 0);
   for(const FaceKey &f : boundary)
     for(int64_t v : f) onBoundary[v] = 1;
+  warnTouchingVolumes(d, onBoundary, nodeRegion);
 
   // Classified boundary triangles: each boundary face must be listed exactly once.
   bool consistent = true;

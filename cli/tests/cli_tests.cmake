@@ -26,6 +26,10 @@ hb_cli_test(cli_block_method_name ARGS "${_cli_data}/cube.stl@@--block-method@@n
 # A forced method that does not fit stops the blocks stage with its reason (NotImplemented).
 hb_cli_test(cli_block_method_refused ARGS "${_cli_data}/cube.stl@@--block-method@@ring@@--stage@@blocks@@--verbose@@-o@@cube" RC 3
   DEFS "-DSTDERR_MATCH=block method 'ring' \\(forced by block_method\\) does not fit: not a closed ring")
+# A forced method that cannot keep its blocks inside each of two volumes: the advice is to drop
+# the forced method, not to change the tets.
+hb_cli_test(cli_block_method_two_volumes ARGS "${_cli_data}/two_boxes.geo@@--block-method@@polycube@@--quiet@@-o@@twoforced"
+  RC 3 DEFS "-DSTDERR_MATCH=the forced --block-method does not fit it: try --block-method auto")
 hb_cli_test(cli_no_argument ARGS "--quiet" RC 0
   DEFS "-DEXPECT_FILES=cylinder.json@@cylinder_field.vtk"
        "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_json.py" "-DPY_ARGS=cylinder.json")

@@ -100,6 +100,12 @@ HB_API hb_status hb_set_param_int(hb_context *c, hb_param k, int64_t v)
   c->ints[k] = v;
   return HB_OK;
 }
+HB_API hb_status hb_get_param_int(const hb_context *c, hb_param k, int64_t *v)
+{
+  auto it = c->ints.find(k);
+  *v = it == c->ints.end() ? 0 : it->second;
+  return HB_OK;
+}
 HB_API hb_status hb_set_param_double(hb_context *c, hb_param k, double v)
 {
   c->doubles[k] = v;

@@ -146,7 +146,10 @@ gmsh.plugin.setNumber("HexBlocks", "KeepTets", 0)
 ok, log = run_plugin(VolumeTag=1)
 check(not ok and "also bounds volume 2" in log and snapshot() == before,
       "VolumeTag = 1 of two volumes sharing a surface: refused, the model unchanged")
-ok, log = run_plugin(VolumeTag=-1)
+ok, log = run_plugin(VolumeTag=-1, BlockMethod=5)
+check(not ok and "try BlockMethod = 0" in log and snapshot() == before,
+      "two volumes, BlockMethod = 5 (polycube): refused with the advice to drop it, the model unchanged")
+ok, log = run_plugin(BlockMethod=0)
 check(ok, "two volumes, KeepTets = 0: converted")
 check_solver_mesh("two volumes", [1, 2])
 
@@ -197,6 +200,18 @@ for k in range(0, len(corners), 8):
 exact = 4. / 3. * 3.141592653589793 * r ** 3
 print("info: ball volume %.5f, exact %.5f" % (volume, exact))
 check(abs(volume - exact) < 0.02 * exact, "four volumes: the ball's hexahedra fill %.5f of its %.5f" % (volume, exact))
+
+# Two boxes touching without being fragmented: each keeps its own mesh of the shared face, so
+# their hexes cannot conform there; converted, with a warning that says how to fix it.
+gmsh.model.add("touching")
+gmsh.model.occ.addBox(0, 0, 0, 1, 1, 1)
+gmsh.model.occ.addBox(1, 0, 0, 1, 1, 1)
+gmsh.model.occ.synchronize()
+gmsh.option.setNumber("Mesh.MeshSizeMax", 0.3)
+gmsh.model.mesh.generate(3)
+ok, log = run_plugin()
+check(ok and "touch without sharing their mesh" in log and "BooleanFragments" in log,
+      "two touching boxes not fragmented: converted, with the warning")
 
 # Two volumes apart: VolumeTag converts one, the other keeps its tets.
 gmsh.model.add("apart")
