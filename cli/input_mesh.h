@@ -7,6 +7,13 @@
 
 namespace hbcli {
 
+// A physical group of the input (Gmsh files): its dimension (2 or 3), tag, name and entities.
+struct PhysicalGroup {
+  int32_t dim = 0, tag = 0;
+  std::string name;
+  std::vector<int32_t> entities;
+};
+
 struct TetInput {
   std::vector<double> xyz;          // 3 per node
   std::vector<int64_t> tets;        // 4 per tet, 0-based
@@ -20,6 +27,8 @@ struct TetInput {
   std::vector<int32_t> inner_tri_surface;    // (not given to the engine: inside the tet mesh)
   std::vector<int64_t> segs;                 // 2 per feature segment
   std::vector<int32_t> seg_curve;
+
+  std::vector<PhysicalGroup> groups;  // of surfaces and volumes; empty: none given
 
   std::string kind;        // "cad", "tet mesh", "surface"
   std::string mesher;      // "gmsh", "tetgen", "none"

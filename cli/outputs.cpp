@@ -163,6 +163,8 @@ Written write_outputs(const Engine &e, const TetInput &m, const Options &o, cons
         boundary_quads(hx.data, hexes.data, nh, ncl.count == nn ? ncl.data : nullptr, nent.count == nn ? nent.data : nullptr,
                        m.num_input_volumes > 1 && hvol.count == nh ? hvol.data : nullptr, m);
     mesh.quads = &boundary.quads;
+    mesh.input_groups = &m.groups;
+    mesh.volume_groups_are_input = !(o.per_block && block);
     mesh.quad_surface = &boundary.surface;
     w.msh_file = prefix + ".msh";
     write_msh41(w.msh_file, mesh);

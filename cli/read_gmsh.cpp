@@ -97,6 +97,7 @@ struct GmshDump {
   std::vector<Block> blocks;                       // volumes, then surfaces, then curves
   std::vector<int32_t> entity_dim, entity_tag;     // every entity ...
   std::vector<std::vector<std::size_t>> entity_nodes;  // ... and the nodes classified on it
+  std::vector<PhysicalGroup> groups;               // the file's surface and volume groups
 };
 
 void pack(std::string &out, const GmshDump &d) {
@@ -116,6 +117,13 @@ void pack(std::string &out, const GmshDump &d) {
   p.put(d.entity_dim);
   p.put(d.entity_tag);
   for (const auto &n : d.entity_nodes) p.put(n);
+  p.put(uint64_t(d.groups.size()));
+  for (const PhysicalGroup &g : d.groups) {
+    p.put(g.dim);
+    p.put(g.tag);
+    p.put(g.name);
+    p.put(g.entities);
+  }
 }
 
 GmshDump unpack(std::string in) {
@@ -141,7 +149,37 @@ GmshDump unpack(std::string in) {
   if (d.entity_tag.size() != d.entity_dim.size()) throw InputError("Gmsh's answer is inconsistent");
   d.entity_nodes.resize(d.entity_dim.size());
   for (auto &n : d.entity_nodes) u.get(n);
+  uint64_t ng = 0;
+  u.get(ng);
+  for (uint64_t i = 0; i < ng; ++i) {
+    PhysicalGroup g;
+    u.get(g.dim);
+    u.get(g.tag);
+    u.get(g.name);
+    u.get(g.entities);
+    d.groups.push_back(std::move(g));
+  }
   return d;
+}
+
+// The model's physical groups of surfaces and volumes, with their names and entities.
+std::vector<PhysicalGroup> physical_groups() {
+  std::vector<PhysicalGroup> out;
+  for (int dim = 2; dim <= 3; ++dim) {
+    gmsh::vectorpair groups;
+    gmsh::model::getPhysicalGroups(groups, dim);
+    for (const auto &dt : groups) {
+      PhysicalGroup g;
+      g.dim = dt.first;
+      g.tag = dt.second;
+      gmsh::model::getPhysicalName(dt.first, dt.second, g.name);
+      std::vector<int> ents;
+      gmsh::model::getEntitiesForPhysicalGroup(dt.first, dt.second, ents);
+      g.entities.assign(ents.begin(), ents.end());
+      out.push_back(std::move(g));
+    }
+  }
+  return out;
 }
 
 // In the child: opens the file, meshes a CAD model, and dumps the mesh. Only Gmsh calls here;
@@ -189,6 +227,7 @@ GmshDump read_in_gmsh(const std::string &path, bool is_cad, const MeshingOptions
       d.entity_tag.push_back(dt.second);
       d.entity_nodes.push_back(std::move(tags));
     }
+    d.groups = physical_groups();
   });
   return d;
 }
@@ -215,6 +254,7 @@ TetInput read_with_gmsh(const std::string &path, bool is_cad, const MeshingOptio
                             [&](std::string &out) { pack(out, read_in_gmsh(path, false, mo, MeshAttempt{}, -1)); }));
   }
   m.mesh_size = d.mesh_size;
+  m.groups = d.groups;
   if (!d.warning.empty()) m.warnings.push_back(d.warning);
 
   if (d.coord.size() != 3 * d.node_tags.size())

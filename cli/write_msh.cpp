@@ -4,15 +4,17 @@
 #include <cstdio>
 #include <map>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace hbcli {
 namespace {
 
 using Groups = std::map<int32_t, std::vector<int64_t>>;  // entity id -> elements, in id order
 
-// One entity line of $Entities: its bounding box and its physical group (same id).
+// One entity line of $Entities: its bounding box and its physical groups.
 void write_entity(FILE *f, int32_t id, const std::vector<int64_t> &elems, const int64_t *conn, int npe,
-                  const std::vector<double> &xyz) {
+                  const std::vector<double> &xyz, const std::vector<int32_t> &physicals) {
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
   for (int64_t e : elems)
     for (int k = 0; k < npe; ++k) {
@@ -22,7 +24,38 @@ void write_entity(FILE *f, int32_t id, const std::vector<int64_t> &elems, const 
         hi[d] = std::max(hi[d], xyz[size_t(3 * v + d)]);
       }
     }
-  std::fprintf(f, "%d %.17g %.17g %.17g %.17g %.17g %.17g 1 %d 0\n", id, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], id);
+  std::fprintf(f, "%d %.17g %.17g %.17g %.17g %.17g %.17g %zu", id, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2],
+               physicals.size());
+  for (int32_t p : physicals) std::fprintf(f, " %d", p);
+  std::fprintf(f, " 0\n");
+}
+
+// The physical groups of every entity of one dimension, and the names to write: the input's
+// groups of that dimension when it has any (use_input), else one group per entity, its own id,
+// named "<prefix>_<id>".
+struct Physicals {
+  std::map<int32_t, std::vector<int32_t>> of_entity;
+  std::vector<std::pair<int32_t, std::string>> names;
+};
+
+Physicals physicals_of(const Groups &entities, int dim, const std::vector<PhysicalGroup> *input, bool use_input,
+                       const std::string &prefix) {
+  Physicals p;
+  bool any = false;
+  if (input && use_input)
+    for (const PhysicalGroup &g : *input) {
+      if (g.dim != dim) continue;
+      any = true;
+      p.names.push_back({g.tag, g.name.empty() ? prefix + "_" + std::to_string(g.tag) : g.name});
+      for (int32_t e : g.entities)
+        if (entities.count(e)) p.of_entity[e].push_back(g.tag);
+    }
+  if (any) return p;
+  for (const auto &g : entities) {
+    p.of_entity[g.first] = {g.first};
+    p.names.push_back({g.first, prefix + "_" + std::to_string(g.first)});
+  }
+  return p;
 }
 
 // The element blocks of one dimension; tag: the next element tag (1-based, running on).
@@ -55,14 +88,21 @@ void write_msh41(const std::string &path, const MshVolumeMesh &m) {
   FILE *f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("cannot write '" + path + "'");
   std::fprintf(f, "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
-  std::fprintf(f, "$PhysicalNames\n%zu\n", surfaces.size() + volumes.size());
-  for (const auto &g : surfaces) std::fprintf(f, "2 %d \"%s_%d\"\n", g.first, m.surface_prefix.c_str(), g.first);
-  for (const auto &g : volumes) std::fprintf(f, "3 %d \"%s_%d\"\n", g.first, m.group_prefix.c_str(), g.first);
+  const Physicals sp = physicals_of(surfaces, 2, m.input_groups, true, m.surface_prefix);
+  const Physicals vp = physicals_of(volumes, 3, m.input_groups, m.volume_groups_are_input, m.group_prefix);
+  std::fprintf(f, "$PhysicalNames\n%zu\n", sp.names.size() + vp.names.size());
+  for (const auto &n : sp.names) std::fprintf(f, "2 %d \"%s\"\n", n.first, n.second.c_str());
+  for (const auto &n : vp.names) std::fprintf(f, "3 %d \"%s\"\n", n.first, n.second.c_str());
   std::fprintf(f, "$EndPhysicalNames\n");
 
+  static const std::vector<int32_t> kNone;
+  auto of = [&](const Physicals &p, int32_t e) -> const std::vector<int32_t> & {
+    const auto it = p.of_entity.find(e);
+    return it == p.of_entity.end() ? kNone : it->second;
+  };
   std::fprintf(f, "$Entities\n0 0 %zu %zu\n", surfaces.size(), volumes.size());
-  for (const auto &g : surfaces) write_entity(f, g.first, g.second, quad_conn.data(), 4, xyz);
-  for (const auto &g : volumes) write_entity(f, g.first, g.second, m.conn, m.nodes_per_element, xyz);
+  for (const auto &g : surfaces) write_entity(f, g.first, g.second, quad_conn.data(), 4, xyz, of(sp, g.first));
+  for (const auto &g : volumes) write_entity(f, g.first, g.second, m.conn, m.nodes_per_element, xyz, of(vp, g.first));
   std::fprintf(f, "$EndEntities\n");
 
   // All nodes in one block on the first volume entity; tags are 1-based indices.

@@ -1,11 +1,14 @@
 // A small writer of Gmsh MSH 4.1 ASCII files: nodes, one volume element type with one volume
-// entity (and physical group) per group id, and optionally the boundary quadrangles with one
-// surface entity (and physical group) per surface id, sharing the volume elements' nodes.
+// entity per group id, and optionally the boundary quadrangles with one surface entity per
+// surface id, sharing the volume elements' nodes. Each entity is in the input's physical groups
+// that hold it when the input has groups, else in one group of its own.
 #pragma once
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "input_mesh.h"
 
 namespace hbcli {
 
@@ -21,6 +24,10 @@ struct MshVolumeMesh {
   const std::vector<std::array<int64_t, 4>> *quads = nullptr;
   const std::vector<int32_t> *quad_surface = nullptr;
   std::string surface_prefix = "surface";     // physical names: "<prefix>_<tag>"
+  // The input's physical groups (surfaces: of the quad_surface ids; volumes: of the group ids
+  // when volume_groups_are_input); empty: one group per entity, named as above.
+  const std::vector<PhysicalGroup> *input_groups = nullptr;
+  bool volume_groups_are_input = true;        // false: the group ids are blocks
 };
 
 // Throws std::runtime_error when the file cannot be written.

@@ -162,6 +162,11 @@ endif()
 hb_cli_test(cli_msh_surfaces ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--quiet@@-o@@box_out.msh" RC 0
   DEFS "-DEXPECT_FILES=box_out.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_msh_surfaces.py"
        "-DPY_ARGS=box_out.msh@@6@@1")
+# The input's physical groups are the .msh's: "solid" on the volume, "bottom" on one surface,
+# "walls" on the other seven, instead of one group per entity.
+hb_cli_test(cli_msh_input_groups ARGS "${_cli_data}/part_groups.geo@@--quiet@@-o@@grouped" RC 0
+  DEFS "-DEXPECT_FILES=grouped.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_msh_groups.py"
+       "-DPY_ARGS=grouped.msh@@solid=3:1@@bottom=2:1@@walls=2:7")
 # A model of two volumes: one conforming hex mesh, the hexes of each volume in its own entity
 # and group, the quads of the shared face between the two volumes' hexes, no node duplicated.
 hb_cli_test(cli_two_volumes ARGS "${_cli_data}/two_boxes.geo@@--quiet@@-o@@two.msh" RC 0

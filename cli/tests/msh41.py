@@ -20,3 +20,19 @@ def read_msh41(path):
         blocks.append((dim, tag, typ, [tuple(int(x) for x in lines[j + 1 + k].split()[1:]) for k in range(n)]))
         j += 1 + n
     return names, coords, blocks
+
+
+def read_entity_groups(path):
+    """{(dim, entity tag): [physical tags]} of the surface and volume entities of an MSH 4.1 file
+    (the tool writes neither points nor curves)."""
+    lines = open(path).read().split("\n")
+    i = lines.index("$Entities")
+    counts = [int(x) for x in lines[i + 1].split()]
+    out, k = {}, i + 2
+    for dim in (2, 3):
+        for _ in range(counts[dim]):
+            f = lines[k].split()
+            n = int(f[7])
+            out[(dim, int(f[0]))] = [int(x) for x in f[8:8 + n]]
+            k += 1
+    return out
