@@ -293,8 +293,8 @@ TetInput read_with_gmsh(const std::string &path, bool is_cad, const MeshingOptio
                      std::string(is_cad ? "" : " (a surface mesh? give it as .stl, .off or .ply)"));
   int32_t first_volume = 1;
   m.num_input_volumes = 0;
-  for (const Block &b : d.blocks)
-    if (b.dim == 3 && m.num_input_volumes++ == 0) first_volume = b.tag;
+  for (const Block &b : d.blocks)  // the volumes with tets (a .msh lists the others too)
+    if (b.dim == 3 && !b.conn.empty() && m.num_input_volumes++ == 0) first_volume = b.tag;
 
   // Classification: surface triangles and curve segments per entity, node dim/tag.
   gather(2, m.tris, m.tri_surface);

@@ -7,6 +7,7 @@
 #include <map>
 #include <vector>
 
+#include "CadProjection.h"
 #include "HexBoundary.h"
 
 namespace hbgmsh {
@@ -65,15 +66,49 @@ double positionTolerance(const MeshData &d)
   return 1e-9 * std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-300});
 }
 
-// A node at a vertex or a middle of an inner curve's segment goes onto the curve, except where
+// The hex edges between interface nodes, per node.
+using Neighbours = std::map<int64_t, std::vector<int64_t> >;
+
+Neighbours interfaceNeighbours(const Results &r, const std::vector<int64_t> &nodes)
+{
+  Neighbours out;
+  for(std::size_t k = 0; k < r.hexes.size() / 8; k++)
+    for(const auto &e : kHexEdges) {
+      const int64_t a = r.hexes[8 * k + e[0]], b = r.hexes[8 * k + e[1]];
+      if(!std::binary_search(nodes.begin(), nodes.end(), a) ||
+         !std::binary_search(nodes.begin(), nodes.end(), b))
+        continue;
+      out[a].push_back(b);
+      out[b].push_back(a);
+    }
+  return out;
+}
+
+// The node the tet split put on segment a-b: the one interface node joined by hex edges to both
+// ends' nodes (the segment's midpoint corner, which the engine may have moved off the chord onto
+// the smooth interface); -1 when there is not exactly one.
+int64_t segmentMiddle(const Neighbours &nb, int64_t va, int64_t vb)
+{
+  const auto ia = nb.find(va), ib = nb.find(vb);
+  if(va < 0 || vb < 0 || ia == nb.end() || ib == nb.end()) return -1;
+  int64_t found = -1;
+  for(int64_t w : ia->second)
+    if(std::count(ib->second.begin(), ib->second.end(), w)) {
+      if(found >= 0 && found != w) return -1;
+      found = w;
+    }
+  return found;
+}
+
+// A node at a vertex or the middle of an inner curve's segment goes onto the curve, except where
 // another curve or a point has it (a point two curves end at); a node at an inner point onto it.
-void classifyCurvesAndPoints(const MeshData &d, const NodeFinder &finder, Results &r)
+void classifyCurvesAndPoints(const MeshData &d, const NodeFinder &finder, const Neighbours &nb,
+                             Results &r)
 {
   for(std::size_t k = 0; k < d.innerSegTag.size(); k++) {
     const double *a = &d.xyz[3 * d.innerSeg[2 * k]], *b = &d.xyz[3 * d.innerSeg[2 * k + 1]];
-    const double mid[3] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
-    for(const double *p : {a, mid, b}) {
-      const int64_t v = finder.find(p);
+    const int64_t va = finder.find(a), vb = finder.find(b);
+    for(const int64_t v : {va, segmentMiddle(nb, va, vb), vb}) {
       if(v < 0 || r.hexClass[v] == HB_HEX_NODE_CORNER ||
          (r.hexClass[v] == HB_HEX_NODE_CURVE && r.hexEntity[v] != d.innerSegTag[k]))
         continue;
@@ -96,19 +131,22 @@ InterfaceNodeStats classifyInterfaceNodes(GModel *m, const MeshData &d, Results 
   InterfaceNodeStats s;
   if(r.hexVolume.empty() || r.hexEntity.empty() || !d.classified || d.regions.size() < 2)
     return s;
-  std::vector<int64_t> nodes;  // the block nodes of the quads between volumes
+  std::vector<int64_t> nodes, changed;  // the nodes of the quads between volumes; their block nodes
   for(const BoundaryQuad &q : interfaceQuads(m, d, r))
     for(int64_t v : q.v) {
+      nodes.push_back(v);
       if(q.surface < 0 || !blockNode(r.hexClass[v])) continue;
       r.hexClass[v] = HB_HEX_NODE_SURFACE;
       r.hexEntity[v] = q.surface;
-      nodes.push_back(v);
+      changed.push_back(v);
     }
-  std::sort(nodes.begin(), nodes.end());
-  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  for(std::vector<int64_t> *list : {&nodes, &changed}) {
+    std::sort(list->begin(), list->end());
+    list->erase(std::unique(list->begin(), list->end()), list->end());
+  }
   const NodeFinder finder(r, nodes, positionTolerance(d));
-  classifyCurvesAndPoints(d, finder, r);
-  for(int64_t v : nodes) {
+  classifyCurvesAndPoints(d, finder, interfaceNeighbours(r, nodes), r);
+  for(int64_t v : changed) {
     s.onSurfaces += r.hexClass[v] == HB_HEX_NODE_SURFACE;
     s.onCurves += r.hexClass[v] == HB_HEX_NODE_CURVE;
     s.onPoints += r.hexClass[v] == HB_HEX_NODE_CORNER;

@@ -22,8 +22,9 @@ struct InterfaceNodeStats {
 
 // Changes r.hexClass and r.hexEntity of the interface nodes (nothing on a model of one volume
 // or without classification): a node of the quads between two volumes is on their surface; a
-// node at a vertex or at the middle of an inner curve's segment (the tet split puts one there,
-// held in place) is on that curve; a node at an inner point's vertex is on that point.
+// node at a vertex of an inner curve's segment, or the node joined by hex edges to both its
+// vertices' nodes (the tet split's middle of the segment), is on that curve; a node at an inner
+// point's vertex is on that point.
 InterfaceNodeStats classifyInterfaceNodes(GModel *m, const MeshData &d, Results &r);
 
 }  // namespace hbgmsh

@@ -24,11 +24,17 @@ namespace hbgmsh {
 
 namespace {
 
+// Entities of one dimension in tag order, so that the checks below name the same entity on
+// every run (pointers order differently from run to run).
+struct ByTag {
+  bool operator()(const GEntity *a, const GEntity *b) const { return a->tag() < b->tag(); }
+};
+
 // The volume's surfaces, their curves and the curves' points: what its mesh lies on.
 struct Closure {
-  std::set<GFace *> faces;
-  std::set<GEdge *> edges;
-  std::set<GVertex *> vertices;
+  std::set<GFace *, ByTag> faces;
+  std::set<GEdge *, ByTag> edges;
+  std::set<GVertex *, ByTag> vertices;
   bool has(GEntity *e) const
   {
     switch(e->dim()) {

@@ -31,9 +31,6 @@ struct ReplaceCounts {
   std::size_t hexes = 0, quads = 0, lines = 0, points = 0, nodes = 0, onCad = 0, reversed = 0;
 };
 
-// Deletes the mesh of the volumes and of their surfaces, curves and points and puts the hex mesh
-// there: each hex in its volume (r.hexVolume), the quads between two volumes on the surface they
-// share, whose nodes both volumes' hexes use. made: the hexahedra, in the order of r's hexes.
 // The volume hex k of r goes into: its r.hexVolume where that is one of the regions, else the first.
 GRegion *regionOfHex(GModel *m, const std::vector<GRegion *> &regions, const Results &r,
                      std::size_t k);
@@ -43,6 +40,9 @@ GRegion *regionOfHex(GModel *m, const std::vector<GRegion *> &regions, const Res
 std::vector<MHexahedron *> hexesInResultOrder(GModel *m, const std::vector<GRegion *> &regions,
                                               const Results &r);
 
+// Deletes the mesh of the volumes and of their surfaces, curves and points and puts the hex mesh
+// there: each hex in its volume (r.hexVolume), the quads between two volumes on the surface they
+// share, whose nodes both volumes' hexes use. made: the hexahedra, in the order of r's hexes.
 ReplaceCounts replaceVolumeMesh(GModel *m, const std::vector<GRegion *> &regions,
                                 const Results &r, const HexBoundary &b,
                                 std::vector<MHexahedron *> &made);

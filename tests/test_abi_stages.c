@@ -116,6 +116,7 @@ static const key_info kResults[] = {
     {HB_RESULT_NUM_REJECTED_BLOCKS, 1, REJECTED_ONLY},
     {HB_RESULT_BLOCK_METHOD, 1, HB_STAGE_BLOCKS},
     {HB_RESULT_NUM_REMOVED_SLIVERS, 1, HB_STAGE_MESH},
+    {HB_RESULT_NUM_VOLUMES, 1, HB_STAGE_MESH},
 };
 /* The first keys past the last ones the header defines. */
 #define FIRST_UNUSED_RESULT 41
@@ -156,6 +157,7 @@ static const key_info kArrays[] = {
     {HB_ARRAY_REJECTED_HEX_BLOCK, T_INT32, REJECTED_ONLY},
     {HB_ARRAY_REJECTED_BLOCK_CORNERS, T_INT64, REJECTED_ONLY},
     {HB_ARRAY_REMOVED_TETS, T_INT64, HB_STAGE_MESH},
+    {HB_ARRAY_HEX_VOLUME, T_INT32, HB_STAGE_BLOCKS},
 };
 #define NUM_ARRAYS ((int)(sizeof kArrays / sizeof kArrays[0]))
 

@@ -138,7 +138,7 @@ static void another_method_forced_is_refused(void **state) {
   hb_destroy(ctx);
 }
 
-/* One tag for every tet is one volume: the cube goes to its own method, every hex tagged. */
+/* One tag (7) for every tet is one volume: the cube goes to its own method, every hex has the tag. */
 static void one_tag_is_one_volume(void **state) {
   hb_context *ctx = NULL;
   hbt_grid g;
@@ -148,8 +148,9 @@ static void one_tag_is_one_volume(void **state) {
   (void)state;
   assert_int_equal(hb_create(&ctx), HB_OK);
   assert_int_equal(hbt_grid_make(&g, 3, 3, 3, 0.0), 0);
-  tags = calloc((size_t)g.num_tets, sizeof(int32_t));
+  tags = malloc(sizeof(int32_t) * (size_t)g.num_tets);
   assert_non_null(tags);
+  for (h = 0; h < g.num_tets; ++h) tags[h] = 7;
   assert_int_equal(hb_set_mesh(ctx, g.num_nodes, g.xyz, g.num_tets, g.tets), HB_OK);
   assert_int_equal(hb_set_tet_volumes(ctx, tags), HB_OK);
   run_all(ctx, HB_OK);
@@ -159,7 +160,7 @@ static void one_tag_is_one_volume(void **state) {
   assert_int_equal(value, HB_BLOCKS_POLYCUBE);
   assert_int_equal(hb_get_array_int32(ctx, HB_ARRAY_HEX_VOLUME, &vol, &nv), HB_OK);
   assert_true(nv > 0);
-  for (h = 0; h < nv; ++h) assert_int_equal(vol[h], 0);
+  for (h = 0; h < nv; ++h) assert_int_equal(vol[h], 7);
   free(tags);
   hbt_grid_free(&g);
   hb_destroy(ctx);

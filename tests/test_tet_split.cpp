@@ -189,6 +189,31 @@ static void curved_interface_follows_the_sphere(void **) {
   assert_true(worst[1] < 0.5 * worst[0]);  // 1.0e-2 against 3.0e-2
 }
 
+// A box inside a box, as two volumes: the interface's faces are planar and meet at creases,
+// which the smooth surface must not round off: every interface node stays on the inner box's
+// faces (an edge's midpoint near a crease would otherwise be lifted by about its length / 16).
+static void creased_interface_stays_planar(void **) {
+  TetMesh mesh = build_tet_mesh(mesh_shape("box_in_box", 0.3, false), Params(), Progress());
+  mesh.tet_volume.assign(size_t(mesh.num_tets()), 1);
+  for (Index t = 0; t < mesh.num_tets(); ++t) {
+    bool inside = true;
+    for (Index v : mesh.tets[size_t(t)]) inside = inside && mesh.points[size_t(v)].cwiseAbs().maxCoeff() < 0.5 + 1e-9;
+    if (inside) mesh.tet_volume[size_t(t)] = 2;
+  }
+  mesh.num_volumes = 2;
+  BlockMeshResult out;
+  mesh_block_structure(mesh, tet_split_structure(mesh, true), mesh.mean_edge_length, false, Progress(), out);
+  size_t pinned = 0;
+  double worst = 0;
+  for (size_t v = 0; v < out.nodes.size(); ++v)
+    if (is_pinned(out, v)) worst = std::max(worst, std::abs(out.nodes[v].cwiseAbs().maxCoeff() - 0.5)), ++pinned;
+  std::printf("  box in box: %zu pinned nodes, at most %.1e off the inner box, SJ min %.3f\n", pinned, worst,
+              out.min_scaled_jacobian);
+  assert_true(pinned > 100);
+  assert_true(worst < 1e-12);
+  assert_true(out.min_scaled_jacobian > 0);
+}
+
 // A hex size that would ask for about 1e18 nodes is refused before anything is allocated.
 static void huge_request_is_refused(void **) {
   const TetMesh mesh = box_mesh(1, 1.0);
@@ -370,6 +395,7 @@ int main(void) {
       cmocka_unit_test(huge_request_is_refused),
       cmocka_unit_test(tiny_box_meshes_as_the_unit_one),
       cmocka_unit_test(curved_interface_follows_the_sphere),
+      cmocka_unit_test(creased_interface_stays_planar),
       cmocka_unit_test(shape_energy_gradient_matches_differences),
       cmocka_unit_test(feature_fidelity_counts_corners_and_curves),
       cmocka_unit_test(box_with_hole_keeps_every_surface),

@@ -147,8 +147,9 @@ HB_API hb_status hb_set_feature_segments(hb_context *ctx, int64_t num_segments,
  * hb_set_mesh (entries of removed slivers are ignored); tags are any integers. After hb_set_mesh,
  * before hb_mesh_blocks (it discards the blocks stage's results). With two or more tags the hex
  * mesh keeps every block inside one volume: the faces between tets of different volumes (the
- * interfaces) are block faces, their hex nodes shared by both sides and held on the tets'
- * interface while the others move, and HB_ARRAY_HEX_VOLUME gives each hex its volume. Only the
+ * interfaces) are block faces, their hex nodes shared by both sides, placed on the smooth
+ * surface through the tets' interface and held there while the others move, and
+ * HB_ARRAY_HEX_VOLUME gives each hex its volume. Only the
  * tet split lays blocks out that way: in the auto mode the blocks stage uses it alone, and a
  * block_method forcing another method is refused (HB_ERR_NOT_IMPLEMENTED) saying so. */
 HB_API hb_status hb_set_tet_volumes(hb_context *ctx, const int32_t *volume_tag);
@@ -341,7 +342,8 @@ typedef enum hb_array {
   HB_ARRAY_REMOVED_TETS = 40,     /* int64 [k]: input numbers of the removed zero-volume tets,
                                      ascending (see hb_set_mesh) (mesh) */
   HB_ARRAY_HEX_VOLUME = 41,       /* int32 [h]: per hex, the hb_set_tet_volumes tag of the tets its
-                                     block lies in; 0 for every hex without that call (blocks) */
+                                     block lies in (with one tag, that tag); 0 for every hex
+                                     without that call (blocks) */
   HB_ARRAY_ENUM_MIN_ = INT32_MIN, /* not keys: see HB_STATUS_ENUM_MIN_ */
   HB_ARRAY_ENUM_MAX_ = INT32_MAX
 } hb_array;

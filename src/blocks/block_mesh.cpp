@@ -3,11 +3,14 @@
 #include "blocks/block_mesh.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "blocks/block_methods.h"
+#include "blocks/hexing/mesh_block_structure.h"
 #include "blocks/structure/blocks_error.h"
 #include "blocks/structure/tet_blocks.h"
 #include "core/error.h"
@@ -81,6 +84,26 @@ BlockMeshResult run_table(const MethodContext &context) {
   return std::move(best->blocks);
 }
 
+// The part's volume over the hex size cubed is fewer hexes than any method makes: when even that
+// is beyond the mesher's limit, no method is tried (a sweep's caps would be laid out first, with
+// a million nodes a side, before its hex grid is counted and refused).
+void refuse_beyond_node_limit(const TetMesh &mesh, double hex_size) {
+  double volume = 0;
+  for (const auto &t : mesh.tets) {
+    const Vec3 &a = mesh.points[size_t(t[0])];
+    volume += std::abs((mesh.points[size_t(t[1])] - a).dot((mesh.points[size_t(t[2])] - a).cross(mesh.points[size_t(t[3])] - a))) / 6.0;
+  }
+  // In powers of ten: the count itself overflows a double for a subnormal hex size.
+  const double log10_hexes = std::log10(volume) - 3.0 * std::log10(hex_size);
+  if (!(log10_hexes > std::log10(kMaxHexNodes))) return;
+  char text[240];  // worded as every counted refusal (core/checked_size.h): "... would need N ..."
+  std::snprintf(text, sizeof text,
+                "the hex grid's nodes would need at least 1e+%.0f entries (the part's volume at hex size %.6g), more than "
+                "the limit of %.3g: the hex size is too small",
+                std::floor(log10_hexes), hex_size, kMaxHexNodes);
+  fail(Status::OutOfMemory, text);
+}
+
 }  // namespace
 
 // Every method's result, whichever returned it, is checked here once: its blocks must form a
@@ -89,6 +112,7 @@ BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const 
                             const Params &params, const Progress &progress) {
   const double hex_size = effective_hex_size(mesh, params);
   if (!(hex_size > 0)) fail(Status::InvalidArgument, "mesh_blocks: the hex size must be positive");
+  refuse_beyond_node_limit(mesh, hex_size);
   const BlockInputs inputs{mesh, field, graph, params, progress, hex_size};
   const MethodContext context(inputs);
   BlockMeshResult out = params.block_method != 0 ? run_forced(BlockMethod(params.block_method), context)
@@ -100,6 +124,9 @@ BlockMeshResult mesh_blocks(const TetMesh &mesh, const FrameField &field, const 
     reject_blocks(e.what(), std::move(out));
   }
   out.tet_block = tet_blocks(mesh, out);
+  // One volume: every hex has its tag, whichever method made it (several volumes: the tet
+  // split's mesher gave each hex its own, hexing/volume_interfaces.h).
+  if (out.hex_volume.empty() && !mesh.tet_volume.empty()) out.hex_volume.assign(out.hexes.size(), mesh.tet_volume.front());
   return out;
 }
 

@@ -94,6 +94,11 @@ void build_shape(const std::string &name) {
     occ::addCylinder(0, 0, 0, 0, 0, 1, 0.5);
   } else if (name == "sphere") {
     occ::addSphere(0, 0, 0, 0.5);
+  } else if (name == "box_in_box") {
+    // Two volumes: the box [-0.5, 0.5]^3 and the box [-1, 1]^3 around it.
+    gmsh::vectorpair out;
+    std::vector<gmsh::vectorpair> map;
+    occ::fragment({{3, occ::addBox(-1, -1, -1, 2, 2, 2)}}, {{3, occ::addBox(-0.5, -0.5, -0.5, 1, 1, 1)}}, out, map);
   } else if (name == "ball_in_box") {
     // Two volumes: the ball of radius 0.5 at the origin and the box [-1, 1]^3 around it.
     gmsh::vectorpair out;

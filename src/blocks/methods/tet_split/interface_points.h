@@ -5,7 +5,8 @@
 // lift, rather than on the chords and facets, which cut through a curved interface (a ball in a
 // box) by their sagitta. The normal at a vertex is the area-weighted mean over the triangles of
 // the same interface (the same pair of volumes) around it; an edge where interfaces of different
-// pairs meet (an inner curve) keeps its plain midpoint.
+// pairs meet (an inner curve), or where the interface has a crease (faces at more than 30
+// degrees, or an end whose normal is that far from the edge's faces), keeps its plain midpoint.
 #pragma once
 #include <functional>
 #include <vector>
