@@ -11,6 +11,8 @@
 //                      graph, 6 stages out of order, 7 graph with classification set after field
 //   u8  num_nodes, u8 num_tets, u8 num_params
 //   num_params x { u8 key (mod 16), u8 type (even: int, odd: double), 8 bytes value (int64 / float64) }
+//                an int of key 15 (no parameter) also asks for hb_set_tet_volumes after the
+//                classification, tet t in volume (t * 2654435761 + value) % 3
 //   3 * num_nodes coordinates (1 or 8 bytes each, see bit0)
 //   4 * num_tets node indices, u8 each: 255 is -1, anything else as is (may be >= num_nodes)
 //   bit1: num_nodes x { i8 dim, i8 tag }
@@ -27,6 +29,8 @@
 // beforehand ("would need"): a tiny mesh with huge extents and a small hex size asks for that.
 // The thread count is forced to 1 and the L-BFGS iteration limit to at most 40 so that one input
 // runs in milliseconds.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -153,6 +157,23 @@ int progress(void *user, hb_stage stage, double fraction, const char *message) {
   return c->at > 0 && c->calls == c->at;
 }
 
+// A hex size that asks for between 1e6 and 1e12 hexes over the nodes' bounding box is one the
+// mesher accepts (its cap is some 5e7 nodes) and then meshes for tens of seconds in gigabytes:
+// such a run tells the fuzzer nothing a small one would not, and trips its timeout. It is raised
+// to about 1e6 hexes; sizes beyond 1e12 stay, for the mesher's refusal of counts that wrap.
+void bound_hex_count(hb_context *ctx, const std::vector<double> &xyz) {
+  double h = 0, lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  if (hb_get_param_double(ctx, HB_PARAM_HEX_SIZE, &h) != HB_OK || !(h > 0) || xyz.empty()) return;
+  for (size_t i = 0; i < xyz.size(); ++i) {
+    if (!std::isfinite(xyz[i])) return;
+    lo[i % 3] = std::min(lo[i % 3], xyz[i]);
+    hi[i % 3] = std::max(hi[i % 3], xyz[i]);
+  }
+  double count = 1, volume = 1;
+  for (int k = 0; k < 3; ++k) count *= std::max(1.0, (hi[k] - lo[k]) / h), volume *= std::max(h, hi[k] - lo[k]);
+  if (count > 1e6 && count < 1e12) hb_set_param_double(ctx, HB_PARAM_HEX_SIZE, std::cbrt(volume / 1e6));
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
@@ -164,6 +185,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   hb_context *ctx = nullptr;
   if (check(hb_create(&ctx), nullptr, "hb_create") != HB_OK || !ctx) finding("hb_create failed", "hb_create", 0, "");
 
+  uint64_t volume_seed = 0;  // 0: no hb_set_tet_volumes
   for (int k = 0; k < np; ++k) {
     // Keys 0..15: unknown ones (0, 12..15) included, but within the range of values of the C++
     // enum hb_param (its enumerators 1..11 need 4 bits). Outside it, converting to hb_param is
@@ -173,8 +195,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     const bool is_double = in.u8() & 1;
     if (is_double)
       check(hb_set_param_double(ctx, hb_param(key), in.f64()), ctx, "hb_set_param_double");
-    else
-      check(hb_set_param_int(ctx, hb_param(key), int64_t(in.u64())), ctx, "hb_set_param_int");
+    else {
+      const uint64_t value = in.u64();
+      if (key == 15) volume_seed = value | 1;
+      check(hb_set_param_int(ctx, hb_param(key), int64_t(value)), ctx, "hb_set_param_int");
+    }
   }
   // Fast and deterministic: one thread, a short L-BFGS run.
   check(hb_set_param_int(ctx, HB_PARAM_NUM_THREADS, 1), ctx, "hb_set_param_int");
@@ -195,6 +220,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     const uint8_t b = in.u8();
     t = b == 255 ? -1 : b;
   }
+  bound_hex_count(ctx, xyz);
   std::vector<int32_t> dim, tag;
   if (flags & 2) {
     dim.resize(size_t(n));
@@ -249,6 +275,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     if (flags & 8)
       check(hb_set_feature_segments(ctx, int64_t(seg_tag.size()), seg.data(), seg_tag.data()), ctx,
             "hb_set_feature_segments");
+    if (volume_seed) {
+      std::vector<int32_t> volume(static_cast<size_t>(m));
+      for (int t = 0; t < m; ++t) volume[size_t(t)] = int32_t((uint64_t(t) * 2654435761u + volume_seed) % 3);
+      check(hb_set_tet_volumes(ctx, volume.data()), ctx, "hb_set_tet_volumes");
+    }
   };
   auto pipeline = [&](int last) {
     if (last >= 1 && run(ctx, hb_init_field, HB_STAGE_FIELD, "hb_init_field") != HB_OK) return;

@@ -144,6 +144,8 @@ def main():
         params = [(1, 1), (2, 45.0), (3, 1), (4, 5), (5, 1e-3), (6, 0.25), (7, 0), (8, 1.5), (9, 1.0), (10, 0), (11, 0)]
         seeds[f"grid{n}_params"] = encode(xyz, tets, 3 << 5, params=params)
         seeds[f"grid{n}_quadratic"] = encode(xyz, tets, 3 << 5, params=[(3, 2), (4, 3)])
+        # Key 15 (no parameter): the tets split among up to 3 volumes (hb_set_tet_volumes).
+        seeds[f"grid{n}_volumes"] = encode(xyz, tets, (3 << 5) | 2 | 4 | 8, params=[(15, 5)], cls=cls, tri=tri, seg=seg)
     # Huge extents, hex size 1: the fine grid's node count wraps int64 (issue 21); the blocks
     # stage must refuse it (HB_ERR_OUT_OF_MEMORY, "would need"), not write past a short array.
     box_xyz, box_tets = grid(1)

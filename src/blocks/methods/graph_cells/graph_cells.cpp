@@ -125,7 +125,11 @@ class CurveCrossings {
     std::vector<double> arc(n, 0.0);
     for (size_t i = 1; i < n; ++i) arc[i] = arc[i - 1] + (poly[i] - poly[i - 1]).norm();
     std::vector<Index> raw(n);
-    for (size_t i = 0; i < n; ++i) raw[i] = mesh_.node_surface[size_t(nodes_[size_t(grid_.nearest(poly[i]))])];
+    for (size_t i = 0; i < n; ++i) {
+      const Index near = nodes_.empty() ? -1 : grid_.nearest(poly[i]);
+      if (near < 0) return "no surface node near the boundary line at " + at(poly[i]);  // all on curves
+      raw[i] = mesh_.node_surface[size_t(nodes_[size_t(near)])];
+    }
     std::vector<Index> surf(n);
     for (size_t i = 0; i < n; ++i) {
       std::map<Index, int> votes;
