@@ -23,6 +23,7 @@ struct CadFit {
   int64_t too_far = 0;     // of those: farther than the tolerance
   double max_move = 0;
   double cad_volume = 0;   // of the CAD model (OpenCASCADE), 0 when unknown
+  bool inner_refit = false;  // the library moved the nodes inside to the fitted boundary
 };
 
 // xyz: 3 per hex node, moved in place. node_class / node_entity: HB_ARRAY_HEX_NODE_CLASS and

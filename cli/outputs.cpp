@@ -120,6 +120,12 @@ Written write_outputs(const Engine &e, const TetInput &m, const Options &o, cons
       const auto hvol = e.array_int32(HB_ARRAY_HEX_VOLUME);
       if (m.num_input_volumes > 1 && hvol.count == nh) classify_interface_nodes(hx.data, hexes.data, nh, hvol.data, m, cls, tags);
       st.cad = fit_on_cad(o.input, xyz, hexes.data, nh, cls.data(), tags.data());
+      // The nodes inside follow the boundary onto the CAD (the fit alone distorts the hexes
+      // along it); where the library cannot keep every hex valid, the fit stands alone.
+      if (st.cad->projected > 0 && hb_refit_hex_nodes(e.get(), xyz.data()) == HB_OK) {
+        std::copy(hx.data, hx.data + hx.count, xyz.begin());
+        st.cad->inner_refit = true;
+      }
     }
     std::vector<double> sj(static_cast<size_t>(nh));
     double sum = 0, mn = 1;

@@ -139,7 +139,7 @@ std::string report_json(const Engine &e, const Options &o, const RunSummary &r) 
       j.key("cad").begin_object();
       j.field("volume", h.cad->cad_volume).field("boundary_nodes", h.cad->candidates);
       j.field("projected", h.cad->projected).field("refused", h.cad->refused);
-      j.field("too_far", h.cad->too_far).field("max_move", h.cad->max_move);
+      j.field("too_far", h.cad->too_far).field("max_move", h.cad->max_move).field("inner_refit", h.cad->inner_refit);
       j.end_object();
     }
     j.field("valid", h.num_inverted == 0);

@@ -386,6 +386,13 @@ module hexblocks
       integer(c_int) :: status
     end function hb_mesh_blocks
 
+    function hb_refit_hex_nodes(ctx, xyz) bind(C, name="hb_refit_hex_nodes") result(status)
+      import :: c_ptr, c_int, c_double
+      type(c_ptr), value :: ctx
+      real(c_double), intent(in) :: xyz(*)
+      integer(c_int) :: status
+    end function hb_refit_hex_nodes
+
     ! ---------------------------------------------------------------- results
     function hb_get_result_int(ctx, key, value) bind(C, name="hb_get_result_int") result(status)
       import :: c_ptr, c_int, c_int64_t

@@ -49,7 +49,7 @@ void runStage(hb_context *ctx, hb_status (*stage)(hb_context *), hb_stage id, co
 
 }  // namespace
 
-Results runEngine(const MeshData &d, int stageWanted, int numThreads)
+Results runEngine(const MeshData &d, int stageWanted, int numThreads, const HexFinish &finish)
 {
   Results r;
   hb_context *raw = nullptr;
@@ -103,6 +103,7 @@ Results runEngine(const MeshData &d, int stageWanted, int numThreads)
   // Read before the context goes: its arrays die with it.
   logResults(ctx.get(), r.stagesDone);
   copyResults(ctx.get(), n, r);
+  if(r.haveHexes && finish) finish(ctx.get(), r);
   return r;
 }
 

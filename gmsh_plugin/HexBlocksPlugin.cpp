@@ -46,8 +46,9 @@ using namespace hbgmsh;
 
 namespace {
 
-// Moves the hex boundary nodes onto the CAD (reads the model only; commit() uses the result).
-void projectHexNodes(GModel *m, Results &r)
+// Moves the hex boundary nodes onto the CAD (reads the model only; commit() uses the result),
+// then the nodes inside after them (hb_refit_hex_nodes).
+void projectHexNodes(GModel *m, hb_context *ctx, Results &r)
 {
   if(r.hexEntity.empty()) {
     Msg::Info("HexBlocks: this libhexblocks gives no hex node entities: no projection onto the CAD");
@@ -59,6 +60,25 @@ void projectHexNodes(GModel *m, Results &r)
             "for the quality; min scaled Jacobian %g -> %g",
             s.projected, s.candidates, s.maxDistance, s.notCad, s.failed, s.tooFar, s.reverted,
             s.minJacobianBefore, s.minJacobianAfter);
+  if(s.projected == 0) return;
+  // The nodes inside follow the boundary onto the CAD; where the engine cannot keep every hex
+  // valid that way, the projection stands alone.
+  const hb_status refit = hb_refit_hex_nodes(ctx, r.hexXyz.data());
+  if(refit == HB_ERR_CANCELLED && sigintSeen())
+    throw PluginError("cancelled by Ctrl-C (SIGINT) while the hexahedra followed the CAD");
+  if(refit != HB_OK) {
+    Msg::Info("HexBlocks: the nodes inside keep their places (%s)", hb_last_error(ctx));
+    return;
+  }
+  const double *xyz = nullptr;
+  int64_t count = 0;
+  double minSj = 0.;
+  if(hb_get_array_double(ctx, HB_ARRAY_HEX_NODE_XYZ, &xyz, &count) != HB_OK ||
+     count != (int64_t)r.hexXyz.size())
+    return;
+  r.hexXyz.assign(xyz, xyz + count);
+  hb_get_result_double(ctx, HB_RESULT_HEX_MIN_SCALED_JACOBIAN, &minSj);
+  Msg::Info("HexBlocks: the nodes inside follow the boundary onto the CAD: min scaled Jacobian %g", minSj);
 }
 
 // The plugin's one error. With the API (General.AbortOnError = 2) Msg::Error throws, which is
@@ -201,17 +221,19 @@ void runPlugin(bool &committing)
   if(co.keepTets) refuseSeveralVolumesBesideTets(d);
   if(stage == 4 && !co.keepTets && !previous) checkReplaceable(d.regions, d.classified);
   co.order = std::max(CTX::instance()->mesh.order, d.order);
+  const HexFinish onCad = [&](hb_context *ctx, Results &res) {
+    if(d.regions.size() > 1) {
+      const InterfaceNodeStats s = classifyInterfaceNodes(m, d, res);
+      Msg::Info("HexBlocks: between the volumes, %zu hex nodes on surfaces, %zu on curves, %zu on "
+                "points", s.onSurfaces, s.onCurves, s.onPoints);
+    }
+    if(projectCad) projectHexNodes(m, ctx, res);
+  };
   Results r;
   {
     const SigintCancel cancelOnCtrlC;
-    r = runEngine(d, stage, threads);
+    r = runEngine(d, stage, threads, onCad);
   }
-  if(r.haveHexes && d.regions.size() > 1) {
-    const InterfaceNodeStats s = classifyInterfaceNodes(m, d, r);
-    Msg::Info("HexBlocks: between the volumes, %zu hex nodes on surfaces, %zu on curves, %zu on "
-              "points", s.onSurfaces, s.onCurves, s.onPoints);
-  }
-  if(r.haveHexes && projectCad) projectHexNodes(m, r);
   HexBoundary boundary;
   if(r.haveHexes && !co.keepTets) {
     const PointSnapStats s = snapNodesToPoints(d.regions, r);

@@ -245,6 +245,14 @@ HB_API hb_status hb_mesh_blocks(hb_context *c)
   c->stage = HB_STAGE_BLOCKS;
   return HB_OK;
 }
+// The fake's hexes take the positions given as they are: it has no passes to run.
+HB_API hb_status hb_refit_hex_nodes(hb_context *c, const double *xyz)
+{
+  if(!c || !xyz) return HB_ERR_NULL_ARGUMENT;
+  if(c->stage < HB_STAGE_BLOCKS) return fail(c, HB_ERR_STATE, "no blocks");
+  for(size_t i = 0; i < c->hexXyz.size(); i++) c->hexXyz[i] = xyz[i];
+  return HB_OK;
+}
 
 HB_API hb_status hb_get_result_int(const hb_context *c, hb_result k, int64_t *v)
 {

@@ -216,6 +216,17 @@ HB_API hb_status hb_smooth(hb_context *ctx);
 HB_API hb_status hb_extract_graph(hb_context *ctx);
 HB_API hb_status hb_mesh_blocks(hb_context *ctx);
 
+/* After hb_mesh_blocks: the hex nodes moved to xyz (3 doubles per hex node, the layout of
+ * HB_ARRAY_HEX_NODE_XYZ), for a caller that puts the boundary nodes on its exact CAD, which the
+ * engine, knowing only the tets' facets, cannot. The boundary nodes (HB_HEX_NODE_SURFACE, _CURVE,
+ * _CORNER) and the nodes between volumes stay where xyz puts them; the nodes inside start there
+ * and move to raise the hexes' shapes as the last passes of hb_mesh_blocks do (untangled first
+ * where a hex is inverted at xyz). HB_ARRAY_HEX_NODE_XYZ (in place: a pointer to it stays
+ * valid) and the scaled Jacobian results are updated; every other array and result stays. HB_ERR_BLOCKS when a hex stays inverted,
+ * HB_ERR_INVALID_ARGUMENT for a NaN or infinite coordinate, HB_ERR_CANCELLED from the progress
+ * callback (stage HB_STAGE_BLOCKS): in each case nothing changes. */
+HB_API hb_status hb_refit_hex_nodes(hb_context *ctx, const double *xyz);
+
 /* ---------------------------------------------------------------- results */
 /* Scalar results. Keys are fixed forever; new ones are appended. */
 typedef enum hb_result {

@@ -1,0 +1,39 @@
+#include "blocks/hexing/refit_inner_nodes.h"
+
+#include <utility>
+
+#include "blocks/hexing/finish_hex_mesh.h"
+#include "blocks/hexing/hex_untangle.h"
+
+namespace hb {
+
+bool refit_inner_nodes(BlockMeshResult &out, const std::vector<Vec3> &x, const Progress &progress) {
+  std::vector<Vec3> before = x;
+  std::swap(before, out.nodes);
+  const double min_before = out.min_scaled_jacobian, mean_before = out.mean_scaled_jacobian;
+  const auto restore = [&] {
+    out.nodes = std::move(before);
+    out.min_scaled_jacobian = min_before, out.mean_scaled_jacobian = mean_before;
+  };
+  try {
+    progress.report(0.0, "hexes refitted to the boundary");
+    measure_and_untangle(out);
+    const double at_x = out.min_scaled_jacobian;
+    if (at_x > 0) {
+      const std::vector<Vec3> valid = out.nodes;
+      finish_hex_mesh(out, progress);
+      if (out.min_scaled_jacobian < at_x) {  // the shapes' gain in the mean cost the minimum
+        out.nodes = valid;
+        finish_hex_mesh(out, progress, nullptr, false);
+      }
+    }
+  } catch (...) {  // cancelled, or out of memory: the mesh stays as it was
+    restore();
+    throw;
+  }
+  if (out.min_scaled_jacobian > 0) return true;
+  restore();
+  return false;
+}
+
+}  // namespace hb
