@@ -1,6 +1,7 @@
 #include "blocks/hexing/raise_worst_hexes.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -10,6 +11,14 @@
 namespace hb {
 
 namespace {
+
+// The compass of the search: the 6 axis directions and the 8 cube diagonals, so that a node
+// boxed in along the axes (a corner of its worst hex pinned between two others) still finds
+// the way out between them.
+const double kDiag = 1.0 / std::sqrt(3.0);
+const Vec3 kCompass[14] = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitZ(),
+                           kDiag * Vec3(1, 1, 1), kDiag * Vec3(1, 1, -1), kDiag * Vec3(1, -1, 1), kDiag * Vec3(1, -1, -1),
+                           kDiag * Vec3(-1, 1, 1), kDiag * Vec3(-1, 1, -1), kDiag * Vec3(-1, -1, 1), kDiag * Vec3(-1, -1, -1)};
 
 class WorstHexRaiser {
  public:
@@ -56,7 +65,24 @@ class WorstHexRaiser {
     if (count) mean /= double(count);
   }
 
-  // Compass search on v's worst hex; true when v moved.
+  // Moves v by step * d when that raises its worst hex above best (updated); false otherwise.
+  bool try_move(size_t v, const Vec3 &d, double step, bool on_boundary, double &best) {
+    if (d.squaredNorm() == 0) return false;
+    const Vec3 old = out_.nodes[v];
+    Vec3 candidate = old + step * d;
+    if (on_boundary && !pull_(v, candidate)) return false;
+    out_.nodes[v] = candidate;
+    const double q = local_min(v);
+    if (q > best + 1e-9) {
+      best = q;
+      return true;
+    }
+    out_.nodes[v] = old;
+    return false;
+  }
+
+  // Compass search on v's worst hex; true when v moved. The diagonals are tried at a step only
+  // when neither an axis nor the way to the neighbours' mean helps: they cost as much again.
   bool search(size_t v) {
     double shortest;
     Vec3 mean;
@@ -69,23 +95,10 @@ class WorstHexRaiser {
       for (bool improved = true; improved;) {
         improved = false;
         const Vec3 to_mean = mean - out_.nodes[v];
-        const Vec3 dirs[7] = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(),
-                              Vec3::UnitZ(), -Vec3::UnitZ(),
-                              to_mean.norm() > 0 ? Vec3(to_mean.normalized()) : Vec3::Zero()};
-        for (const Vec3 &d : dirs) {
-          if (d.squaredNorm() == 0) continue;
-          const Vec3 old = out_.nodes[v];
-          Vec3 candidate = old + step * d;
-          if (on_boundary && !pull_(v, candidate)) continue;
-          out_.nodes[v] = candidate;
-          const double q = local_min(v);
-          if (q > best + 1e-9) {
-            best = q;
-            improved = moved = true;
-          } else {
-            out_.nodes[v] = old;
-          }
-        }
+        for (int k = 0; k < 6; ++k) improved |= try_move(v, kCompass[k], step, on_boundary, best);
+        if (to_mean.norm() > 0) improved |= try_move(v, to_mean.normalized(), step, on_boundary, best);
+        for (int k = 6; k < 14 && !improved; ++k) improved |= try_move(v, kCompass[k], step, on_boundary, best);
+        moved |= improved;
       }
     }
     return moved;
