@@ -48,6 +48,38 @@ int exit_code_for(const hbcli::RunLog &log) {
   return 1;
 }
 
+// PREFIX.png for --png: the hexes if any, else the tets, with the singular lines as segments gmsh
+// can read. False, with why, when there is nothing to draw or the picture could not be rendered.
+bool draw_png(const hbcli::Engine &engine, const hbcli::Written &written, const hbcli::TetInput &input,
+              const hbcli::Options &opt, const std::string &prefix, std::string &why) {
+  using namespace hbcli;
+  std::vector<std::string> draw;
+  if (!written.msh_file.empty()) draw.push_back(written.msh_file);
+  else if (!written.field_vtk.empty()) draw.push_back(written.field_vtk);
+  if (draw.empty()) {
+    why = "no hex mesh yet (add --vtk to draw the tets)";
+    return false;
+  }
+  char lines[] = "/tmp/hexblocks_lines_XXXXXX.vtk";
+  bool have_lines = false;
+  const GraphArrays g = graph_arrays(engine);
+  if (g.num_lines > 0) {
+    const int fd = mkstemps(lines, 4);
+    if (fd >= 0) {
+      close(fd);
+      try {
+        write_vtk_segments(lines, g);
+        draw.push_back(lines);
+        have_lines = true;
+      } catch (const std::exception &) {
+      }
+    }
+  }
+  const bool drawn = render_png(draw, prefix + ".png", input.xyz, opt.verbose, why);
+  if (have_lines) std::remove(lines);
+  return drawn;
+}
+
 int run(int argc, char **argv) {
   using namespace hbcli;
   Options opt;
@@ -134,34 +166,15 @@ int run(int argc, char **argv) {
                  (long long)written.rejected_blocks, written.rejected_vtk.c_str());
 
   if (opt.png) {
-    // The hexes if any, else the tets; the singular lines as segments gmsh can read.
-    std::vector<std::string> draw;
-    if (!written.msh_file.empty()) draw.push_back(written.msh_file);
-    else if (!written.field_vtk.empty()) draw.push_back(written.field_vtk);
-    char lines[] = "/tmp/hexblocks_lines_XXXXXX.vtk";
-    bool have_lines = false;
-    const GraphArrays g = graph_arrays(engine);
-    if (g.num_lines > 0) {
-      const int fd = mkstemps(lines, 4);
-      if (fd >= 0) {
-        close(fd);
-        try {
-          write_vtk_segments(lines, g);
-          draw.push_back(lines);
-          have_lines = true;
-        } catch (const std::exception &) {
-        }
-      }
-    }
     std::string why;
-    if (written.msh_file.empty() && written.field_vtk.empty()) {
-      warn(opt, "--png skipped: no hex mesh yet (add --vtk to draw the tets)");
-    } else if (render_png(draw, prefix + ".png", input.xyz, opt.verbose, why)) {
+    if (draw_png(engine, written, input, opt, prefix, why)) {
       summary.extra_files.push_back(prefix + ".png");
+    } else if (code == 0) {  // the run made what it was asked for but this picture
+      std::fprintf(stderr, "%s: error: --png: no picture: %s\n", kProgram, why.c_str());
+      code = 1;
     } else {
       warn(opt, "--png skipped: " + why);
     }
-    if (have_lines) std::remove(lines);
   }
   summary.exit_code = code;
   if (opt.json) {

@@ -134,7 +134,7 @@ std::string help_text(const char *program) {
       "(with --stage, only when X is the stage asked for or one before it).\n"
       "\n"
       "Exit status: 0 the hex mesh (or the stage given with --stage) was made, 1 error (input,\n"
-      "meshing, engine), 2 bad command line, 3 no hex mesh (or not the stage given with\n"
+      "meshing, engine, or an output asked for, such as --png, not made), 2 bad command line, 3 no hex mesh (or not the stage given with\n"
       "--stage): a stage the library cannot do for this input, 130 interrupted\n"
       "(Ctrl-C cancels the running stage and still writes what the earlier stages made).\n";
 }

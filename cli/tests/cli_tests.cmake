@@ -157,6 +157,11 @@ if(HB_XVFB_RUN AND HB_GMSH_EXE)
     DEFS "-DEXPECT_FILES=tall.png@@tall.msh" "-DPY_CHECK=${CMAKE_CURRENT_LIST_DIR}/check_png_framed.py"
          "-DPY_ARGS=tall.png")
 endif()
+# A picture asked for and not made is an error a script sees (exit 1), the mesh still written:
+# without xvfb-run on the PATH there is no renderer.
+hb_cli_test(cli_png_unmade ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--png@@--quiet@@-o@@nopng" RC 1
+  DEFS "-DEXPECT_FILES=nopng.msh" "-DSTDERR_MATCH=error: --png: no picture: xvfb-run is not installed")
+set_tests_properties(cli_png_unmade PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;PATH=/nonexistent")
 # The .msh a solver can use: -o NAME.msh names the file, the hexes in the input's volume and the
 # boundary quads on each of its 6 surfaces, each with a physical group.
 hb_cli_test(cli_msh_surfaces ARGS "${CMAKE_SOURCE_DIR}/examples/box.geo@@--quiet@@-o@@box_out.msh" RC 0
