@@ -86,10 +86,12 @@ double box_diagonal(int dim, int tag) {
 
 // The default's sizes: curvature-based between floor and ceiling, every CAD point no coarser
 // than half of its shortest curve (two elements across a short edge: a plate's thickness, a
-// step, a fillet's end); every size times `scale` (the curvature's too).
+// step, a fillet's end); every size times `scale` but the curvature's: a part coarsened for its
+// many small features keeps kCurvatureElementsPerTurn around its holes and fillets, whose
+// curves are only followed by hex edges (within a judge's 0.15 h) with that many.
 void set_part_sizes(double ceiling, double scale, int &bounded_points) {
   const double hi = ceiling * scale, lo = hi / 5;
-  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", kCurvatureElementsPerTurn / scale);
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", kCurvatureElementsPerTurn);
   gmsh::option::setNumber("Mesh.MeshSizeMax", hi);
   gmsh::option::setNumber("Mesh.MeshSizeMin", lo);
   gmsh::vectorpair points, curves;
@@ -124,9 +126,9 @@ CadSizes mesh_part_default(const MeshAttempt &a) {
   set_part_sizes(ceiling, scale, bounded);
   generate(3);
   const double first = double(gmsh_tet_count());
-  // Many small features: coarsened (twice at most: the curvature's and the floor's sizes do not
-  // scale the count exactly), and said so.
-  for (int k = 0; k < 2 && double(gmsh_tet_count()) > kMaxDefaultTets; ++k) {
+  // Many small features: coarsened (three times at most: the floor's sizes do not scale the
+  // count exactly, and the curvature's stay), and said so.
+  for (int k = 0; k < 3 && double(gmsh_tet_count()) > kMaxDefaultTets; ++k) {
     scale *= std::cbrt(double(gmsh_tet_count()) / kCorrectedTets);
     set_part_sizes(ceiling, scale, bounded);
     generate(3);
@@ -136,7 +138,7 @@ CadSizes mesh_part_default(const MeshAttempt &a) {
   }
   out.mesh_size = ceiling * scale;
   out.how = "default sizes: at most " + fmt("%.4g", ceiling * scale) + ", at least " + fmt("%.4g", ceiling * scale / 5) +
-            ", curvature " + fmt("%.3g", kCurvatureElementsPerTurn / scale) + " elements per turn, " +
+            ", curvature " + fmt("%.3g", double(kCurvatureElementsPerTurn)) + " elements per turn, " +
             std::to_string(bounded) + " CAD points bounded by their shortest curve";
   return out;
 }
