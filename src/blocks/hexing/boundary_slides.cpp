@@ -24,8 +24,9 @@ std::vector<char> used_entities(const BlockStructure &s, NodeKind k, int count) 
 
 }  // namespace
 
-BoundarySlides::BoundarySlides(const TetMesh &mesh, const BlockStructure &s, const std::vector<EntityRef> &node_entity)
-    : mesh_(mesh), node_entity_(node_entity), surfaces_(size_t(mesh.num_surfaces)),
+BoundarySlides::BoundarySlides(const TetMesh &mesh, const BlockStructure &s, const std::vector<EntityRef> &node_entity,
+                               bool smooth)
+    : mesh_(mesh), node_entity_(node_entity), smooth_(smooth), surfaces_(size_t(mesh.num_surfaces)),
       curve_edges_(size_t(mesh.num_curves)) {
   const std::vector<char> used_surfaces = used_entities(s, NodeKind::Surface, mesh.num_surfaces);
   std::vector<std::vector<Index>> tris(size_t(mesh.num_surfaces));
@@ -40,30 +41,34 @@ BoundarySlides::BoundarySlides(const TetMesh &mesh, const BlockStructure &s, con
   }
 }
 
-bool BoundarySlides::onto_surface(size_t v, Vec3 &x) const {
-  const EntityRef &e = node_entity_[v];
+bool BoundarySlides::onto_surface(const EntityRef &e, Vec3 &x) const {
   if (e.kind != NodeKind::Surface || e.id < 0 || size_t(e.id) >= surfaces_.size() || !surfaces_[size_t(e.id)])
     return false;
   Index tri;
   Vec3 bary;
   if (!surfaces_[size_t(e.id)]->nearest_facet(x, tri, bary)) return false;
-  x = pn_surface_point(mesh_, tri, bary);
+  if (smooth_) {
+    x = pn_surface_point(mesh_, tri, bary);
+  } else {
+    const auto &t = mesh_.boundary_tris[size_t(tri)];
+    x = bary[0] * mesh_.points[size_t(t[0])] + bary[1] * mesh_.points[size_t(t[1])] + bary[2] * mesh_.points[size_t(t[2])];
+  }
   return true;
 }
 
-bool BoundarySlides::onto_curve(size_t v, Vec3 &x) const {
-  const EntityRef &e = node_entity_[v];
+bool BoundarySlides::onto_curve(const EntityRef &e, Vec3 &x) const {
   if (e.kind != NodeKind::Curve || e.id < 0 || size_t(e.id) >= curve_edges_.size() || curve_edges_[size_t(e.id)].empty())
     return false;
   double best = 1e300, best_s = 0;
   Index best_edge = -1;
+  Vec3 best_q = x;
   for (Index edge : curve_edges_[size_t(e.id)]) {
     const Vec3 &a = mesh_.points[size_t(mesh_.edges[size_t(edge)][0])], &b = mesh_.points[size_t(mesh_.edges[size_t(edge)][1])];
     const Vec3 q = closest_point_on_segment(x, a, b);
     const double d = (q - x).squaredNorm(), l2 = (b - a).squaredNorm();
-    if (d < best) best = d, best_edge = edge, best_s = l2 > 0 ? (q - a).dot(b - a) / l2 : 0.0;
+    if (d < best) best = d, best_edge = edge, best_s = l2 > 0 ? (q - a).dot(b - a) / l2 : 0.0, best_q = q;
   }
-  x = hermite_curve_point(mesh_, best_edge, best_s);
+  x = smooth_ ? hermite_curve_point(mesh_, best_edge, best_s) : best_q;
   return true;
 }
 

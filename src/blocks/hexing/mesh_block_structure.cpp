@@ -30,28 +30,42 @@ constexpr int kShapeIterations = 30;
 
 }  // namespace
 
-void mesh_block_structure(const TetMesh &mesh, const BlockStructure &s, double hex_size, bool slide_on_surfaces,
+void mesh_block_structure(const TetMesh &mesh, const BlockStructure &s, double hex_size, const StructureMeshing &how,
                           const Progress &progress, BlockMeshResult &out) {
   progress.report(0.0, "interval assignment");
-  const StructureEdges edges = assign_intervals(s, hex_size, kMaxHexNodes);
-  out.hex_size = hex_size;
-  progress.report(0.2, "hex grid of the blocks");
   std::vector<EntityRef> node_entity;
   std::optional<BoundarySlides> slides;
-  if (slide_on_surfaces) slides.emplace(mesh, s, node_entity);
+  if (how.boundary != BoundaryOnto::Stay) slides.emplace(mesh, s, node_entity, how.boundary == BoundaryOnto::Smooth);
+  const EntityPlacer onto_entity = [&](const EntityRef &on, Vec3 &x) {
+    if (!slides->onto_surface(on, x)) slides->onto_curve(on, x);
+  };
+  const StructureEdges edges = assign_intervals(s, hex_size, kMaxHexNodes, how.max_turn, slides ? onto_entity : EntityPlacer());
+  out.hex_size = hex_size;
+  progress.report(0.2, "hex grid of the blocks");
   const BoundaryPlacer place = [&](size_t v, Vec3 &x) {
     if (!slides->onto_surface(v, x)) slides->onto_curve(v, x);
   };
   build_structure_grid(s, edges, out, node_entity, slides ? place : BoundaryPlacer());
   assign_hex_volumes(mesh, s, out);
   progress.report(0.5, "hex smoothing");
-  const BoundaryPull on_surface = [&](size_t v, Vec3 &target) { return slides && slides->onto_surface(v, target); };
+  // The grid numbers the corners, then the edge nodes, then the rest. The nodes inside a block
+  // edge on a surface stay on it: the edge is a line of the structure (a traced separatrix of
+  // the graph cells), and its nodes, slid off it, bunch up (two consecutive nodes of a sphere's
+  // boundary line came within a tenth of a hex, too close for the CLI to put them on the CAD).
+  // The corners and the face nodes slide.
+  size_t first_face_node = s.corners.size();
+  for (int n : edges.count) first_face_node += size_t(n - 1);
+  const auto slides_on_surface = [&](size_t v, Vec3 &target) {
+    const bool edge_node = v >= s.corners.size() && v < first_face_node;
+    return slides && !edge_node && slides->onto_surface(v, target);
+  };
+  const BoundaryPull on_surface = slides_on_surface;
   smooth_and_measure(out, 10, "hex mesh of the block structure", on_surface);
   progress.report(0.6, "hex shape optimisation");
   optimize_hex_shapes(out, kShapeIterations);
   progress.report(0.8, "raising the worst hexes");
   const BoundaryPull on_boundary = [&](size_t v, Vec3 &target) {
-    return slides && (slides->onto_surface(v, target) || slides->onto_curve(v, target));
+    return slides && (slides_on_surface(v, target) || slides->onto_curve(v, target));
   };
   raise_worst_hexes(out, kRaiseBelow, kRaisePasses, on_boundary);
   hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);

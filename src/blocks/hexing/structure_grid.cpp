@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "blocks/kernels/coons_patch.h"
+#include "blocks/planar/arc_length.h"
 #include "core/error.h"
 
 namespace hb {
@@ -181,8 +182,14 @@ class GridBuilder {
 
   void place_edges() {
     for (size_t e = 0; e < e_.corners.size(); ++e) {
-      const Vec3 &p = s_.corners[size_t(e_.corners[e][0])], &q = s_.corners[size_t(e_.corners[e][1])];
       const int n = e_.count[e];
+      const auto path = s_.edge_paths.find(e_.corners[e]);
+      if (path != s_.edge_paths.end()) {
+        const std::vector<Vec3> p = by_arc_length(path->second, n);
+        for (int t = 1; t < n; ++t) out_.nodes[size_t(edge_first_[e] + t - 1)] = p[size_t(t)];
+        continue;
+      }
+      const Vec3 &p = s_.corners[size_t(e_.corners[e][0])], &q = s_.corners[size_t(e_.corners[e][1])];
       for (int t = 1; t < n; ++t) out_.nodes[size_t(edge_first_[e] + t - 1)] = p + (q - p) * (double(t) / n);
     }
   }

@@ -2,7 +2,8 @@
 // inside every block edge, a grid inside every block face and block, shared by id between the
 // blocks that meet there, and each block's (n0+1) x (n1+1) x (n2+1) structured hexes.
 //
-// Positions: edges straight between their corners (uniform), faces by Coons patches of their
+// Positions: edges by arc length along their paths (BlockStructure::edge_paths; uniform on the
+// segment between their corners when they have none), faces by Coons patches of their
 // edges, block interiors by the transfinite interpolation of their faces, edges and corners
 // (Gordon & Hall 1973): P = sum of the face blends - sum of the edge blends + sum of the
 // corner blends, which reproduces every boundary node of the block.

@@ -1,8 +1,20 @@
 // Interval assignment of a block structure: the 12 edges of every block fall into three
 // classes of 4 parallel edges (one per block axis), and a class spans every block it reaches
-// through shared edges (a sheet of hexes). Each class gets one interval count,
-// max(1, round(longest edge / hex size)), so that neighbouring blocks see the same grid on
-// their common face: the union of the block grids is conforming.
+// through shared edges (a sheet of hexes). Each class gets one interval count, so that
+// neighbouring blocks see the same grid on their common face: the union of the block grids is
+// conforming.
+//
+// The count of a class is max(1, round(longest line / hex size)) over its edges' paths and the
+// middle lines of the block faces across it (the Coons patch of the face's edge paths at the
+// middle of its other axis, on the boundary for a boundary face): across a curved face the
+// middle line is longer than its sides (by 28% across a face of the cubed sphere), and counting
+// from the sides alone would leave its middle hexes that much larger than asked for. With a
+// turn bound, the lines on the boundary (boundary edges, boundary faces' middle lines) also
+// bound the count by their turning (curvature_intervals.h): the chords of the boundary quads
+// then lose under 1% of the volume at the default bound. On straight edges and planar faces a
+// middle line is no longer than the longest of its class's edges: the count is the edges'. A
+// class gets at least the largest count the structure asks of one of its edges
+// (BlockStructure::edge_intervals).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -34,8 +46,14 @@ inline int block_corner_at(int x, int y, int z) {
   return kCorner[x][y][z];
 }
 
-// Throws Error(InvalidArgument) when hex_size is not positive, Error(OutOfMemory) when the
-// counts ask for more than max_nodes grid nodes in all (the message gives the count).
-StructureEdges assign_intervals(const BlockStructure &s, double hex_size, double max_nodes);
+// Moves a point of a boundary face's middle line onto the entity the face lies on.
+using EntityPlacer = std::function<void(const EntityRef &on, Vec3 &x)>;
+
+// max_turn: the turn bound per interval (radians; 0: none); onto: where boundary face middle
+// lines go (null: they stay on the Coons patch). Throws Error(InvalidArgument) when hex_size is
+// not positive, Error(OutOfMemory) when the counts ask for more than max_nodes grid nodes in
+// all (the message gives the count).
+StructureEdges assign_intervals(const BlockStructure &s, double hex_size, double max_nodes, double max_turn = 0.0,
+                                const EntityPlacer &onto = nullptr);
 
 }  // namespace hb

@@ -1,13 +1,15 @@
 // The block structure a layout method hands to the hex mesher (hexing/mesh_block_structure.h):
 // block corners in space, each block as 8 corner ids, and where the structure touches the
-// boundary, which CAD entity it lies on. The mesher derives the block edges and faces from the
-// blocks, gives every class of parallel block edges one interval count, meshes edges, faces and
-// block interiors, and keeps each boundary node on the entity its edge or face lies on.
+// boundary, which CAD entity it lies on, and where a block edge is no straight segment, its path
+// in space. The mesher derives the block edges and faces from the blocks, gives every class of
+// parallel block edges one interval count, meshes edges, faces and block interiors, and keeps
+// each boundary node on the entity its edge or face lies on.
 #pragma once
 #include <array>
 #include <cstdint>
 #include <map>
 #include <vector>
+
 
 #include "mesh/tet_mesh.h"
 
@@ -29,10 +31,25 @@ struct BlockStructure {
   // and face lies inside the volume.
   std::map<std::array<Index, 2>, EntityRef> boundary_edges;
   std::map<std::array<Index, 4>, EntityRef> boundary_faces;
+  // Block edges that are no straight segment (a traced singular line, a piece of a feature
+  // curve), keyed by their sorted corner ids: the path from corner key[0] to corner key[1], its
+  // ends exactly at those corners. The edge's grid nodes go by arc length along it, its length
+  // counts in its interval class; every other edge is the segment between its corners.
+  std::map<std::array<Index, 2>, std::vector<Vec3>> edge_paths;
+  // Block edges that need at least this many intervals, keyed by their sorted corner ids: their
+  // class of parallel edges gets no fewer (a method whose counts come from lines the mesh no
+  // longer follows). Every other count comes from the lengths (hexing/structure_intervals.h).
+  std::map<std::array<Index, 2>, int> edge_intervals;
   // Per block, the input tet it covers a part of (-1 when the method does not say).
   std::vector<Index> block_tet;
 
   Index num_corners() const { return Index(corners.size()); }
+  // The path of the edge between corners key[0] < key[1]: its edge_paths entry, or the segment.
+  std::vector<Vec3> edge_path(const std::array<Index, 2> &key) const {
+    const auto it = edge_paths.find(key);
+    if (it != edge_paths.end()) return it->second;
+    return {corners[size_t(key[0])], corners[size_t(key[1])]};
+  }
   Index num_blocks() const { return Index(blocks.size()); }
 };
 

@@ -1,8 +1,7 @@
-// Blocks from the singularity graph's cell complex (graph_cells.h), step 2: the hex mesh. One
-// interval count per class of opposite block edges (union-find over every face), edge nodes by
-// arc length along the graph's polylines, face grids by transfinite (Coons) interpolation of
-// their 4 edges (boundary faces pulled onto the boundary surface), block interiors by Coons
-// volume interpolation of their 6 faces; shared corners, edges and faces use the same nodes.
+// Blocks from the singularity graph's cell complex: the complex (graph_cells.h), its block
+// structure (graph_cell_structure.h), the shared hex mesher (hexing/mesh_block_structure.h) with
+// the boundary nodes on the tet mesh's facets and the curvature bound on the intervals, and the
+// check that the meshed cells are the domain (graph_cell_checks.h).
 // Throws NotImplemented (with the complex's reason) when the graph does not bound the blocks.
 #pragma once
 #include "blocks/block_mesh.h"
