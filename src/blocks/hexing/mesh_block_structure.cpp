@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include "blocks/hexing/boundary_slides.h"
 #include "blocks/hexing/hex_quality.h"
@@ -61,6 +62,12 @@ void mesh_block_structure(const TetMesh &mesh, const BlockStructure &s, double h
   };
   const BoundaryPull on_surface = slides_on_surface;
   smooth_and_measure(out, 10, "hex mesh of the block structure", on_surface);
+  // The shape optimisation raises the mean and may lower the minimum, which the worst-hex pass
+  // raises back only up to its threshold: where the smoothed mesh's worst hex is better than
+  // what they end at (an extrusion of a smoothed quad mesh, 0.82 against 0.35 on the notch),
+  // the smoothed mesh goes on to the worst-hex pass alone.
+  const std::vector<Vec3> smoothed = out.nodes;
+  const double smoothed_min = out.min_scaled_jacobian;
   progress.report(0.6, "hex shape optimisation");
   optimize_hex_shapes(out, kShapeIterations);
   progress.report(0.8, "raising the worst hexes");
@@ -69,6 +76,11 @@ void mesh_block_structure(const TetMesh &mesh, const BlockStructure &s, double h
   };
   raise_worst_hexes(out, kRaiseBelow, kRaisePasses, on_boundary);
   hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
+  if (out.min_scaled_jacobian < smoothed_min) {
+    out.nodes = smoothed;
+    raise_worst_hexes(out, kRaiseBelow, kRaisePasses, on_boundary);
+    hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
+  }
   progress.report(1.0, "hex mesh");
 }
 

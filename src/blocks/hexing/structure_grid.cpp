@@ -77,6 +77,11 @@ class GridBuilder {
     number_faces();
     const size_t face_nodes = out_.nodes.size();
     number_blocks();
+    if (s_.placement) {
+      for (size_t b = 0; b < s_.blocks.size(); ++b) mesh_block(b);
+      to_boundary(s_.corners.size(), face_nodes);
+      return;
+    }
     place_edges();
     to_boundary(s_.corners.size(), edge_nodes);
     place_faces();
@@ -255,7 +260,14 @@ void GridBuilder::mesh_block(size_t b) {
     for (int j = 0; j <= n[1]; ++j)
       for (int i = 0; i <= n[0]; ++i) ids[at(i, j, k)] = grid_node(b, {i, j, k});
   const auto x = [&](int i, int j, int k) -> const Vec3 & { return out_.nodes[size_t(ids[at(i, j, k)])]; };
-  for (int k = 1; k < n[2]; ++k)
+  if (s_.placement)
+    for (int k = 0; k <= n[2]; ++k)
+      for (int j = 0; j <= n[1]; ++j)
+        for (int i = 0; i <= n[0]; ++i) {
+          const size_t v = size_t(ids[at(i, j, k)]);
+          if (v >= s_.corners.size()) out_.nodes[v] = s_.placement(Index(b), {i, j, k}, n);
+        }
+  for (int k = 1; k < n[2] && !s_.placement; ++k)
     for (int j = 1; j < n[1]; ++j)
       for (int i = 1; i < n[0]; ++i) {
         const int ijk[3] = {i, j, k};

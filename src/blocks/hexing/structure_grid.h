@@ -6,7 +6,9 @@
 // segment between their corners when they have none), faces by Coons patches of their
 // edges, block interiors by the transfinite interpolation of their faces, edges and corners
 // (Gordon & Hall 1973): P = sum of the face blends - sum of the edge blends + sum of the
-// corner blends, which reproduces every boundary node of the block.
+// corner blends, which reproduces every boundary node of the block. A structure with a
+// placement map (BlockStructure::placement) has every node but its corners where the map puts
+// it, its boundary edge and face nodes then onto the boundary.
 #pragma once
 #include <functional>
 #include <vector>

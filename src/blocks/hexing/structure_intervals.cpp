@@ -75,17 +75,11 @@ void count_middle_lines(const BlockStructure &s, const std::vector<std::array<st
                         std::vector<double> &longest, std::vector<int> &turning) {
   if (s.edge_paths.empty()) return;
   std::set<std::array<Index, 4>> seen;
-  static constexpr int kUV[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   for (size_t b = 0; b < s.blocks.size(); ++b)
     for (int d = 0; d < 3; ++d)
       for (int side = 0; side < 2; ++side) {
         const int a1 = d == 0 ? 1 : 0, a2 = d == 2 ? 1 : 2;
-        std::array<Index, 4> c{};
-        for (size_t k = 0; k < 4; ++k) {
-          int x[3];
-          x[d] = side, x[a1] = kUV[k][0], x[a2] = kUV[k][1];
-          c[k] = s.blocks[b][size_t(block_corner_at(x[0], x[1], x[2]))];
-        }
+        const std::array<Index, 4> c = block_face_corners(s.blocks[b], d, side);
         std::array<Index, 4> key = c;
         std::sort(key.begin(), key.end());
         if (!seen.insert(key).second) continue;
@@ -165,15 +159,19 @@ StructureEdges assign_intervals(const BlockStructure &s, double hex_size, double
     const size_t cls = size_t(classes.find(Index(e)));
     out.count[e] = std::max(turning[cls], clamped_count(std::round(longest[cls] / hex_size), 1));
   }
-  // The structure's own lower bounds hold for the whole class.
-  std::vector<int> least(out.corners.size(), 1);
+  // The structure's own counts hold for the whole class: as lower bounds, or with a placement
+  // map, which is made for them, as the counts.
+  std::vector<int> given(out.corners.size(), 0);
   for (const auto &kv : s.edge_intervals) {
     const auto it = id.find(kv.first);
     if (it == id.end()) continue;
-    int &l = least[size_t(classes.find(it->second))];
-    l = std::max(l, kv.second);
+    int &g = given[size_t(classes.find(it->second))];
+    g = std::max(g, kv.second);
   }
-  for (size_t e = 0; e < out.corners.size(); ++e) out.count[e] = std::max(out.count[e], least[size_t(classes.find(Index(e)))]);
+  for (size_t e = 0; e < out.corners.size(); ++e) {
+    const int g = given[size_t(classes.find(Index(e)))];
+    if (g > 0) out.count[e] = s.placement ? g : std::max(out.count[e], g);
+  }
   out.block_axis_edge.resize(s.blocks.size());
   out.block_counts.resize(s.blocks.size());
   for (size_t b = 0; b < s.blocks.size(); ++b)

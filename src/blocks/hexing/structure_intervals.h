@@ -14,7 +14,8 @@
 // then lose under 1% of the volume at the default bound. On straight edges and planar faces a
 // middle line is no longer than the longest of its class's edges: the count is the edges'. A
 // class gets at least the largest count the structure asks of one of its edges
-// (BlockStructure::edge_intervals).
+// (BlockStructure::edge_intervals), and exactly that count when the structure has a placement
+// map (made for the method's own counts).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -44,6 +45,20 @@ struct StructureEdges {
 inline int block_corner_at(int x, int y, int z) {
   static constexpr int kCorner[2][2][2] = {{{0, 4}, {3, 7}}, {{1, 5}, {2, 6}}};  // [x][y][z]
   return kCorner[x][y][z];
+}
+
+// The corners of block face (axis d, side 0 or 1) at its local (u, v) = (0,0), (1,0), (1,1),
+// (0,1), u along the lower of its two free axes.
+inline std::array<Index, 4> block_face_corners(const std::array<Index, 8> &block, int d, int side) {
+  static constexpr int kUV[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const int a1 = d == 0 ? 1 : 0, a2 = d == 2 ? 1 : 2;
+  std::array<Index, 4> c{};
+  for (size_t k = 0; k < 4; ++k) {
+    int x[3];
+    x[d] = side, x[a1] = kUV[k][0], x[a2] = kUV[k][1];
+    c[k] = block[size_t(block_corner_at(x[0], x[1], x[2]))];
+  }
+  return c;
 }
 
 // Moves a point of a boundary face's middle line onto the entity the face lies on.

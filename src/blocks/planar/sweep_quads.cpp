@@ -197,6 +197,7 @@ void grid_face(QuadNodes &qn, size_t f, int n, int m, const std::vector<int> &b,
     for (int j = 1; j < m; ++j)
       for (int i = 1; i < n; ++i) out.nodes[size_t(at(i, j))] = block.at(i, j);
   out.face_corners.push_back({{at(0, 0), at(n, 0), at(n, m), at(0, m)}});
+  out.face_counts.push_back({{n, m}});
   for (int j = 0; j < m; ++j)
     for (int i = 0; i < n; ++i) {
       out.quads.push_back({{at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)}});

@@ -19,6 +19,7 @@ struct CapQuadMesh {
   std::vector<std::array<int, 4>> quads;  // counter-clockwise in (e1, e2)
   std::vector<int> quad_face;             // 2D block of each quad
   std::vector<std::array<int, 4>> face_corners;  // per 2D block, its corner nodes counter-clockwise
+  std::vector<std::array<int, 2>> face_counts;   // per 2D block, its intervals along sides 0 and 1
   int num_inner_sides = 0, num_outline_sides = 0;
   double min_quality_unsmoothed = 0, min_quality = 0;  // 2D scaled Jacobian
 };

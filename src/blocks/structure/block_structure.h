@@ -7,6 +7,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -38,10 +39,16 @@ struct BlockStructure {
   std::map<std::array<Index, 2>, std::vector<Vec3>> edge_paths;
   // Block edges that need at least this many intervals, keyed by their sorted corner ids: their
   // class of parallel edges gets no fewer (a method whose counts come from lines the mesh no
-  // longer follows). Every other count comes from the lengths (hexing/structure_intervals.h).
+  // longer follows), or with a placement map exactly that many. Every other count comes from the
+  // lengths (hexing/structure_intervals.h).
   std::map<std::array<Index, 2>, int> edge_intervals;
   // Per block, the input tet it covers a part of (-1 when the method does not say).
   std::vector<Index> block_tet;
+  // Optional, for methods whose blocks are no transfinite interpolation of their faces: where
+  // grid node (i, j, k) of block b goes when the block has n[0] x n[1] x n[2] intervals along
+  // its axes (corner 0 -> 1, 0 -> 3, 0 -> 4). A node that blocks share must get the same point
+  // from each. Unset: edges along their paths, Coons faces, transfinite interiors.
+  std::function<Vec3(Index b, const std::array<int, 3> &ijk, const std::array<int, 3> &n)> placement;
 
   Index num_corners() const { return Index(corners.size()); }
   // The path of the edge between corners key[0] < key[1]: its edge_paths entry, or the segment.

@@ -3,13 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 
 #include "blocks/hexing/structure_intervals.h"
-#include "blocks/hexing/sweep_projector.h"
 #include "blocks/planar/arc_length.h"
-#include "blocks/structure/hex_topology.h"
-#include "mesh/closest_point.h"
+#include "blocks/hexing/entity_finder.h"
 
 namespace hb {
 
@@ -18,54 +15,6 @@ namespace {
 std::array<Index, 2> key_of(int a, int b) {
   return a < b ? std::array<Index, 2>{Index(a), Index(b)} : std::array<Index, 2>{Index(b), Index(a)};
 }
-
-// Where a point of the boundary lies: the surface of its nearest facet, the curve of its nearest
-// feature edge, the nearest CAD corner node.
-class EntityFinder {
- public:
-  explicit EntityFinder(const TetMesh &mesh) : mesh_(mesh), facets_(mesh, all_tris(mesh)) {
-    for (Index e = 0; e < mesh.num_edges(); ++e)
-      if (mesh.edge_curve[size_t(e)] >= 0) curve_edges_.push_back(e);
-    for (Index v = 0; v < mesh.num_nodes(); ++v)
-      if (mesh.node_kind[size_t(v)] == NodeKind::Corner) corner_nodes_.push_back(v);
-  }
-  const SideProjector &facets() const { return facets_; }
-
-  EntityRef surface_at(const Vec3 &p) const {
-    Index tri;
-    Vec3 bary;
-    if (!facets_.nearest_facet(p, tri, bary)) return {};
-    return {NodeKind::Surface, Index(mesh_.boundary_tri_surface[size_t(tri)])};
-  }
-  // The surface when the mesh has no feature curve.
-  EntityRef curve_at(const Vec3 &p) const {
-    double best = 1e300;
-    Index curve = -1;
-    for (Index e : curve_edges_) {
-      const Vec3 &a = mesh_.points[size_t(mesh_.edges[size_t(e)][0])], &b = mesh_.points[size_t(mesh_.edges[size_t(e)][1])];
-      const double d = (closest_point_on_segment(p, a, b) - p).squaredNorm();
-      if (d < best) best = d, curve = Index(mesh_.edge_curve[size_t(e)]);
-    }
-    return curve >= 0 ? EntityRef{NodeKind::Curve, curve} : surface_at(p);
-  }
-  EntityRef corner_at(const Vec3 &p) const {
-    double best = 1e300;
-    Index node = -1;
-    for (Index v : corner_nodes_)
-      if ((mesh_.points[size_t(v)] - p).squaredNorm() < best) best = (mesh_.points[size_t(v)] - p).squaredNorm(), node = v;
-    return node >= 0 ? EntityRef{NodeKind::Corner, node} : curve_at(p);
-  }
-
- private:
-  static std::vector<Index> all_tris(const TetMesh &mesh) {
-    std::vector<Index> t(mesh.boundary_tris.size());
-    std::iota(t.begin(), t.end(), 0);
-    return t;
-  }
-  const TetMesh &mesh_;
-  SideProjector facets_;
-  std::vector<Index> curve_edges_, corner_nodes_;
-};
 
 // The complex's vertices as corners: those on a curve onto it, those on a surface onto it.
 void place_corners(const GraphCellComplex &c, const EntityFinder &find, BlockStructure &s) {
@@ -84,18 +33,6 @@ void place_corners(const GraphCellComplex &c, const EntityFinder &find, BlockStr
     s.corners.push_back(x);
     s.corner_on.push_back(on);
   }
-}
-
-// The corner order of a cube up to a mirror image: its sign.
-double corner_orientation(const BlockStructure &s, const std::array<Index, 8> &h) {
-  double sum = 0;
-  for (int k = 0; k < 8; ++k) {
-    const Vec3 &o = s.corners[size_t(h[size_t(k)])];
-    sum += (s.corners[size_t(h[size_t(kHexNeighbour[k][0])])] - o)
-               .cross(s.corners[size_t(h[size_t(kHexNeighbour[k][1])])] - o)
-               .dot(s.corners[size_t(h[size_t(kHexNeighbour[k][2])])] - o);
-  }
-  return sum;
 }
 
 // The traced lines of the complex's edges, ends at their corners, and the boundary entity of
@@ -143,8 +80,7 @@ std::string add_faces_and_blocks(const GraphCellComplex &c, const EntityFinder &
     std::array<Index, 8> b{};
     for (size_t q = 0; q < 8; ++q) b[q] = Index(cell.corners[q]);
     // The corner order is a cube's up to a mirror image: mirrored, its hexes would be inverted.
-    if (corner_orientation(s, b) < 0) std::swap(b[1], b[3]), std::swap(b[5], b[7]);
-    s.blocks.push_back(b);
+    s.blocks.push_back(right_handed_block(s.corners, b));
     s.block_tet.push_back(-1);
   }
   return "";

@@ -1,7 +1,8 @@
 // Stepped straight extrusions (stepped_extrusion.h): the overlay's 2D blocks
-// (stepped_overlay.h) quad-meshed once and extruded slab by slab, each quad through the slabs
-// whose section holds it; the nodes on the step levels are shared by the slabs on both sides.
-// One block per 2D block and slab. Anything else throws Status::NotImplemented saying why.
+// (stepped_overlay.h) quad-meshed once, one block per 2D block and slab whose section holds it
+// (stepped_structure.h), meshed by the shared hex mesher (hexing/mesh_block_structure.h) with
+// the quad mesh extruded slab by slab; the nodes on the step levels are shared by the slabs on
+// both sides. Anything else throws Status::NotImplemented saying why.
 #pragma once
 #include "blocks/block_mesh.h"
 
