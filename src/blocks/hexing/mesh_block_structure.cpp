@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include "blocks/hexing/boundary_slides.h"
 #include "blocks/hexing/curve_chords.h"
@@ -24,31 +25,55 @@ constexpr double kCurveGap = 0.02;
 
 }  // namespace
 
-void mesh_block_structure(const TetMesh &mesh, const BlockStructure &s, double hex_size, bool slide_on_surfaces,
+void mesh_block_structure(const TetMesh &mesh, const BlockStructure &s, double hex_size, const StructureMeshing &how,
                           const Progress &progress, BlockMeshResult &out) {
   progress.report(0.0, "interval assignment");
-  const StructureEdges edges = assign_intervals(s, hex_size, kMaxHexNodes);
-  out.hex_size = hex_size;
-  progress.report(0.2, "hex grid of the blocks");
   std::vector<EntityRef> node_entity;
   std::optional<BoundarySlides> slides;
-  if (slide_on_surfaces) slides.emplace(mesh, s, node_entity);
+  if (how.boundary != BoundaryOnto::Stay) slides.emplace(mesh, s, node_entity, how.boundary == BoundaryOnto::Smooth);
+  const EntityPlacer onto_entity = [&](const EntityRef &on, Vec3 &x) {
+    if (!slides->onto_surface(on, x)) slides->onto_curve(on, x);
+  };
+  const StructureEdges edges = assign_intervals(s, hex_size, kMaxHexNodes, how.max_turn, slides ? onto_entity : EntityPlacer());
+  out.hex_size = hex_size;
+  progress.report(0.2, "hex grid of the blocks");
   const BoundaryPlacer place = [&](size_t v, Vec3 &x) {
     if (!slides->onto_surface(v, x)) slides->onto_curve(v, x);
   };
   build_structure_grid(s, edges, out, node_entity, slides ? place : BoundaryPlacer());
   assign_hex_volumes(mesh, s, out);
   progress.report(0.5, "hex smoothing");
-  const BoundaryPull on_surface = [&](size_t v, Vec3 &target) { return slides && slides->onto_surface(v, target); };
+  // The grid numbers the corners, then the edge nodes, then the rest. The nodes inside a block
+  // edge on a surface stay on it: the edge is a line of the structure (a traced separatrix of
+  // the graph cells), and its nodes, slid off it, bunch up (two consecutive nodes of a sphere's
+  // boundary line came within a tenth of a hex, too close for the CLI to put them on the CAD).
+  // The corners and the face nodes slide.
+  size_t first_face_node = s.corners.size();
+  for (int n : edges.count) first_face_node += size_t(n - 1);
+  const auto slides_on_surface = [&](size_t v, Vec3 &target) {
+    const bool edge_node = v >= s.corners.size() && v < first_face_node;
+    return slides && !edge_node && slides->onto_surface(v, target);
+  };
+  const BoundaryPull on_surface = slides_on_surface;
   smooth_and_measure(out, 10, "hex mesh of the block structure", on_surface);
   const CurveChords chords(out, node_entity, [&](size_t v, Vec3 &x) { slides && slides->onto_curve(v, x); },
                            kCurveGap);
   const BoundaryPull on_boundary = [&](size_t v, Vec3 &target) {
     if (!slides) return false;
-    if (slides->onto_surface(v, target)) return true;
+    if (slides_on_surface(v, target)) return true;
     return slides->onto_curve(v, target) && chords.keeps_close(v, out.nodes[v], target);
   };
+  // The shape optimisation raises the mean and may lower the minimum, which the worst-hex pass
+  // raises back only up to its threshold: where the smoothed mesh's worst hex is better than
+  // what they end at (an extrusion of a smoothed quad mesh, 0.82 against 0.35 on the notch),
+  // the smoothed mesh goes on to the worst-hex pass alone.
+  const std::vector<Vec3> smoothed = out.nodes;
+  const double smoothed_min = out.min_scaled_jacobian;
   finish_hex_mesh(out, progress, on_boundary);
+  if (out.min_scaled_jacobian < smoothed_min) {
+    out.nodes = smoothed;
+    finish_hex_mesh(out, progress, on_boundary, false);
+  }
   progress.report(1.0, "hex mesh");
 }
 
