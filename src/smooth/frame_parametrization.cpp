@@ -25,6 +25,15 @@ Mat3 surface_basis(const Quat &q, const Vec3 &n) {
   return b;
 }
 
+NodeVariables node_variables(const TetMesh &mesh, Index v, bool smooth_surface_nodes) {
+  const NodeKind kind = mesh.node_kind[v];
+  if (kind == NodeKind::Inner) return NodeVariables::InnerEuler;
+  if (kind == NodeKind::Surface && smooth_surface_nodes && v < Index(mesh.node_normal.size()) &&
+      std::abs(mesh.node_normal[v].norm() - 1.0) < 1e-6)
+    return NodeVariables::SurfaceAngle;
+  return NodeVariables::Fixed;
+}
+
 FrameParametrization make_parametrization(const TetMesh &mesh, const FrameField &initial,
                                           SmoothVariables mode, bool smooth_surface_nodes,
                                           Eigen::VectorXd *x0) {
@@ -39,14 +48,13 @@ FrameParametrization make_parametrization(const TetMesh &mesh, const FrameField 
   par.theta0.assign(n, 0.0);
   Index count = 0;
   for (Index v = 0; v < n; ++v) {
-    const NodeKind kind = mesh.node_kind[v];
-    if (kind == NodeKind::Inner) {
+    const NodeVariables kind = node_variables(mesh, v, smooth_surface_nodes);
+    if (kind == NodeVariables::InnerEuler) {
       par.kind[v] = NodeVariables::InnerEuler;
       par.first[v] = count;
       count += 3;
       if (mode == SmoothVariables::RelativeEuler) par.base[v] = to_matrix(initial[v]);
-    } else if (kind == NodeKind::Surface && smooth_surface_nodes && v < Index(mesh.node_normal.size()) &&
-               std::abs(mesh.node_normal[v].norm() - 1.0) < 1e-6) {
+    } else if (kind == NodeVariables::SurfaceAngle) {
       par.kind[v] = NodeVariables::SurfaceAngle;
       par.first[v] = count;
       count += 1;

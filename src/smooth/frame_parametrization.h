@@ -42,6 +42,10 @@ struct FrameParametrization {
 // has an axis on n).
 Mat3 surface_basis(const Quat &q, const Vec3 &n);
 
+// The unknowns node v of `mesh` gets: InnerEuler on inner nodes, SurfaceAngle on surface nodes
+// with a unit normal when smooth_surface_nodes, Fixed otherwise.
+NodeVariables node_variables(const TetMesh &mesh, Index v, bool smooth_surface_nodes);
+
 // Builds the parametrisation of `initial` on `mesh` and the starting unknowns x0: absolute
 // angles from to_euler_xyz(to_matrix(away_from_gimbal_lock(q))), zero for relative angles and
 // for surface angles. Surface nodes become fixed when !smooth_surface_nodes or when their

@@ -13,6 +13,7 @@
 #include "core/parallel.h"
 #include "smooth/field_objective.h"
 #include "smooth/frame_parametrization.h"
+#include "smooth/multilevel_smooth.h"
 
 namespace hb {
 
@@ -32,14 +33,19 @@ struct StopIterating {};
 // search, i.e. exactly once per iteration, with the new iterate.
 struct Driver {
   FieldObjective &objective;
+  const Eigen::VectorXd &scale;  // x = scale .* y (all ones: no scaling); L-BFGS works on y
   const Progress &progress;
   const int max_iterations;
   const double tolerance;
   std::vector<double> history;  // E at the start and after every accepted iteration
-  Eigen::VectorXd best_x;       // the last accepted iterate (of the current block)
+  Eigen::VectorXd best_x;       // the last accepted iterate y (of the current block)
   int iterations = 0;
 
-  double operator()(const Eigen::VectorXd &x, Eigen::VectorXd &grad) { return objective(x, grad); }
+  double operator()(const Eigen::VectorXd &y, Eigen::VectorXd &grad) {
+    const double e = objective(scale.cwiseProduct(y), grad);
+    grad.array() *= scale.array();
+    return e;
+  }
 
   void accept(const Eigen::VectorXd &x, double fx) {
     // Armijo makes fx < E at the block start; after a re-centring that start is re-evaluated
@@ -73,26 +79,40 @@ void check_finite(double e, const char *when) {
   if (!std::isfinite(e)) fail(Status::Numerical, std::string("smooth: non-finite energy ") + when);
 }
 
+// Per unknown, 1 / sqrt(degree of its node) when scaling, else 1.
+Eigen::VectorXd unknown_scale(const TetMesh &mesh, const FrameParametrization &par, bool by_degree) {
+  Eigen::VectorXd scale = Eigen::VectorXd::Ones(par.num_unknowns);
+  if (!by_degree) return scale;
+  for (Index v = 0; v < par.num_nodes(); ++v) {
+    const double degree = double(mesh.node_edge_offsets[v + 1] - mesh.node_edge_offsets[v]);
+    for (int p = 0; p < int(par.kind[v]); ++p) scale[par.first[v] + p] = 1.0 / std::sqrt(std::max(1.0, degree));
+  }
+  return scale;
+}
+
 }  // namespace
 
-SmoothResult smooth_field(const TetMesh &mesh, const FrameField &initial, const Params &params,
-                          const Progress &progress) {
+SmoothResult smooth_single_level(const TetMesh &mesh, const FrameField &initial, const Params &params,
+                                 const Progress &progress, const SmoothOptions &options) {
   Eigen::VectorXd x;
   FrameParametrization par =
       make_parametrization(mesh, initial, params.smooth_variables, params.smooth_surface_nodes, &x);
   FieldObjective objective(mesh, par, resolve_threads(params.num_threads));
+  const Eigen::VectorXd scale = unknown_scale(mesh, par, options.scale_by_degree);
+  x.array() /= scale.array();  // from here on x holds the scaled unknowns y
 
-  Eigen::VectorXd grad;
-  const double e0 = objective(x, grad);
-  check_finite(e0, "for the initial field");
   const int max_iterations = std::max(0, params.smooth_max_iterations);
   const double tolerance = std::max(0.0, params.smooth_tolerance);
-  Driver driver{objective, progress, std::max(1, max_iterations), tolerance, {e0}, x, 0};
+  Driver driver{objective, scale, progress, std::max(1, max_iterations), tolerance, {}, x, 0};
+  Eigen::VectorXd grad;
+  const double e0 = driver(x, grad);
+  check_finite(e0, "for the initial field");
+  driver.history.push_back(e0);
   progress.report(0.0, "smoothing the frame field");
 
   if (par.num_unknowns > 0 && max_iterations > 0) {
     LBFGSpp::LBFGSParam<double> lp;
-    lp.m = 8;
+    lp.m = std::max(1, options.lbfgs_memory);
     // Relative gradient test: ||g|| <= tol ||g0||, scale-free in the mesh size and energy.
     // (LBFGS++'s epsilon_rel is relative to ||x||, meaningless for angles; its past/delta test
     // has an absolute floor of 1 that stops near-zero energies too early: both replaced.)
@@ -128,10 +148,12 @@ SmoothResult smooth_field(const TetMesh &mesh, const FrameField &initial, const 
       if (stopped || !relative || done == 0) break;
       // Relative mode: returning early from a block means the gradient test passed.
       if (!line_search_failed && done < block) break;
-      recentre(par, x);
+      x.array() *= scale.array();
+      recentre(par, x);  // x = 0 afterwards, in either form
     }
   }
 
+  x.array() *= scale.array();
   SmoothResult result;
   result.frames = frames_at(par, x.data(), initial);
   result.energy_history = std::move(driver.history);
@@ -139,6 +161,17 @@ SmoothResult smooth_field(const TetMesh &mesh, const FrameField &initial, const 
   result.evaluations = int(objective.evaluations());
   progress.report(1.0, "smoothing the frame field");
   return result;
+}
+
+SmoothResult smooth_field(const TetMesh &mesh, const FrameField &initial, const Params &params,
+                          const Progress &progress, const SmoothOptions &options) {
+  if (options.levels > 0) return smooth_multilevel(mesh, initial, params, progress, options);
+  return smooth_single_level(mesh, initial, params, progress, options);
+}
+
+SmoothResult smooth_field(const TetMesh &mesh, const FrameField &initial, const Params &params,
+                          const Progress &progress) {
+  return smooth_field(mesh, initial, params, progress, SmoothOptions{});
 }
 
 }  // namespace hb
