@@ -14,6 +14,7 @@
 #include "graph/singularity_graph.h"
 #include "mesh/tet_mesh.h"
 #include "smooth/smooth_field.h"
+#include "smooth_study.h"
 #include "test_shapes.h"
 
 using namespace hb;
@@ -24,9 +25,7 @@ static double peak_mb() {
   return double(u.ru_maxrss) / 1024.0;
 }
 
-// Uniform size giving about n tets in the cylinder r = 0.5, height 1 (regular-tet volume h^3/(6 sqrt 2)).
-// Gmsh meshes come out ~1.85 times coarser than regular tets of that edge: calibrated on this cylinder.
-static double size_for(double n) { return std::cbrt(6.0 * std::sqrt(2.0) * M_PI * 0.25 / (1.85 * n)); }
+static double size_for(double n) { return cylinder_size_for(n); }
 
 int main(int argc, char **argv) {
   std::vector<double> targets;

@@ -2,16 +2,23 @@
 //  1. smoothing variables: absolute vs relative Euler angles (final energy, iterations, singular tets);
 //  2. the paper's claim: iterations and final energy after the advancing front vs nearest-boundary init;
 //  3. the paper's Fig. 5: singular tets, lines and the smallest distance between two lines, AF vs NB;
-//  4. convergence under refinement: lines and singular tets of the cylinder and the notch at ~5k/50k/175k tets.
+//  4. convergence under refinement: lines and singular tets of the cylinder and the notch at ~5k/50k/175k tets;
+//  5. single-level vs multilevel smoothing (seconds, iterations, final energy), issue 22;
+//  6. the iteration study: iterations and seconds to reach the single-level energy within 1% for
+//     stop tolerances, L-BFGS memories and the degree scaling of the unknowns, issue 22.
 // HexMe models are read from $HB_SHARED_DIR/data/hexme (skipped when absent).
-//   bench_field_study [table ...]   tables: surfaces vars init fig5 refine (default: all)
+//   bench_field_study [table ...] [tets ...]   tables: surfaces vars init fig5 refine levels iters
+//   (default: all); numbers are cylinder sizes in tets for tables 5-6 (default 100000)
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/timer.h"
+#include "smooth_study.h"
 #include "field/frame_field.h"
 #include "graph/singularity_graph.h"
 #include "mesh/tet_mesh.h"
@@ -105,10 +112,12 @@ static Outcome run(const TetMesh &mesh, const Params &p) {
 }
 
 static bool want(int argc, char **argv, const char *table) {
-  if (argc < 2) return true;
-  for (int i = 1; i < argc; ++i)
+  bool any = false;
+  for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], table)) return true;
-  return false;
+    any = any || std::atof(argv[i]) == 0.0;
+  }
+  return !any;
 }
 
 int main(int argc, char **argv) {
@@ -186,6 +195,23 @@ int main(int argc, char **argv) {
                     o.lines3, o.lines5, o.dangling, o.improper, o.turning, o.seconds);
         std::fflush(stdout);
       }
+    }
+  }
+  if (want(argc, argv, "levels") || want(argc, argv, "iters")) {
+    std::vector<double> sizes;
+    for (int i = 1; i < argc; ++i)
+      if (std::atof(argv[i]) > 0) sizes.push_back(std::atof(argv[i]));
+    if (sizes.empty()) sizes = {1e5};
+    std::vector<std::pair<std::string, MeshInput>> domains;
+    for (double n : sizes) domains.emplace_back("cylinder", hbtest::mesh_shape("cylinder", cylinder_size_for(n)));
+    for (const char *name : {"s03", "s05", "s07"}) domains.emplace_back(name, load(name, h));
+    for (const auto &d : domains) {
+      if (d.second.xyz.empty()) continue;
+      const TetMesh mesh = build_tet_mesh(d.second, base, Progress());
+      const FrameField f = init_field(mesh, base, Progress());
+      if (want(argc, argv, "levels")) levels_table(d.first.c_str(), mesh, f, base);
+      // The iteration study on the cylinders and the notch (s05's 195k tets make it minutes long).
+      if (want(argc, argv, "iters") && d.first != "s03" && d.first != "s05") iteration_table(d.first.c_str(), mesh, f, base);
     }
   }
   return 0;
