@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "field/frame_field.h"
 #include "frame/frame.h"
 #include "smooth/coarse_level.h"
@@ -198,6 +200,27 @@ static void never_starts_above_the_initial_field(void **) {
   for (std::size_t k = 1; k < r.energy_history.size(); ++k) assert_true(r.energy_history[k] <= r.energy_history[k - 1]);
 }
 
+// The coarse levels check for cancellation too, with the stage's own callback.
+static void cancellation_on_a_coarse_level(void **) {
+  const TetMesh m = hbtest::grid_tet_mesh(8);
+  const FrameField f = random_field(m, 6);
+  std::string first;
+  const Progress cancel(
+      [&first](int, double, const char *message) {
+        if (first.empty() && message) first = message;
+        return false;
+      },
+      2);
+  bool cancelled = false;
+  try {
+    smooth_field(m, f, two_threads(), cancel, two_levels());
+  } catch (const Error &e) {
+    cancelled = e.status() == Status::Cancelled;
+  }
+  assert_true(cancelled);
+  assert_true(first.find("coarse") != std::string::npos);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(coarse_nodes_are_a_maximal_independent_set),
@@ -206,6 +229,7 @@ int main(void) {
       cmocka_unit_test(twisted_field_matches_single_level),
       cmocka_unit_test(deterministic_and_thread_count_free),
       cmocka_unit_test(never_starts_above_the_initial_field),
+      cmocka_unit_test(cancellation_on_a_coarse_level),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
