@@ -122,22 +122,28 @@ std::string section_plane(const TetMesh &mesh, Vec3 &origin, Vec3 &normal) {
 void classify_cut_boundary(const TetMesh &mesh, const std::vector<std::array<Index, 4>> &tets,
                            const std::vector<std::array<Index, 2>> &made_of, const std::vector<char> &cut_node,
                            size_t first_copy, MeshInput &input) {
-  std::map<std::array<Index, 3>, std::pair<int, std::array<Index, 3>>> faces;
+  // Every tet face as (sorted nodes, oriented nodes), sorted: a face met once is a boundary
+  // face. A sorted vector, not a map: at 1M tets the map's 4M nodes made this the slowest step
+  // of the ring method (cache misses, n^1.8 from 200k to 850k tets); the order is the same.
+  using Face = std::pair<std::array<Index, 3>, std::array<Index, 3>>;
+  std::vector<Face> faces;
+  faces.reserve(4 * tets.size());
   static const int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
   for (const auto &t : tets)
     for (const auto &f : kFace) {
       std::array<Index, 3> tri{{t[size_t(f[0])], t[size_t(f[1])], t[size_t(f[2])]}}, key = tri;
       std::sort(key.begin(), key.end());
-      auto &slot = faces[key];
-      slot.first += 1;
-      slot.second = tri;
+      faces.emplace_back(key, tri);
     }
+  std::sort(faces.begin(), faces.end(), [](const Face &a, const Face &b) { return a.first < b.first; });
   const int32_t side_tag = int32_t(mesh.num_surfaces);  // and side_tag + 1: the copies' side
   std::vector<int64_t> tri;
   std::vector<int32_t> tag;
-  for (const auto &kv : faces) {
-    if (kv.second.first != 1) continue;
-    const auto &t = kv.second.second;
+  for (size_t i = 0; i < faces.size(); ++i) {
+    const bool once = (i == 0 || faces[i - 1].first != faces[i].first) &&
+                      (i + 1 == faces.size() || faces[i + 1].first != faces[i].first);
+    if (!once) continue;
+    const auto &t = faces[i].second;
     bool on_cut = true, copies = false;
     std::set<Index> through;
     for (Index v : t) {
