@@ -104,9 +104,21 @@ class WorstHexRaiser {
     return moved;
   }
 
+  // Whether a node of v's hexes (v too) moved since v was last searched: otherwise the search,
+  // which depends on nothing else, would find again that no move raises v's worst hex.
+  bool changed_since_searched(size_t v) const {
+    if (searched_at_[v] < 0) return true;
+    for (Index k = incidence_.start[v]; k < incidence_.start[v + 1]; ++k)
+      for (Index u : out_.hexes[size_t(incidence_.hexes[size_t(k)])])
+        if (moved_at_[size_t(u)] > searched_at_[v]) return true;
+    return false;
+  }
+
   // Passes until one leaves the worst hex below the threshold and the number below it as they
   // were: around a node no move can raise (a cusp of the CAD) the passes stop early.
   int run(double threshold, int passes) {
+    moved_at_.assign(out_.nodes.size(), -1);
+    searched_at_.assign(out_.nodes.size(), -1);
     int moved = 0;
     double last_min = -1;
     size_t last_below = 0;
@@ -124,8 +136,11 @@ class WorstHexRaiser {
       if (below == 0 || (pass > 0 && worst < last_min + 1e-4 && below >= last_below)) break;
       last_min = worst, last_below = below;
       int moved_now = 0;
-      for (size_t v = 0; v < out_.nodes.size(); ++v)
-        if (active[v] && movable(v)) moved_now += search(v);
+      for (size_t v = 0; v < out_.nodes.size(); ++v) {
+        if (!active[v] || !changed_since_searched(v) || !movable(v)) continue;
+        searched_at_[v] = clock_++;
+        if (search(v)) ++moved_now, moved_at_[v] = clock_++;
+      }
       moved += moved_now;
       if (moved_now == 0) break;
     }
@@ -136,6 +151,9 @@ class WorstHexRaiser {
   BlockMeshResult &out_;
   const BoundaryPull &pull_;
   const NodeHexes incidence_;
+  long long clock_ = 0;                 // counts searches and moves, in order
+  std::vector<long long> moved_at_;     // per node, the clock at its last move (-1: never)
+  std::vector<long long> searched_at_;  // per node, the clock at its last search (-1: never)
 };
 
 }  // namespace
