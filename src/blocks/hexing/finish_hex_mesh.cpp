@@ -3,6 +3,8 @@
 #include "blocks/hexing/optimize_hex_shapes.h"
 #include "blocks/hexing/raise_worst_hexes.h"
 
+#include <vector>
+
 namespace hb {
 
 namespace {
@@ -20,9 +22,7 @@ constexpr int kRaisePasses = 12;
 // scaled Jacobian is 0.540 before, 0.558 after 20 iterations, 0.564 after 50, 0.566 after 200.
 constexpr int kShapeIterations = 30;
 
-}  // namespace
-
-void finish_hex_mesh(BlockMeshResult &out, const Progress &progress, const BoundaryPull &pull, bool shapes) {
+void run_passes(BlockMeshResult &out, const Progress &progress, const BoundaryPull &pull, bool shapes) {
   if (shapes) {
     progress.report(0.6, "hex shape optimisation");
     optimize_hex_shapes(out, kShapeIterations);
@@ -30,6 +30,17 @@ void finish_hex_mesh(BlockMeshResult &out, const Progress &progress, const Bound
   progress.report(0.8, "raising the worst hexes");
   raise_worst_hexes(out, kRaiseBelow, kRaisePasses, pull);
   hex_quality(out, out.min_scaled_jacobian, out.mean_scaled_jacobian);
+}
+
+}  // namespace
+
+void finish_hex_mesh(BlockMeshResult &out, const Progress &progress, const BoundaryPull &pull) {
+  const std::vector<Vec3> start = out.nodes;
+  const double start_min = out.min_scaled_jacobian;
+  run_passes(out, progress, pull, true);
+  if (out.min_scaled_jacobian >= start_min) return;
+  out.nodes = start;
+  run_passes(out, progress, pull, false);
 }
 
 }  // namespace hb

@@ -8,10 +8,13 @@
 
 namespace hb {
 
+// out.min_scaled_jacobian: the minimum at the nodes given. The shape optimisation raises the
+// mean and may lower the minimum, which the worst-hex pass raises back only up to its threshold:
+// where the given mesh's worst hex is better than what they end at (an extrusion of a smoothed
+// quad mesh, 0.82 against 0.35 on the notch; a sweep refitted to the CAD), the given mesh goes
+// to the worst-hex pass alone, so the minimum never ends below its value at the start.
 // pull: how a boundary node may move in the worst-hex pass (raise_worst_hexes.h); without it
-// the boundary stays. shapes = false leaves the shape optimisation out: the worst-hex pass alone
-// never lowers the minimum, the shape optimisation may lower it a little while it raises the mean.
-void finish_hex_mesh(BlockMeshResult &out, const Progress &progress, const BoundaryPull &pull = nullptr,
-                     bool shapes = true);
+// the boundary stays.
+void finish_hex_mesh(BlockMeshResult &out, const Progress &progress, const BoundaryPull &pull = nullptr);
 
 }  // namespace hb

@@ -63,17 +63,7 @@ void mesh_block_structure(const TetMesh &mesh, const BlockStructure &s, double h
     if (slides_on_surface(v, target)) return true;
     return slides->onto_curve(v, target) && chords.keeps_close(v, out.nodes[v], target);
   };
-  // The shape optimisation raises the mean and may lower the minimum, which the worst-hex pass
-  // raises back only up to its threshold: where the smoothed mesh's worst hex is better than
-  // what they end at (an extrusion of a smoothed quad mesh, 0.82 against 0.35 on the notch),
-  // the smoothed mesh goes on to the worst-hex pass alone.
-  const std::vector<Vec3> smoothed = out.nodes;
-  const double smoothed_min = out.min_scaled_jacobian;
   finish_hex_mesh(out, progress, on_boundary);
-  if (out.min_scaled_jacobian < smoothed_min) {
-    out.nodes = smoothed;
-    finish_hex_mesh(out, progress, on_boundary, false);
-  }
   progress.report(1.0, "hex mesh");
 }
 

@@ -18,15 +18,7 @@ bool refit_inner_nodes(BlockMeshResult &out, const std::vector<Vec3> &x, const P
   try {
     progress.report(0.0, "hexes refitted to the boundary");
     measure_and_untangle(out);
-    const double at_x = out.min_scaled_jacobian;
-    if (at_x > 0) {
-      const std::vector<Vec3> valid = out.nodes;
-      finish_hex_mesh(out, progress);
-      if (out.min_scaled_jacobian < at_x) {  // the shapes' gain in the mean cost the minimum
-        out.nodes = valid;
-        finish_hex_mesh(out, progress, nullptr, false);
-      }
-    }
+    if (out.min_scaled_jacobian > 0) finish_hex_mesh(out, progress);
   } catch (...) {  // cancelled, or out of memory: the mesh stays as it was
     restore();
     throw;
